@@ -1,0 +1,26 @@
+"""Errors and warnings raised at mjsnap's input boundary.
+
+Physical failures (divergence, non-convergence) are *not* exceptions: they are
+results with a status.  Exceptions here are kept for misuse: values the model
+cannot take.
+"""
+
+from __future__ import annotations
+
+
+class InputError(ValueError):
+    """A parameter value outside what the model can take.
+
+    The message is one line naming the parameter, the value and the allowed range,
+    so the command-line interface can print it as is.
+    """
+
+    def __init__(self, parameter: str, value: object, allowed: str) -> None:
+        self.parameter = parameter
+        self.value = value
+        self.allowed = allowed
+        super().__init__(f"{parameter} = {value} is not allowed: {allowed}")
+
+
+class OutsidePaperRangeWarning(UserWarning):
+    """A physically valid value outside the range the paper's experiments cover."""
