@@ -1,5 +1,5 @@
 # Sourced by scripts/demo and scripts/test: create .venv if missing and install mjsnap into it.
-# Usage: . scripts/_venv.sh [EXTRAS]   (EXTRAS like "test,dask")
+# Usage: mjsnap_extras="test,dask" . scripts/_venv.sh   (extras optional)
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$repo_root"
@@ -12,7 +12,7 @@ if [ ! -x .venv/bin/python ]; then
     echo "creating .venv with $("$python_bin" --version)"
     "$python_bin" -m venv .venv
 fi
-extras="${1:-}"
+extras="${mjsnap_extras:-}"
 spec="."
 [ -n "$extras" ] && spec=".[${extras}]"
 # Reinstall only when pyproject.toml changed since the last install (an editable install tracks the code).
