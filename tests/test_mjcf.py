@@ -1,0 +1,126 @@
+"""The MJCF generator: deterministic text, and a reset state that is exactly the stress-free arc."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjsnap.errors import InputError
+from mjsnap.mjcf import ModelLayout, build_mjcf
+from mjsnap.params import Friction, Material, Numerics, RunParams
+from mjsnap.simulate import _vertices
+from mjsnap.theory.geometry import Opening
+
+
+def params(phi=0.75, psi=0.15, **numerics):
+    return RunParams(Opening.from_over_pi(phi, psi), numerics=Numerics(**numerics))
+
+
+def compiled(p):
+    model = mujoco.MjModel.from_xml_string(build_mjcf(p))
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    return model, data
+
+
+def vertices(model, data, layout):
+    chain = [[model.body(layout.link_name(s, k)).id for k in range(layout.segments // 2)] for s in ("l", "r")]
+    return _vertices(data, chain, layout.chord)
+
+
+def test_same_parameters_give_the_same_text():
+    assert build_mjcf(params()) == build_mjcf(params())
+    assert build_mjcf(params()) != build_mjcf(params(phi=0.8))
+
+
+@pytest.mark.parametrize("phi, psi, segments", [(0.75, 0.15, 40), (0.6, 0.15, 24), (0.9, 0.35, 60)])
+def test_reset_pose_is_the_natural_arc(phi, psi, segments):
+    p = params(phi, psi, segments=segments)
+    layout = ModelLayout.of(p)
+    model, data = compiled(p)
+    points = vertices(model, data, layout)
+    assert points.shape == (segments + 1, 2)
+    centre = np.array([0.0, math.cos(p.opening.psi)])
+    # every vertex on the unit circle about the arc's centre, equally spaced in angle
+    assert np.abs(np.linalg.norm(points - centre, axis=1) - 1.0).max() < 1e-9
+    angles = np.arctan2(points[:, 0] - centre[0], -(points[:, 1] - centre[1]))
+    assert np.allclose(angles, np.linspace(-p.opening.phi, p.opening.phi, segments + 1), atol=1e-9)
+    # tips at (±sin Φ, Y) in the theory's frame
+    assert np.allclose(points[-1], [math.sin(p.opening.phi), p.opening.tip_height], atol=1e-9)
+    assert np.allclose(points[0], [-math.sin(p.opening.phi), p.opening.tip_height], atol=1e-9)
+    # the springs are at rest in the reset pose: zero passive torque
+    assert np.abs(data.qfrc_spring).max() < 1e-12
+
+
+def test_hinge_stiffness_is_bending_modulus_over_segment_length():
+    p = params(segments=40)
+    model, _ = compiled(p)
+    dtheta = 2 * p.opening.phi / 40
+    hinges = [j for j in range(model.njnt) if model.joint(j).name.startswith("hinge_")]
+    assert len(hinges) == 39  # N links, N − 1 bends
+    assert np.allclose(model.jnt_stiffness[hinges], 1.0 / dtheta)  # B/(R dθ) with B = R = 1
+
+
+def test_pins_touch_the_outer_surface_at_the_corner_material_point():
+    p = params()
+    layout = ModelLayout.of(p)
+    centre = np.array([0.0, math.cos(p.opening.psi)])
+    pin = np.array([layout.pin_x, layout.pin_y])
+    assert np.linalg.norm(pin - centre) == pytest.approx(1.0 + layout.capsule_radius + layout.pin_radius, abs=1e-12)
+    direction = (pin - centre) / np.linalg.norm(pin - centre)
+    assert math.atan2(direction[0], -direction[1]) == pytest.approx(p.opening.psi, abs=1e-12)
+
+
+def test_no_self_contact_and_per_pair_friction():
+    p = RunParams(Opening.from_over_pi(0.75, 0.15), friction=Friction(mu_i=0.3, mu_e=0.1))
+    model, _ = compiled(p)
+    names = [model.geom(g).name for g in range(model.ngeom)]
+    shell = [g for g, n in enumerate(names) if n.startswith("link_")]
+    assert all(model.geom_conaffinity[g] == 0 for g in shell)  # shell never collides with itself
+    assert all(model.geom_friction[g, 0] == 0 for g in shell)
+    friction = {n: model.geom_friction[g, 0] for g, n in enumerate(names)}
+    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx(0.3)
+    assert friction["pin_left"] == friction["pin_right"] == pytest.approx(0.1)
+    assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
+    assert model.opt.noslip_iterations > 0 and np.all(model.opt.gravity == 0)
+
+
+def test_stress_free_start_nothing_moves():
+    """With the indenter away, one simulated second moves no vertex by more than 1e-6 R."""
+    p = params()
+    layout = ModelLayout.of(p)
+    model, data = compiled(p)
+    data.mocap_pos[model.body("indenter").mocapid[0]][1] += 1.0
+    before = vertices(model, data, layout)
+    steps = int(round(1.0 / model.opt.timestep))
+    for _ in range(steps):
+        mujoco.mj_step(model, data)
+    after = vertices(model, data, layout)
+    assert np.abs(after - before).max() < 1e-6
+
+
+@pytest.mark.parametrize("kwargs, parameter", [
+    (dict(segments=7), "segments"), (dict(segments=41), "segments"), (dict(timestep=0), "timestep"),
+    (dict(timestep=0.01), "timestep"), (dict(speed=-1.0), "speed"), (dict(armature=-1e-4), "armature"),
+])
+def test_bad_numerics_name_the_parameter(kwargs, parameter):
+    with pytest.raises(InputError, match=parameter):
+        Numerics(**kwargs)
+
+
+def test_bad_material_and_friction_name_the_parameter():
+    with pytest.raises(InputError, match="thickness"):
+        Material(thickness=-1e-3)
+    with pytest.raises(InputError, match="mu_e"):
+        Friction(mu_e=-0.1)
+    with pytest.raises(InputError, match="eps_max"):
+        RunParams(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(eps_max=0.9))
+
+
+def test_si_geometry_maps_to_the_opening_angles():
+    m = Material()
+    p = RunParams.from_si(length=0.75 * math.pi * m.radius, mouth_half_width=m.radius * math.sin(0.15 * math.pi))
+    assert p.opening.phi_over_pi == pytest.approx(0.75) and p.opening.psi_over_pi == pytest.approx(0.15)
+    # B = E t³ b / 12 for the paper's PETG strip
+    assert m.bending_modulus == pytest.approx(2.2e9 * 0.5e-3**3 * 9e-3 / 12)
