@@ -36,8 +36,8 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must(reverse_c
     assert np.all(end < start - 1e-3)
 
 
-@pytest.mark.xfail(reason="issue 3 open: with pinned contacts F_y runs 4-10 % below the elastica "
-                          "beyond eps = 0.05 (thickness offsets at the contacts and N are not yet separated)",
+@pytest.mark.xfail(reason="issue 3 open: with pinned contacts F_y runs 2-10 % below the elastica "
+                          "for eps in 0.05-0.2 (thickness offsets at the contacts and N are not yet separated)",
                    strict=False)
 def test_pinned_contacts_follow_the_elastica():
     opening = Opening.from_over_pi(0.75, 0.15)
