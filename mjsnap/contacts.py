@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .mjcf import INDENTER_LEFT, INDENTER_RIGHT, OBSTACLES, PIN_LEFT, PIN_RIGHT, ModelLayout
+from .mjcf import INDENTER_LEFT, INDENTER_RIGHT, PIN_LEFT, PIN_RIGHT, ModelLayout
 
 #: Public names of the four contacts, in the order of the measurement arrays.
 CONTACT_NAMES = ("tip-left", "tip-right", "edge-left", "edge-right")

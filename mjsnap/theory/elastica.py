@@ -17,7 +17,7 @@ method with its exact Jacobian.  Non-convergence is reported as a status.
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
