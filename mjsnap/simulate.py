@@ -84,14 +84,16 @@ class _Recorder:
                             for k, v in self.rows.items()})
 
 
-def _vertices(data: mujoco.MjData, chain_bodies: list[int], chord: float) -> np.ndarray:
-    """Centreline vertices from the left tip to the right tip, (N+1, 2)."""
+def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], chord: float) -> np.ndarray:
+    """Centreline vertices from the left tip to the right tip, (N+1, 2).
+
+    Each link's body origin is its inner vertex; both middle links start at s = 0,
+    so the left middle link's origin is skipped.  The tips are the outer ends of the last links.
+    """
     left, right = chain_bodies
-    points = [data.xpos[b][:2] for b in reversed(left)] + [data.xpos[b][:2] for b in right]
+    inner = [data.xpos[b][:2] for b in reversed(left[1:])] + [data.xpos[b][:2] for b in right]
     tips = [data.xpos[b][:2] + chord * data.xmat[b].reshape(3, 3)[:2, 0] for b in (left[-1], right[-1])]
-    # the left chain's vertices are its bodies' origins; both middle links start at s = 0
-    ordered = [tips[0]] + points[:-len(right)][:-1] + [points[len(left) - 1]] + points[len(left) + 1:] + [tips[1]]
-    return np.array(ordered)
+    return np.array([tips[0], *inner, tips[1]])
 
 
 def _diverged(data: mujoco.MjData) -> str | None:
@@ -174,8 +176,6 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
         if reason is not None:
             status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
             break
-    # restore the shipped friction so the model's text and state agree
-    model.geom_friction[index.obstacle_geoms, 0] = index.static_mu
     return RunOutput(params, recorder.freeze(), status, message, step, time.perf_counter() - started, xml)
 
 
