@@ -13,6 +13,7 @@ shell sliding out of the hole over a corner.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -30,7 +31,7 @@ class ContactIndex:
     """Lookups from geom ids to contacts and links, built once per model."""
 
     obstacle_slot: dict[int, int]      # obstacle geom id -> index into CONTACT_NAMES
-    link_of_geom: dict[int, tuple[int, int, float]]  # shell geom id -> (body id, side sign, arclength of vertex)
+    link_of_geom: dict[int, tuple[int, float, float, float, float]]  # shell geom id -> (body id, side sign, s of inner vertex, arc, chord)
     obstacle_geoms: np.ndarray         # geom ids in CONTACT_NAMES order
     static_mu: np.ndarray              # (4,) static friction of each obstacle
 
@@ -43,11 +44,12 @@ class ContactIndex:
             slots[gid] = slot
             geoms.append(gid)
         links = {}
+        starts, chords = layout.link_starts, layout.chords
         for side, sign in (("r", 1.0), ("l", -1.0)):
-            for k in range(layout.segments // 2):
+            for k, arc in enumerate(layout.link_angles):
                 name = layout.link_name(side, k)
                 gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
-                links[gid] = (int(model.geom_bodyid[gid]), sign, k * layout.dtheta)
+                links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
         geoms = np.array(geoms)
         return cls(slots, links, geoms, model.geom_friction[geoms, 0].copy())
 
@@ -74,8 +76,66 @@ _FORCE = np.zeros(6)
 _VEL = np.zeros(6)
 
 
-def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, layout: ModelLayout,
-            indenter_velocity: np.ndarray) -> ContactSnapshot:
+@dataclass(frozen=True)
+class _ContactReading:
+    slot: int
+    fn: float          # normal force on the shell
+    ft: float          # in-plane tangential force on the shell along the signed tangent
+    vt: float          # material tangential velocity relative to the obstacle
+    fy: float          # y force on the shell (for the indenter's reaction)
+    x: float
+    y: float
+    s: float           # signed arclength of the contact point
+
+
+def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: int,
+          indenter_speed: float) -> _ContactReading | None:
+    """One MuJoCo contact, in the shell's terms; None if it is not a shell-obstacle contact.
+
+    Plain float arithmetic: this runs for every contact at every control step.
+    """
+    contact = data.contact[i]
+    g1, g2 = int(contact.geom1), int(contact.geom2)
+    if g1 in index.obstacle_slot:
+        slot, shell_geom, sign = index.obstacle_slot[g1], g2, 1.0
+    elif g2 in index.obstacle_slot:
+        slot, shell_geom, sign = index.obstacle_slot[g2], g1, -1.0
+    else:
+        return None
+    link = index.link_of_geom.get(shell_geom)
+    if link is None:
+        return None
+    body, side_sign, s_vertex, arc, chord = link
+    mujoco.mj_contactForce(model, data, i, _FORCE)
+    frame = contact.frame
+    # force on geom2 in world = frame.T @ f; the shell gets ``sign`` times it
+    fx = sign * (frame[0] * _FORCE[0] + frame[3] * _FORCE[1] + frame[6] * _FORCE[2])
+    fy = sign * (frame[1] * _FORCE[0] + frame[4] * _FORCE[1] + frame[7] * _FORCE[2])
+    # in-plane normal, from the obstacle into the shell
+    nx, ny = sign * frame[0], sign * frame[1]
+    norm = math.hypot(nx, ny)
+    nx, ny = nx / norm, ny / norm
+    xmat = data.xmat[body]
+    ax, ay = xmat[0], xmat[3]  # the link's axis, pointing along the shell toward its tip
+    # tangent sign: outward (away from the axis) at the tips, toward the tip at the corners
+    tx, ty = -ny, nx
+    if (tx * side_sign if slot < 2 else tx * ax + ty * ay) < 0:
+        tx, ty = -tx, -ty
+    px, py = contact.pos[0], contact.pos[1]
+    ox, oy = data.xpos[body][0], data.xpos[body][1]
+    lx, ly = px - ox, py - oy
+    along = min(max((lx * ax + ly * ay) / chord, 0.0), 1.0)
+    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, _VEL, 0)
+    wz = _VEL[2]
+    vx, vy = _VEL[3] - wz * ly, _VEL[4] + wz * lx
+    if slot < 2:
+        vy += indenter_speed  # relative to the indenter, which moves down at indenter_speed
+    return _ContactReading(slot, fx * nx + fy * ny, fx * tx + fy * ty, vx * tx + vy * ty, fy, px, py,
+                           side_sign * (s_vertex + along * arc))
+
+
+def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, indenter_speed: float) -> ContactSnapshot:
+    """The four named contacts now.  ``indenter_speed`` is the indenter's downward speed."""
     normal = np.zeros(4)
     tangential = np.zeros(4)
     velocity = np.zeros(4)
@@ -83,45 +143,17 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, lay
     weighted_s = np.zeros(4)
     indenter_force = 0.0
     for i in range(data.ncon):
-        contact = data.contact[i]
-        g1, g2 = int(contact.geom1), int(contact.geom2)
-        if g1 in index.obstacle_slot:
-            slot, shell_geom, sign_to_shell = index.obstacle_slot[g1], g2, 1.0
-        elif g2 in index.obstacle_slot:
-            slot, shell_geom, sign_to_shell = index.obstacle_slot[g2], g1, -1.0
-        else:
+        c = _read(model, data, index, i, indenter_speed)
+        if c is None:
             continue
-        if shell_geom not in index.link_of_geom:
-            continue
-        mujoco.mj_contactForce(model, data, i, _FORCE)
-        frame = contact.frame.reshape(3, 3)
-        on_geom2 = frame.T @ _FORCE[:3]
-        on_shell = sign_to_shell * on_geom2
-        # normal pointing from the obstacle into the shell
-        n_hat = sign_to_shell * frame[0]
-        n_hat = n_hat[:2] / np.linalg.norm(n_hat[:2])
-        body, side_sign, s_vertex = index.link_of_geom[shell_geom]
-        link_axis = data.xmat[body].reshape(3, 3)[:2, 0]  # points along the shell toward its tip
-        # reference direction: outward (away from the axis) at the tips, toward the tip at the corners
-        reference = np.array([side_sign, 0.0]) if slot < 2 else link_axis
-        t_hat = np.array([-n_hat[1], n_hat[0]])
-        if t_hat @ reference < 0:
-            t_hat = -t_hat
-        point = contact.pos[:2]
-        along = float((point - data.xpos[body][:2]) @ link_axis)
-        s = side_sign * (s_vertex + np.clip(along / layout.chord, 0.0, 1.0) * layout.dtheta)
-        mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, _VEL, 0)
-        lever = np.append(point - data.xpos[body][:2], 0.0)
-        material_velocity = _VEL[3:5] + np.cross(_VEL[:3], lever)[:2]
-        obstacle_velocity = indenter_velocity if slot < 2 else np.zeros(2)
-        fn = float(on_shell[:2] @ n_hat)
-        normal[slot] += fn
-        tangential[slot] += float(on_shell[:2] @ t_hat)
-        velocity[slot] += fn * float((material_velocity - obstacle_velocity) @ t_hat)
-        weighted_pos[slot] += fn * point
-        weighted_s[slot] += fn * s
-        if slot < 2:
-            indenter_force -= float(on_shell[1])
+        normal[c.slot] += c.fn
+        tangential[c.slot] += c.ft
+        velocity[c.slot] += c.fn * c.vt
+        weighted_pos[c.slot, 0] += c.fn * c.x
+        weighted_pos[c.slot, 1] += c.fn * c.y
+        weighted_s[c.slot] += c.fn * c.s
+        if c.slot < 2:
+            indenter_force -= c.fy
     active = normal > 0
     safe = np.where(active, normal, 1.0)
     nan = np.where(active, 1.0, np.nan)

@@ -69,18 +69,20 @@ class Friction:
 class Numerics:
     """Discretisation and loading.  Defaults are justified by benchmarks/convergence.py.
 
-    ``speed`` is the indenter speed in R per time unit; ``record_spacing`` the ε
-    interval between recorded samples.
+    ``speed`` is the indenter speed in R per time unit, reached smoothly over
+    ``ramp_time`` (so the start does not ring the shell's lowest mode);
+    ``record_spacing`` is the ε interval between recorded samples.
     """
 
-    segments: int = 40
-    timestep: float = 1e-3
+    segments: int = 60
+    timestep: float = 2e-3
     speed: float = 0.02
+    ramp_time: float = 5.0
     eps_max: float = 0.3
     armature: float = 1e-4
     damping: float = 0.02
     record_spacing: float = 0.002
-    pin_radius: float = 0.02
+    pin_radius: float = 0.005
 
     def __post_init__(self) -> None:
         if not (isinstance(self.segments, int) and self.segments >= 8 and self.segments % 2 == 0):
@@ -89,7 +91,7 @@ class Numerics:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise InputError(name, value, f"{name} > 0")
-        for name in ("armature", "damping"):
+        for name in ("armature", "damping", "ramp_time"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise InputError(name, value, f"{name} >= 0")

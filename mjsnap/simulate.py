@@ -23,10 +23,15 @@ from .params import RunParams
 
 #: Steps between contact checks (friction switching and slip detection).
 CONTROL_INTERVAL = 10
-#: A contact slides when its tangential speed exceeds this fraction of the indenter speed.
-SLIP_SPEED_FRACTION = 0.002
+#: A contact slides when its tangential speed exceeds this fraction of the indenter speed
+#: (MuJoCo's soft friction creeps at a few per cent of it well inside the cone) ...
+SLIP_SPEED_FRACTION = 0.05
 #: ... and its |F_t| is at least this fraction of μ F_n with the coefficient in force.
-CONE_FRACTION = 0.95
+CONE_FRACTION = 0.99
+#: No slip is detected before this ε: while the contacts form, the shell's inertia
+#: (the indenter accelerates through its ramp) is several per cent of the elastic
+#: force, and a tip can skid for an instant (tests/test_simulate.py measures it).
+SETTLE_EPS = 0.01
 
 
 class RunStatus(str, enum.Enum):
@@ -84,7 +89,7 @@ class _Recorder:
                             for k, v in self.rows.items()})
 
 
-def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], chord: float) -> np.ndarray:
+def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], tip_chord: float) -> np.ndarray:
     """Centreline vertices from the left tip to the right tip, (N+1, 2).
 
     Each link's body origin is its inner vertex; both middle links start at s = 0,
@@ -92,8 +97,33 @@ def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], chord: float) 
     """
     left, right = chain_bodies
     inner = [data.xpos[b][:2] for b in reversed(left[1:])] + [data.xpos[b][:2] for b in right]
-    tips = [data.xpos[b][:2] + chord * data.xmat[b].reshape(3, 3)[:2, 0] for b in (left[-1], right[-1])]
+    tips = [data.xpos[b][:2] + tip_chord * data.xmat[b].reshape(3, 3)[:2, 0] for b in (left[-1], right[-1])]
     return np.array([tips[0], *inner, tips[1]])
+
+
+def indenter_travel(time_: float, speed: float, ramp_time: float) -> float:
+    """Indenter displacement: speed rising as (1 − cos)/2 over ramp_time, then constant."""
+    if time_ >= ramp_time:
+        return speed * (time_ - 0.5 * ramp_time)
+    return 0.5 * speed * (time_ - ramp_time / math.pi * math.sin(math.pi * time_ / ramp_time))
+
+
+def indenter_speed(time_: float, speed: float, ramp_time: float) -> float:
+    """d(indenter_travel)/dt."""
+    if time_ >= ramp_time:
+        return speed
+    return 0.5 * speed * (1.0 - math.cos(math.pi * time_ / ramp_time))
+
+
+def _travel_time(travel: float, speed: float, ramp_time: float) -> float:
+    """The time at which indenter_travel reaches ``travel`` (by bisection within the ramp)."""
+    if travel >= 0.5 * speed * ramp_time:
+        return travel / speed + 0.5 * ramp_time
+    lo, hi = 0.0, ramp_time
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if indenter_travel(mid, speed, ramp_time) < travel else (lo, mid)
+    return hi
 
 
 def _diverged(data: mujoco.MjData) -> str | None:
@@ -134,25 +164,30 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     mocap = int(model.body("indenter").mocapid[0])
     start_y = float(data.mocap_pos[mocap][1])
     kinetic = params.friction.kinetic_ratio or 1.0
-    indenter_velocity = np.array([0.0, -num.speed])
     slip_speed = SLIP_SPEED_FRACTION * num.speed
-    total_steps = int(math.ceil(num.eps_max / (num.speed * num.timestep)))
-    record_every = max(1, int(round(num.record_spacing / (num.speed * num.timestep))))
+    total_steps = int(math.ceil(_travel_time(num.eps_max, num.speed, num.ramp_time) / num.timestep))
     recorder = _Recorder()
     status, message = RunStatus.COMPLETED, f"reached eps_max = {num.eps_max:g}"
     mujoco.mj_forward(model, data)
     snapshot: ContactSnapshot | None = None
     slipping = np.zeros(4, dtype=bool)
+    next_record = 0.0
 
     step = 0
     while True:
-        eps = min(num.speed * data.time, num.eps_max)
-        if step % CONTROL_INTERVAL == 0 or step % record_every == 0:
-            snapshot = measure(model, data, index, layout, indenter_velocity)
-            slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed)
+        eps = min(indenter_travel(data.time, num.speed, num.ramp_time), num.eps_max)
+        due = eps >= next_record - 1e-12 or step >= total_steps
+        if step % CONTROL_INTERVAL == 0 or due:
+            reason = _diverged(data)  # NaN and MuJoCo's warning counters persist, so a check per interval suffices
+            if reason is not None:
+                status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
+                break
+            snapshot = measure(model, data, index, indenter_speed(data.time, num.speed, num.ramp_time))
+            slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
             model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
-        if step % record_every == 0 or step >= total_steps:
-            vertices = _vertices(data, chain, layout.chord)
+        if due:
+            next_record += num.record_spacing
+            vertices = _vertices(data, chain, float(layout.chords[-1]))
             safe_normal = np.where(snapshot.active, snapshot.normal_force, np.nan)
             recorder.add(
                 eps=eps, time=data.time, force=snapshot.indenter_force,
@@ -169,13 +204,9 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
                 break
         if step >= total_steps:
             break
-        data.mocap_pos[mocap][1] = start_y - num.speed * (data.time + num.timestep)
+        data.mocap_pos[mocap][1] = start_y - indenter_travel(data.time + num.timestep, num.speed, num.ramp_time)
         mujoco.mj_step(model, data)
         step += 1
-        reason = _diverged(data)
-        if reason is not None:
-            status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
-            break
     return RunOutput(params, recorder.freeze(), status, message, step, time.perf_counter() - started, xml)
 
 

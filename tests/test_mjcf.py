@@ -26,7 +26,7 @@ def compiled(p):
 
 def vertices(model, data, layout):
     chain = [[model.body(layout.link_name(s, k)).id for k in range(layout.segments // 2)] for s in ("l", "r")]
-    return _vertices(data, chain, layout.chord)
+    return _vertices(data, chain, float(layout.chords[-1]))
 
 
 def test_same_parameters_give_the_same_text():
@@ -42,10 +42,13 @@ def test_reset_pose_is_the_natural_arc(phi, psi, segments):
     points = vertices(model, data, layout)
     assert points.shape == (segments + 1, 2)
     centre = np.array([0.0, math.cos(p.opening.psi)])
-    # every vertex on the unit circle about the arc's centre, equally spaced in angle
+    # every vertex on the unit circle about the arc's centre, in order, about 2Φ/N apart
     assert np.abs(np.linalg.norm(points - centre, axis=1) - 1.0).max() < 1e-9
     angles = np.arctan2(points[:, 0] - centre[0], -(points[:, 1] - centre[1]))
-    assert np.allclose(angles, np.linspace(-p.opening.phi, p.opening.phi, segments + 1), atol=1e-9)
+    steps = np.diff(angles)
+    nominal = 2 * p.opening.phi / segments
+    assert np.all(steps > 0.5 * nominal) and np.all(steps < 2.0 * nominal)
+    assert np.allclose(angles, -angles[::-1], atol=1e-12)  # mirror-symmetric
     # tips at (±sin Φ, Y) in the theory's frame
     assert np.allclose(points[-1], [math.sin(p.opening.phi), p.opening.tip_height], atol=1e-9)
     assert np.allclose(points[0], [-math.sin(p.opening.phi), p.opening.tip_height], atol=1e-9)
@@ -53,23 +56,43 @@ def test_reset_pose_is_the_natural_arc(phi, psi, segments):
     assert np.abs(data.qfrc_spring).max() < 1e-12
 
 
-def test_hinge_stiffness_is_bending_modulus_over_segment_length():
-    p = params(segments=40)
-    model, _ = compiled(p)
-    dtheta = 2 * p.opening.phi / 40
-    hinges = [j for j in range(model.njnt) if model.joint(j).name.startswith("hinge_")]
-    assert len(hinges) == 39  # N links, N − 1 bends
-    assert np.allclose(model.jnt_stiffness[hinges], 1.0 / dtheta)  # B/(R dθ) with B = R = 1
-
-
-def test_pins_touch_the_outer_surface_at_the_corner_material_point():
-    p = params()
+def vertex_angles(p):
     layout = ModelLayout.of(p)
+    model, data = compiled(p)
+    points = vertices(model, data, layout)
     centre = np.array([0.0, math.cos(p.opening.psi)])
+    return model, data, points, np.arctan2(points[:, 0] - centre[0], -(points[:, 1] - centre[1]))
+
+
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.12), (0.9, 0.35)])
+def test_hinge_stiffness_is_bending_modulus_over_the_arc_it_stands_for(phi, psi):
+    """Discrete bending energy B(Δθ)²/(2ΔS): k = B/ΔS, ΔS the mean arc of the two links at a hinge."""
+    model, _, _, angles = vertex_angles(params(phi, psi, segments=40))
+    arcs = np.diff(angles)                      # link arcs from the left tip to the right tip
+    spans = 0.5 * (arcs[1:] + arcs[:-1])        # arc each interior vertex stands for
+    names = [f"hinge_l{k}" for k in range(19, 0, -1)] + ["hinge_l0"] + [f"hinge_r{k}" for k in range(1, 20)]
+    stiffness = np.array([model.jnt_stiffness[model.joint(n).id] for n in names])
+    assert len(names) == 39  # N links, N − 1 bends
+    assert np.allclose(stiffness, 1.0 / spans, rtol=1e-9)  # B = R = 1
+
+
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.15), (0.9, 0.35), (0.6, 0.02)])
+def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi, psi):
+    p = params(phi, psi)
+    layout = ModelLayout.of(p)
+    _, _, points, angles = vertex_angles(p)
     pin = np.array([layout.pin_x, layout.pin_y])
-    assert np.linalg.norm(pin - centre) == pytest.approx(1.0 + layout.capsule_radius + layout.pin_radius, abs=1e-12)
+    centre = np.array([0.0, math.cos(p.opening.psi)])
     direction = (pin - centre) / np.linalg.norm(pin - centre)
     assert math.atan2(direction[0], -direction[1]) == pytest.approx(p.opening.psi, abs=1e-12)
+    # (positions in the XML carry 12 significant digits, so compiled geometry agrees to ~1e-11)
+    # the link whose arc holds Ψ has Ψ at its middle, and its chord is r + r_pin from the pin centre
+    k = int(np.searchsorted(angles, p.opening.psi)) - 1
+    assert 0.5 * (angles[k] + angles[k + 1]) == pytest.approx(p.opening.psi, abs=1e-10)
+    a, b = points[k], points[k + 1]
+    foot = a + np.dot(pin - a, b - a) / np.dot(b - a, b - a) * (b - a)
+    assert np.linalg.norm(foot - 0.5 * (a + b)) < 1e-10
+    assert np.linalg.norm(pin - foot) == pytest.approx(layout.capsule_radius + layout.pin_radius, abs=1e-10)
 
 
 def test_no_self_contact_and_per_pair_friction():

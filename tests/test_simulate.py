@@ -1,26 +1,100 @@
-"""The MuJoCo indentation against the theory (work in progress: see issue 3)."""
+"""The MuJoCo indentation against the theory: the elastica, its slip onset and the linear modes.
+
+The elastica is a centreline model (zero thickness), so the comparisons with it
+are made in the thin limit, t/R = 0.0026; at the paper's t/R = 0.026 the
+contact offsets of half a thickness are a physical first-order effect, measured
+in test_gap_to_the_elastica_is_first_order_in_thickness.
+"""
 
 import numpy as np
 import pytest
 
-from mjsnap.params import Friction, RunParams
+from mjsnap.classify import RunMode, classify
+from mjsnap.params import Friction, Material, RunParams
 from mjsnap.simulate import RunStatus, simulate
 from mjsnap.theory.elastica import follow_path
 from mjsnap.theory.geometry import Opening
 from mjsnap.theory.linear import predict
+from mjsnap.theory.onset import find_slip_onset
+from mjsnap.theory.modes import Slip
 
 EDGE = slice(2, 4)
+THIN = Material(thickness=0.05e-3)
+HELD = Friction(5.0, 5.0)
 
 
-@pytest.fixture(scope="module")
-def reverse_corner_point():
+def force_gap(run, path, eps):
+    rec = run.recording
+    return np.interp(eps, rec.eps, rec.force) / np.interp(eps, path.eps, path.force) - 1
+
+
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.15)])
+def test_pinned_contacts_follow_the_elastica_in_the_thin_limit(phi, psi):
+    opening = Opening.from_over_pi(phi, psi)
+    run = simulate(RunParams(opening, material=THIN, friction=HELD))
+    assert run.status is RunStatus.COMPLETED
+    assert classify(run).mode is RunMode.PINNING
+    path = follow_path(opening, 0.3)
+    rec = run.recording
+    window = (rec.eps >= 0.02) & (rec.eps <= 0.2)
+    gap = rec.force[window] / np.interp(rec.eps[window], path.eps, path.force) - 1
+    eta_i = rec.ratio[window, 1] * HELD.mu_i
+    assert np.abs(gap).max() < 0.03
+    assert np.abs(eta_i - np.interp(rec.eps[window], path.eps, path.eta_i)).max() < 0.02
+
+
+def test_gap_to_the_elastica_is_first_order_in_thickness():
+    """Friction acts on the outer surface, t/2 off the centreline: the force gap scales with t."""
+    opening = Opening.from_over_pi(0.6, 0.15)
+    path = follow_path(opening, 0.3)
+    eps = np.array([0.05, 0.1, 0.2])
+    gaps = {t: force_gap(simulate(RunParams(opening, material=Material(thickness=t), friction=HELD)), path, eps)
+            for t in (0.5e-3, 0.25e-3)}
+    ratio = gaps[0.5e-3] / gaps[0.25e-3]
+    assert np.all(gaps[0.5e-3] < 0)          # thicker is softer here
+    assert np.all((ratio > 1.6) & (ratio < 2.6))  # halving t halves the gap (first order)
+
+
+def test_tip_slip_onset_matches_the_elastica_where_the_linear_theory_says_pinning():
+    """Pitfall 4: at (0.78, 0.20) with the corners held, the tip slips inward at a finite ε*."""
+    opening = Opening.from_over_pi(0.78, 0.20)
+    friction = Friction(0.2, 5.0)
+    assert predict(opening.psi, opening.phi, 0.2, 5.0).slip is None  # linear: pinned
+    onset = find_slip_onset(follow_path(opening, 0.3), 0.2, 5.0)
+    assert onset.slip is Slip.TIP_INWARD and 0.05 < onset.eps < 0.1
+    result = classify(simulate(RunParams(opening, material=THIN, friction=friction)))
+    assert result.first_event.slip is Slip.TIP_INWARD
+    # the detector needs |F_t| >= 0.99 mu F_n and a sliding speed, so it may only lag, by < 0.01
+    assert 0.0 <= result.eps_first_slip - onset.eps < 0.01
+
+
+CANONICAL = {  # (Phi, Psi): what the linear theory's slip category implies for the run
+    (0.6, 0.15): RunMode.UNFOLDING,
+    (0.9, 0.35): RunMode.FOLDING,
+    (0.75, 0.15): RunMode.EDGE_OUTWARD,
+}
+
+
+@pytest.mark.parametrize("phi, psi", list(CANONICAL))
+def test_modes_at_the_canonical_points_follow_the_linear_slip_category(phi, psi):
+    opening = Opening.from_over_pi(phi, psi)
+    theory = predict(opening.psi, opening.phi, 0.2, 0.2)
+    expected = {Slip.TIP_OUTWARD: RunMode.UNFOLDING, Slip.TIP_INWARD: RunMode.FOLDING,
+                Slip.EDGE_INWARD: RunMode.FOLDING, Slip.EDGE_OUTWARD: RunMode.EDGE_OUTWARD}[theory.slip]
+    assert expected is CANONICAL[(phi, psi)]
+    result = classify(simulate(RunParams(opening)))
+    assert result.mode is expected
+    left, right = result.tip_displacement
+    if expected is RunMode.UNFOLDING:
+        assert left > 0.05 and right > 0.05    # tips went outward
+    if expected is RunMode.FOLDING:
+        assert left < -0.05 and right < -0.05  # tips went inward
+
+
+def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
     """(Φ̃, Ψ̃) = (0.75, 0.15), μ = 0.2: the linear theory needs η_e ≈ −1.16 at the corners."""
     opening = Opening.from_over_pi(0.75, 0.15)
-    return opening, simulate(RunParams(opening, friction=Friction(0.2, 0.2)))
-
-
-def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must(reverse_corner_point):
-    opening, run = reverse_corner_point
+    run = simulate(RunParams(opening, friction=Friction(0.2, 0.2)))
     theory = predict(opening.psi, opening.phi, 0.2, 0.2)
     assert float(theory.response.eta_e) < -0.2  # the pinned corner would need more than μ_e outward
     assert run.status is RunStatus.COMPLETED
@@ -29,23 +103,9 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must(reverse_c
     # the corners slide on the kinetic friction cone (0.8 μ_e), on the outward side ...
     kinetic = run.params.friction.kinetic_ratio
     assert np.nanmedian(rec.ratio[held][:, EDGE]) < -0.95 * kinetic
-    assert rec.slipping[held][:, EDGE].mean() > 0.5
+    outward = {e.contact for e in classify(run).events if e.slip is Slip.EDGE_OUTWARD}
+    assert outward == {"edge-left", "edge-right"}
     # ... and the contact moves toward the shell's middle: the material slides out over the corner
     start = np.abs(rec.arclength[held][0, EDGE])
     end = np.abs(rec.arclength[held][-1, EDGE])
     assert np.all(end < start - 1e-3)
-
-
-@pytest.mark.xfail(reason="issue 3 open: with pinned contacts F_y runs 2-10 % below the elastica "
-                          "for eps in 0.05-0.2 (thickness offsets at the contacts and N are not yet separated)",
-                   strict=False)
-def test_pinned_contacts_follow_the_elastica():
-    opening = Opening.from_over_pi(0.75, 0.15)
-    run = simulate(RunParams(opening, friction=Friction(5.0, 5.0)))
-    path = follow_path(opening, 0.3)
-    rec = run.recording
-    window = (rec.eps > 0.02) & (rec.eps <= 0.2)
-    force = np.interp(rec.eps[window], path.eps, path.force)
-    eta_i = np.interp(rec.eps[window], path.eps, path.eta_i)
-    assert np.abs(rec.force[window] / force - 1).max() < 0.03
-    assert np.abs(rec.ratio[window][:, 1] * 5.0 - eta_i).max() < 0.02
