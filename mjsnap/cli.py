@@ -174,6 +174,158 @@ def _cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+# ----------------------------------------------------------------------------- simulation
+
+def _add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Geometry (over π, or in SI), material, friction and numerics of one run."""
+    geometry = parser.add_argument_group("geometry (give --phi and --psi, or --length-mm and --mouth-mm)")
+    geometry.add_argument("--phi", metavar="ANGLE", help="shell half opening angle Φ/π (e.g. 0.75), or 135deg, 2.356rad")
+    geometry.add_argument("--psi", metavar="ANGLE", help="hole half opening angle Ψ/π (e.g. 0.15), or 27deg")
+    geometry.add_argument("--length-mm", type=float, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
+    geometry.add_argument("--mouth-mm", type=float, metavar="MM", help="half width W of the hole's mouth [mm] (Ψ = asin(W/R))")
+    material = parser.add_argument_group("material (defaults: the paper's PETG strip)")
+    material.add_argument("--radius-mm", type=float, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
+    material.add_argument("--thickness-mm", type=float, default=0.5, metavar="MM", help="thickness t [mm] (default 0.5)")
+    material.add_argument("--width-mm", type=float, default=9.0, metavar="MM", help="width b [mm] (default 9)")
+    material.add_argument("--youngs-gpa", type=float, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
+    friction = parser.add_argument_group("friction")
+    _add_friction(friction)
+    friction.add_argument("--kinetic-ratio", type=float, default=0.8, metavar="R",
+                          help="kinetic/static friction while sliding (default 0.8, as in the paper)")
+    friction.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
+    numerics = parser.add_argument_group("numerics (defaults are converged: benchmarks/convergence.py)")
+    defaults = _numerics_defaults()
+    numerics.add_argument("--segments", type=int, default=defaults.segments, metavar="N",
+                          help=f"capsules in the chain, even (default {defaults.segments})")
+    numerics.add_argument("--eps-max", type=float, default=defaults.eps_max, metavar="EPS",
+                          help=f"stop at this indentation Δy/R (default {defaults.eps_max:g})")
+    numerics.add_argument("--timestep", type=float, default=defaults.timestep, metavar="DT",
+                          help=f"time step (default {defaults.timestep:g}; time unit sqrt(ρA R⁴/B))")
+    numerics.add_argument("--speed", type=float, default=defaults.speed, metavar="V",
+                          help=f"indenter speed in R per time unit (default {defaults.speed:g})")
+
+
+def _numerics_defaults():
+    from .params import Numerics
+
+    return Numerics()
+
+
+def _run_params(args: argparse.Namespace):
+    from .params import Friction, Material, Numerics, RunParams
+
+    material = Material(youngs_modulus=args.youngs_gpa * 1e9, thickness=args.thickness_mm * 1e-3,
+                        width=args.width_mm * 1e-3, radius=args.radius_mm * 1e-3)
+    if args.kinetic_ratio is not None and not 0.0 < args.kinetic_ratio <= 1.0:
+        raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
+    mu_i, mu_e = _friction(args)
+    friction = Friction(mu_i, mu_e, None if args.no_kinetic else args.kinetic_ratio)
+    numerics = Numerics(segments=args.segments, timestep=args.timestep, speed=args.speed, eps_max=args.eps_max)
+    angles, si = (args.phi, args.psi), (args.length_mm, args.mouth_mm)
+    if all(a is not None for a in angles) and all(v is None for v in si):
+        return RunParams(_opening(args), material, friction, numerics)
+    if all(v is not None for v in si) and all(a is None for a in angles):
+        for name, value in (("length_mm", args.length_mm), ("mouth_mm", args.mouth_mm)):
+            if not (math.isfinite(value) and value > 0):
+                raise InputError(name, value, f"{name} > 0")
+        return RunParams.from_si(length=args.length_mm * 1e-3, mouth_half_width=args.mouth_mm * 1e-3,
+                                 material=material, friction=friction, numerics=numerics)
+    raise InputError("geometry", f"phi={args.phi} psi={args.psi} length_mm={args.length_mm} mouth_mm={args.mouth_mm}",
+                     "either --phi and --psi, or --length-mm and --mouth-mm")
+
+
+def _cmd_model(args: argparse.Namespace, out: TextIO) -> int:
+    from .mjcf import build_mjcf
+    from .output import write_text
+
+    params = _run_params(args)
+    target = Path(args.output)
+    if target.parent != Path(""):
+        from .output import writable_folder
+
+        writable_folder(target.parent, "output")
+    write_text(target, build_mjcf(params))
+    out.write(f"wrote {target}\n")
+    return 0
+
+
+def _progress_bar(total: float, label: str, quiet: bool):
+    from tqdm import tqdm
+
+    bar = tqdm(total=round(total, 6), desc=label, unit="ε", file=sys.stderr, disable=quiet,
+               bar_format="{l_bar}{bar}| ε {n:.3f}/{total:.3f} [{elapsed}<{remaining}]")
+
+    def update(eps: float) -> None:
+        bar.update(max(0.0, round(eps, 6) - bar.n))
+
+    return bar, update
+
+
+def _cmd_run(args: argparse.Namespace, out: TextIO) -> int:
+    from .runfiles import run_and_write
+
+    params = _run_params(args)
+    from .output import writable_folder
+
+    folder = writable_folder(args.out)
+    bar, update = _progress_bar(params.numerics.eps_max, "mjsnap run", args.quiet)
+    with bar:
+        record, written = run_and_write(params, folder, progress=update, mcap=not args.no_mcap)
+    if args.json:
+        json.dump(record, out)
+        out.write("\n")
+        return 0
+    events = record["slip_events"]
+    first = record["first_slip"]
+    out.write(f"mode: {record['mode']}   status: {record['status']} ({record['message']})\n")
+    out.write(f"  {record['reason']}\n")
+    out.write(f"  slip events: {len(events)}; peak force {record['peak_force']:.4g} B/R² = {record['peak_force_N']:.4g} N\n")
+    theory = record["theory"]
+    out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
+              f"elastica first slip {theory['elastica_slip'] or 'none'}"
+              + (f" at ε = {theory['elastica_eps_first_slip']:.4g}" if theory["elastica_eps_first_slip"] is not None else "")
+              + "\n")
+    if first is None and record["mode"] == "pinning":
+        out.write("  nothing slipped up to ε_max\n")
+    for path in written:
+        out.write(f"wrote {path}\n")
+    return 0
+
+
+def _cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
+    from .mcapread import read_run
+    from .output import csv_text, write_text
+    from .results import format_value
+
+    run = read_run(args.file)
+    if args.csv:
+        target = Path(args.csv)
+        from .output import writable_folder
+
+        writable_folder(target.parent if target.parent != Path("") else Path("."), "csv")
+        write_text(target, csv_text({k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")},
+                                    format_value))
+    record = {"topics": run.topics, "message_count": run.message_count, "duration_s": run.duration_s,
+              "mode": run.mode, "status": run.status, "slip_events": run.events, "params": run.params,
+              "versions": run.versions}
+    if args.json:
+        json.dump(record, out)
+        out.write("\n")
+        return 0
+    p = run.params
+    out.write(f"{args.file}: {run.message_count} messages over {run.duration_s:.3f} s of simulated time\n")
+    for topic, info in sorted(run.topics.items()):
+        out.write(f"  {topic:<10} {info['messages']:>6}  {info['schema']} ({info['encoding']})\n")
+    out.write(f"  phi = {p['phi']:.4g}, psi = {p['psi']:.4g}, mu_i = {p['friction']['mu_i']:g}, "
+              f"mu_e = {p['friction']['mu_e']:g}, N = {p['numerics']['segments']}\n")
+    out.write(f"  mode: {run.mode}   status: {run.status}   slip events: {len(run.events)}\n")
+    out.write(f"  mjsnap {run.versions.get('mjsnap')}, MuJoCo {run.versions.get('mujoco')}, "
+              f"Python {run.versions.get('python')}\n")
+    if args.csv:
+        out.write(f"wrote {args.csv}\n")
+    return 0
+
+
 # ----------------------------------------------------------------------------- figures
 
 def _grid_over_pi(low: float, high: float, count: int):
@@ -227,7 +379,7 @@ def _cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="mjsnap", description=(
         "Mechanics of a curved elastic shell pressed into a rigid hole: linear theory, "
-        "nonlinear elastica, and (soon) MuJoCo simulation. Angles are given over π, as in the paper."))
+        "nonlinear elastica, and MuJoCo simulation. Angles are given over π, as in the paper."))
     parser.add_argument("--version", action="version", version=f"mjsnap {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
@@ -262,6 +414,30 @@ def build_parser() -> argparse.ArgumentParser:
     figures.add_argument("--no-elastica", action="store_true", help="skip the (slower) elastica phase map")
     figures.add_argument("--quiet", action="store_true", help="no progress bar")
     figures.set_defaults(handler=_cmd_figures)
+
+    model = commands.add_parser("model", help="write the MJCF model of one run",
+                                description="Write the MuJoCo MJCF of one run (units R = B = 1).")
+    _add_run_options(model)
+    model.add_argument("--output", "-o", required=True, metavar="FILE.xml", help="where to write the MJCF")
+    model.set_defaults(handler=_cmd_model)
+
+    run = commands.add_parser("run", help="simulate one indentation in MuJoCo and classify its mode",
+                              description=("Lower the indenter to eps_max, record forces and slip at the four contacts, "
+                                           "classify the mode and compare with the theory. Writes summary.json, "
+                                           "curve.csv, force.png, shapes.png and run.mcap into --out."))
+    _add_run_options(run)
+    run.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
+    run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
+    run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.set_defaults(handler=_cmd_run)
+
+    inspect = commands.add_parser("inspect", help="summarise a run's MCAP file (read with the mcap package)",
+                                  description="Check a run.mcap (CRCs, statistics) and print its topics, parameters and mode.")
+    inspect.add_argument("file", metavar="RUN.mcap")
+    inspect.add_argument("--json", action="store_true", help="print one JSON object")
+    inspect.add_argument("--csv", metavar="FILE", help="export the force curve (eps, mm, F) from the MCAP alone")
+    inspect.set_defaults(handler=_cmd_inspect)
     return parser
 
 

@@ -126,3 +126,77 @@ def elastica_phase_figure(nonlinear: ElasticaPhaseMap, linear: LinearPhaseMap) -
     ax.set_ylabel(r"$\tilde\Phi=\Phi/\pi$")
     ax.set_title(rf"Nonlinear elastica first slip, $\mu_i={nonlinear.mu_i:g}$, $\mu_e={nonlinear.mu_e:g}$")
     return fig
+
+
+# ----------------------------------------------------------------------------- one simulation run
+
+_CONTACT_COLOURS = {"tip-left": "#1f77b4", "tip-right": "#17becf", "edge-left": "#d62728", "edge-right": "#ff7f0e"}
+
+
+def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
+                       elastica: tuple[np.ndarray, np.ndarray] | None = None, force_unit_N: float | None = None,
+                       title: str = "") -> Figure:
+    """F_y(ε) with × at each contact's first slip and the linear slope dashed (the paper's Fig. 2).
+
+    ``events`` are (eps, contact name, direction) tuples; ``elastica`` is the
+    pinned elastica's (ε, F) for reference.
+    """
+    fig = Figure(figsize=(6.0, 4.2), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(eps, force, color="k", linewidth=1.6, label="MuJoCo")
+    if elastica is not None:
+        ax.plot(*elastica, color="0.5", linestyle=":", linewidth=1.4, label="elastica, pinned contacts")
+    if linear_slope is not None:
+        ax.plot(eps, linear_slope * np.asarray(eps), color="k", linestyle="--", linewidth=1.0,
+                label=f"linear theory, slope {linear_slope:.3g}")
+    seen = set()
+    for e, contact, direction in events:
+        if contact in seen:
+            continue
+        seen.add(contact)
+        ax.plot(e, np.interp(e, eps, force), "x", color=_CONTACT_COLOURS[contact], markersize=10, mew=2,
+                label=f"{contact} slips {direction} (ε = {e:.3f})")
+    ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
+    ax.set_ylabel(r"$F_y R^2/B$")
+    top = max(float(np.nanmax(force)) if len(force) else 1.0, 1e-9) * 1.15
+    ax.set_ylim(min(0.0, float(np.nanmin(force))) if len(force) else 0.0, top)
+    ax.set_xlim(0, float(eps[-1]) if len(eps) else 1)
+    if force_unit_N:
+        right = ax.secondary_yaxis("right", functions=(lambda f: f * force_unit_N, lambda n: n / force_unit_N))
+        right.set_ylabel(r"$F_y$ [N]")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(title, fontsize=9)
+    return fig
+
+
+def shapes_figure(vertices: np.ndarray, eps: np.ndarray, *, pins: tuple[float, float], pin_radius: float,
+                  face_start: float, thickness: float, title: str = "", count: int = 6) -> Figure:
+    """Shell centrelines at ``count`` ε over the indenter face and the pins (the paper's Fig. 1b-d).
+
+    Lengths in units of R; ``pins`` is the right pin's (x, y).
+    """
+    from matplotlib import colormaps
+    from matplotlib.patches import Circle
+
+    fig = Figure(figsize=(6.0, 4.6), layout="constrained")
+    ax = fig.add_subplot()
+    picks = np.unique(np.linspace(0, len(eps) - 1, count).round().astype(int)) if len(eps) else []
+    cmap = colormaps["viridis"]
+    x_extent = float(np.nanmax(np.abs(vertices[..., 0]))) + 0.2 if len(eps) else 1.0
+    for rank, k in enumerate(picks):
+        colour = cmap(rank / max(len(picks) - 1, 1))
+        ax.plot(vertices[k, :, 0], vertices[k, :, 1], color=colour, linewidth=max(1.0, thickness * 72 * 2),
+                label=f"ε = {eps[k]:.3f}")
+        face = face_start - eps[k]
+        ax.plot([-x_extent, x_extent], [face, face], color=colour, linewidth=0.8, linestyle="--")
+    px, py = pins
+    for x in (-px, px):
+        ax.add_patch(Circle((x, py), pin_radius, color="0.3"))
+    ax.fill_between([-x_extent, -px], py - 0.4, py, color="0.85", zorder=0)
+    ax.fill_between([px, x_extent], py - 0.4, py, color="0.85", zorder=0)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x / R")
+    ax.set_ylabel("y / R")
+    ax.set_title(title + "  (dashed: indenter face)", fontsize=9)
+    ax.legend(fontsize=7, loc="lower left")
+    return fig

@@ -66,6 +66,19 @@ class Recording:
 
 
 @dataclass(frozen=True)
+class Frame:
+    """The state at one instant, for playback (see ``mcaplog``); units of R and B/R²."""
+
+    time: float
+    eps: float
+    force: float
+    vertices: np.ndarray      # (N+1, 2) centreline, left tip to right tip
+    indenter_face: float      # y of the indenter's face
+    contacts: ContactSnapshot
+    slipping: np.ndarray      # (4,) bool
+
+
+@dataclass(frozen=True)
 class RunOutput:
     params: RunParams
     recording: Recording
@@ -146,11 +159,13 @@ def _sliding(snapshot: ContactSnapshot, current_mu: np.ndarray, slip_speed: floa
     return snapshot.active & on_cone & (np.abs(snapshot.tangential_velocity) > slip_speed)
 
 
-def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None) -> RunOutput:
+def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
+             on_frame: Callable[[Frame], None] | None = None, frame_interval: float = 0.1) -> RunOutput:
     """Lower the indenter from ε = 0 to eps_max and record the response.
 
-    ``progress`` is called with the current ε at each record.  Divergence and
-    snapping in end the run early with a status; they never raise.
+    ``progress`` is called with the current ε at each record; ``on_frame`` with a
+    Frame every ``frame_interval`` of simulated time (at the first control step
+    after it).  Divergence and snapping in end the run early with a status; they never raise.
     """
     started = time.perf_counter()
     num = params.numerics
@@ -172,6 +187,7 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     snapshot: ContactSnapshot | None = None
     slipping = np.zeros(4, dtype=bool)
     next_record = 0.0
+    next_frame = 0.0
 
     step = 0
     while True:
@@ -185,6 +201,10 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
             snapshot = measure(model, data, index, indenter_speed(data.time, num.speed, num.ramp_time))
             slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
             model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
+        if on_frame is not None and (step % CONTROL_INTERVAL == 0 or due) and data.time >= next_frame - 1e-12:
+            next_frame += frame_interval
+            on_frame(Frame(data.time, eps, snapshot.indenter_force, _vertices(data, chain, float(layout.chords[-1])),
+                           layout.indenter_face_start - eps, snapshot, slipping.copy()))
         if due:
             next_record += num.record_spacing
             vertices = _vertices(data, chain, float(layout.chords[-1]))
@@ -210,4 +230,4 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     return RunOutput(params, recorder.freeze(), status, message, step, time.perf_counter() - started, xml)
 
 
-__all__ = ["CONTACT_NAMES", "Recording", "RunOutput", "RunStatus", "simulate"]
+__all__ = ["CONTACT_NAMES", "Frame", "Recording", "RunOutput", "RunStatus", "simulate"]

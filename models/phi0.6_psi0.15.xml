@@ -1,0 +1,274 @@
+<mujoco model="mjsnap phi=0.6 psi=0.15 N=60">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.002" gravity="0 0 0" integrator="Euler" cone="elliptic"
+          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10"/>
+  <size memory="4M"/>
+  <default>
+    <default class="shell">
+      <geom type="capsule" size="0.0131578947368" contype="1" conaffinity="0" condim="3"
+            friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
+    </default>
+    <default class="bend">
+      <joint type="hinge" axis="0 0 1" springref="0" ref="0"
+             armature="0.0001" damping="0.02"/>
+    </default>
+    <default class="obstacle">
+      <geom contype="0" conaffinity="1" condim="3" priority="1" solref="0.004 1"
+            solimp="0.99 0.99 0.0001"/>
+    </default>
+  </default>
+  <worldbody>
+    <geom name="pin_left" class="obstacle" type="capsule" size="0.005"
+          fromto="-0.462009994539 -0.0157391447426 -0.3 -0.462009994539 -0.0157391447426 0.3" friction="0.2 0 0" rgba="0.3 0.3 0.35 1"/>
+    <geom name="pin_right" class="obstacle" type="capsule" size="0.005"
+          fromto="0.462009994539 -0.0157391447426 -0.3 0.462009994539 -0.0157391447426 0.3" friction="0.2 0 0" rgba="0.3 0.3 0.35 1"/>
+    <body name="indenter" mocap="true" pos="0 1.2631814133 0">
+      <geom name="indenter_left" class="obstacle" type="box" pos="-0.775528258148 0 0"
+            size="0.775528258148 0.05 0.3" friction="0.2 0 0" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_right" class="obstacle" type="box" pos="0.775528258148 0 0"
+            size="0.775528258148 0.05 0.3" friction="0.2 0 0" rgba="0.5 0.7 0.9 0.6"/>
+    </body>
+    <body name="link_r0" pos="0 -0.108993475812 0" euler="0 0 0.0314159265359">
+      <joint name="root_x" type="slide" axis="1 0 0" damping="0.02"/>
+      <joint name="root_y" type="slide" axis="0 1 0" damping="0.02"/>
+      <joint name="root_rz" type="hinge" axis="0 0 1" damping="0.02"/>
+      <geom name="link_r0" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+      <body name="link_r1" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+        <joint name="hinge_r1" class="bend" stiffness="15.9154943092"/>
+        <geom name="link_r1" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+        <body name="link_r2" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+          <joint name="hinge_r2" class="bend" stiffness="15.9154943092"/>
+          <geom name="link_r2" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+          <body name="link_r3" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+            <joint name="hinge_r3" class="bend" stiffness="15.9154943092"/>
+            <geom name="link_r3" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+            <body name="link_r4" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+              <joint name="hinge_r4" class="bend" stiffness="15.9154943092"/>
+              <geom name="link_r4" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+              <body name="link_r5" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                <joint name="hinge_r5" class="bend" stiffness="15.9154943092"/>
+                <geom name="link_r5" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                <body name="link_r6" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                  <joint name="hinge_r6" class="bend" stiffness="15.9154943092"/>
+                  <geom name="link_r6" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                  <body name="link_r7" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                    <joint name="hinge_r7" class="bend" stiffness="15.9154943092"/>
+                    <geom name="link_r7" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                    <body name="link_r8" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                      <joint name="hinge_r8" class="bend" stiffness="15.9154943092"/>
+                      <geom name="link_r8" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                      <body name="link_r9" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                        <joint name="hinge_r9" class="bend" stiffness="15.9154943092"/>
+                        <geom name="link_r9" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                        <body name="link_r10" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                          <joint name="hinge_r10" class="bend" stiffness="15.9154943092"/>
+                          <geom name="link_r10" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                          <body name="link_r11" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                            <joint name="hinge_r11" class="bend" stiffness="15.9154943092"/>
+                            <geom name="link_r11" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                            <body name="link_r12" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                              <joint name="hinge_r12" class="bend" stiffness="15.9154943092"/>
+                              <geom name="link_r12" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                              <body name="link_r13" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                <joint name="hinge_r13" class="bend" stiffness="15.9154943092"/>
+                                <geom name="link_r13" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                <body name="link_r14" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                  <joint name="hinge_r14" class="bend" stiffness="15.9154943092"/>
+                                  <geom name="link_r14" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                  <body name="link_r15" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                    <joint name="hinge_r15" class="bend" stiffness="15.9154943092"/>
+                                    <geom name="link_r15" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                    <body name="link_r16" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                      <joint name="hinge_r16" class="bend" stiffness="15.9154943092"/>
+                                      <geom name="link_r16" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                      <body name="link_r17" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                        <joint name="hinge_r17" class="bend" stiffness="15.9154943092"/>
+                                        <geom name="link_r17" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                        <body name="link_r18" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                          <joint name="hinge_r18" class="bend" stiffness="15.9154943092"/>
+                                          <geom name="link_r18" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                          <body name="link_r19" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                            <joint name="hinge_r19" class="bend" stiffness="15.9154943092"/>
+                                            <geom name="link_r19" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                            <body name="link_r20" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                              <joint name="hinge_r20" class="bend" stiffness="15.9154943092"/>
+                                              <geom name="link_r20" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                              <body name="link_r21" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                <joint name="hinge_r21" class="bend" stiffness="15.9154943092"/>
+                                                <geom name="link_r21" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                <body name="link_r22" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                  <joint name="hinge_r22" class="bend" stiffness="15.9154943092"/>
+                                                  <geom name="link_r22" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                  <body name="link_r23" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                    <joint name="hinge_r23" class="bend" stiffness="15.9154943092"/>
+                                                    <geom name="link_r23" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                    <body name="link_r24" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                      <joint name="hinge_r24" class="bend" stiffness="15.9154943092"/>
+                                                      <geom name="link_r24" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                      <body name="link_r25" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                        <joint name="hinge_r25" class="bend" stiffness="15.9154943092"/>
+                                                        <geom name="link_r25" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                        <body name="link_r26" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                          <joint name="hinge_r26" class="bend" stiffness="15.9154943092"/>
+                                                          <geom name="link_r26" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                          <body name="link_r27" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                            <joint name="hinge_r27" class="bend" stiffness="15.9154943092"/>
+                                                            <geom name="link_r27" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                            <body name="link_r28" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                              <joint name="hinge_r28" class="bend" stiffness="15.9154943092"/>
+                                                              <geom name="link_r28" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                              <body name="link_r29" pos="0.0628215181563 0 0" euler="0 0 0.0628318530718">
+                                                                <joint name="hinge_r29" class="bend" stiffness="15.9154943092"/>
+                                                                <geom name="link_r29" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                              </body>
+                                                            </body>
+                                                          </body>
+                                                        </body>
+                                                      </body>
+                                                    </body>
+                                                  </body>
+                                                </body>
+                                              </body>
+                                            </body>
+                                          </body>
+                                        </body>
+                                      </body>
+                                    </body>
+                                  </body>
+                                </body>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="link_l0" pos="0 0 0" euler="0 0 3.07876080052">
+        <joint name="hinge_l0" class="bend" stiffness="15.9154943092"/>
+        <geom name="link_l0" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+          <body name="link_l1" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+            <joint name="hinge_l1" class="bend" stiffness="15.9154943092"/>
+            <geom name="link_l1" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+            <body name="link_l2" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+              <joint name="hinge_l2" class="bend" stiffness="15.9154943092"/>
+              <geom name="link_l2" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+              <body name="link_l3" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                <joint name="hinge_l3" class="bend" stiffness="15.9154943092"/>
+                <geom name="link_l3" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                <body name="link_l4" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                  <joint name="hinge_l4" class="bend" stiffness="15.9154943092"/>
+                  <geom name="link_l4" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                  <body name="link_l5" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                    <joint name="hinge_l5" class="bend" stiffness="15.9154943092"/>
+                    <geom name="link_l5" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                    <body name="link_l6" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                      <joint name="hinge_l6" class="bend" stiffness="15.9154943092"/>
+                      <geom name="link_l6" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                      <body name="link_l7" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                        <joint name="hinge_l7" class="bend" stiffness="15.9154943092"/>
+                        <geom name="link_l7" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                        <body name="link_l8" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                          <joint name="hinge_l8" class="bend" stiffness="15.9154943092"/>
+                          <geom name="link_l8" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                          <body name="link_l9" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                            <joint name="hinge_l9" class="bend" stiffness="15.9154943092"/>
+                            <geom name="link_l9" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                            <body name="link_l10" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                              <joint name="hinge_l10" class="bend" stiffness="15.9154943092"/>
+                              <geom name="link_l10" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                              <body name="link_l11" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                <joint name="hinge_l11" class="bend" stiffness="15.9154943092"/>
+                                <geom name="link_l11" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                <body name="link_l12" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                  <joint name="hinge_l12" class="bend" stiffness="15.9154943092"/>
+                                  <geom name="link_l12" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                  <body name="link_l13" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                    <joint name="hinge_l13" class="bend" stiffness="15.9154943092"/>
+                                    <geom name="link_l13" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                    <body name="link_l14" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                      <joint name="hinge_l14" class="bend" stiffness="15.9154943092"/>
+                                      <geom name="link_l14" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                      <body name="link_l15" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                        <joint name="hinge_l15" class="bend" stiffness="15.9154943092"/>
+                                        <geom name="link_l15" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                        <body name="link_l16" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                          <joint name="hinge_l16" class="bend" stiffness="15.9154943092"/>
+                                          <geom name="link_l16" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                          <body name="link_l17" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                            <joint name="hinge_l17" class="bend" stiffness="15.9154943092"/>
+                                            <geom name="link_l17" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                            <body name="link_l18" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                              <joint name="hinge_l18" class="bend" stiffness="15.9154943092"/>
+                                              <geom name="link_l18" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                              <body name="link_l19" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                <joint name="hinge_l19" class="bend" stiffness="15.9154943092"/>
+                                                <geom name="link_l19" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                <body name="link_l20" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                  <joint name="hinge_l20" class="bend" stiffness="15.9154943092"/>
+                                                  <geom name="link_l20" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                  <body name="link_l21" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                    <joint name="hinge_l21" class="bend" stiffness="15.9154943092"/>
+                                                    <geom name="link_l21" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                    <body name="link_l22" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                      <joint name="hinge_l22" class="bend" stiffness="15.9154943092"/>
+                                                      <geom name="link_l22" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                      <body name="link_l23" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                        <joint name="hinge_l23" class="bend" stiffness="15.9154943092"/>
+                                                        <geom name="link_l23" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                        <body name="link_l24" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                          <joint name="hinge_l24" class="bend" stiffness="15.9154943092"/>
+                                                          <geom name="link_l24" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                          <body name="link_l25" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                            <joint name="hinge_l25" class="bend" stiffness="15.9154943092"/>
+                                                            <geom name="link_l25" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                            <body name="link_l26" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                              <joint name="hinge_l26" class="bend" stiffness="15.9154943092"/>
+                                                              <geom name="link_l26" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                              <body name="link_l27" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                                <joint name="hinge_l27" class="bend" stiffness="15.9154943092"/>
+                                                                <geom name="link_l27" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                                <body name="link_l28" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                                  <joint name="hinge_l28" class="bend" stiffness="15.9154943092"/>
+                                                                  <geom name="link_l28" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                                  <body name="link_l29" pos="0.0628215181563 0 0" euler="0 0 -0.0628318530718">
+                                                                    <joint name="hinge_l29" class="bend" stiffness="15.9154943092"/>
+                                                                    <geom name="link_l29" class="shell" fromto="0 0 0 0.0628215181563 0 0" mass="0.0628215181563"/>
+                                                                  </body>
+                                                                </body>
+                                                              </body>
+                                                            </body>
+                                                          </body>
+                                                        </body>
+                                                      </body>
+                                                    </body>
+                                                  </body>
+                                                </body>
+                                              </body>
+                                            </body>
+                                          </body>
+                                        </body>
+                                      </body>
+                                    </body>
+                                  </body>
+                                </body>
+                              </body>
+                            </body>
+                          </body>
+                        </body>
+                      </body>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
