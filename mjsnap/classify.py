@@ -54,7 +54,7 @@ class SlipEvent:
 
 @dataclass(frozen=True)
 class Classification:
-    mode: RunMode
+    mode: RunMode | None    # None when the run diverged: a failure is a status, never a mode
     events: tuple[SlipEvent, ...]
     first_event: SlipEvent | None
     tip_displacement: tuple[float, float]   # outward x displacement of the left and right tips (units of R)
@@ -106,7 +106,9 @@ def classify(run: RunOutput) -> Classification:
         right = rec.tip_right[-1, 0] - rec.tip_right[0, 0]
     else:
         left = right = float("nan")
-    if first is not None:
+    if run.status is RunStatus.DIVERGED:
+        mode, reason = None, f"no mode: {run.message}"
+    elif first is not None:
         mode = _MODE_OF_SLIP[first.slip]
         reason = f"first slip: {first.contact} {first.direction} at eps = {first.eps:.4g}"
     elif run.status is RunStatus.SNAPPED_IN:

@@ -277,7 +277,7 @@ def _cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     events = record["slip_events"]
     first = record["first_slip"]
-    out.write(f"mode: {record['mode']}   status: {record['status']} ({record['message']})\n")
+    out.write(f"mode: {record['mode'] or 'none'}   status: {record['status']} ({record['message']})\n")
     out.write(f"  {record['reason']}\n")
     out.write(f"  slip events: {len(events)}; peak force {record['peak_force']:.4g} B/R² = {record['peak_force_N']:.4g} N\n")
     theory = record["theory"]

@@ -211,7 +211,7 @@ class McapRecorder:
                             log_time=_ns(rec.time[min(i, len(rec.time) - 1)]))
         end = _ns(rec.time[-1]) if len(rec.time) else 0
         self.events.log({"kind": "end", "eps": _num(rec.eps[-1]) if len(rec.eps) else None, "contact": None,
-                         "direction": None, "mode": result.mode.value, "status": run.status.value,
+                         "direction": None, "mode": result.mode.value if result.mode else None, "status": run.status.value,
                          "message": run.message}, log_time=end)
         self.writer.write_metadata("mjsnap", {
             "params": json.dumps(run.params.to_dict()),

@@ -68,7 +68,7 @@ def summary(run: RunOutput, result: Classification, theory: TheoryAtPoint) -> di
     m = run.params.material
     peak = float(np.max(rec.force)) if len(rec.force) else float("nan")
     return {
-        "mode": result.mode.value,
+        "mode": result.mode.value if result.mode else None,
         "status": run.status.value,
         "message": run.message,
         "reason": result.reason,

@@ -109,3 +109,13 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
     start = np.abs(rec.arclength[held][0, EDGE])
     end = np.abs(rec.arclength[held][-1, EDGE])
     assert np.all(end < start - 1e-3)
+
+
+def test_a_diverging_run_is_a_status_with_a_message_and_no_mode():
+    """No armature at the largest allowed time step: the chain's explicit springs blow up."""
+    from mjsnap.params import Numerics
+
+    run = simulate(RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0)))
+    assert run.status is RunStatus.DIVERGED and "diverged" in run.message
+    assert np.all(np.isfinite(run.recording.force))  # what was recorded before the failure is clean
+    assert classify(run).mode is None
