@@ -114,3 +114,34 @@ def test_figures_in_svg(tmp_path):
     assert main(["figures", "--out", str(tmp_path), "--format", "svg", "--no-elastica", "--quiet"]) == 0
     text = (tmp_path / "fig3a_linear_phase.svg").read_text()
     assert text.lstrip().startswith("<?xml") and "<svg" in text
+
+
+RUN_BAD = [
+    (["--phi", "0.3", "--psi", "0.5"], "psi"),
+    (["--phi", "0.75", "--psi", "0.15", "--segments", "7"], "segments"),
+    (["--phi", "0.75", "--psi", "0.15", "--speed", "-1"], "speed"),
+    (["--phi", "0.75", "--psi", "0.15", "--timestep", "0"], "timestep"),
+    (["--phi", "0.75", "--psi", "0.15", "--eps-max", "2"], "eps_max"),
+    (["--phi", "0.75", "--psi", "0.15", "--mu-e", "-0.1"], "mu_e"),
+    (["--phi", "inf", "--psi", "0.15"], "phi"),
+    (["--psi", "0.15"], "geometry"),
+    (["--phi", "0.75", "--psi", "0.15", "--kinetic-ratio", "1.5"], "kinetic_ratio"),
+    (["--length-mm", "40", "--mouth-mm", "25"], "W"),
+]
+
+
+@pytest.mark.parametrize("args, parameter", RUN_BAD, ids=[p for _, p in RUN_BAD])
+def test_run_bad_input_is_one_line_exit_2_and_leaves_no_folder(tmp_path, args, parameter):
+    out = tmp_path / "out"
+    result = run("run", *args, "--out", str(out), "--quiet")
+    assert result.returncode == 2
+    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
+    assert result.stderr.startswith("mjsnap run: error: ") and parameter in result.stderr
+    assert not out.exists()
+
+
+def test_run_refuses_an_unwritable_out(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    result = run("run", "--phi", "0.75", "--psi", "0.15", "--out", str(blocker / "sub"), "--quiet")
+    assert result.returncode == 2 and "out" in result.stderr and result.stderr.count("\n") == 1
