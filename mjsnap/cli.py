@@ -267,10 +267,13 @@ def _cmd_run(args: argparse.Namespace, out: TextIO) -> int:
     params = _run_params(args)
     from .output import writable_folder
 
+    if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
+        raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
     folder = writable_folder(args.out)
     bar, update = _progress_bar(params.numerics.eps_max, "mjsnap run", args.quiet)
     with bar:
-        record, written = run_and_write(params, folder, progress=update, mcap=not args.no_mcap)
+        record, written = run_and_write(params, folder, progress=update, mcap=not args.no_mcap,
+                                        frame_interval=args.frame_interval)
     if args.json:
         json.dump(record, out)
         out.write("\n")
@@ -428,6 +431,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_run_options(run)
     run.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
+    run.add_argument("--frame-interval", type=float, default=0.1, metavar="T",
+                     help="simulated time between 3D frames in run.mcap (default 0.1)")
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(handler=_cmd_run)

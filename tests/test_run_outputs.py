@@ -156,3 +156,18 @@ def test_inspect_refuses_a_file_that_is_not_a_complete_mcap(run_folder, tmp_path
     result = cli("inspect", str(bad))
     assert result.returncode == 2
     assert result.stderr.count("\n") == 1 and "mcap" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_diverged_run_still_writes_a_valid_mcap_with_the_failure_as_an_event(tmp_path):
+    """No armature at the largest allowed time step diverges (see test_simulate)."""
+    from mjsnap.mcapread import read_run
+    from mjsnap.params import Numerics
+    from mjsnap.runfiles import run_and_write
+
+    params = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0))
+    summary, _ = run_and_write(params, tmp_path)
+    assert summary["status"] == "diverged" and summary["mode"] is None
+    back = read_run(tmp_path / "run.mcap")
+    assert back.status == "diverged" and back.mode is None
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["curve.csv", "force.png", "run.mcap", "shapes.png",
+                                                          "summary.json"]
