@@ -13,6 +13,7 @@ from typing import Sequence, TextIO
 from . import __version__
 from .angles import parse_angle_over_pi
 from .errors import InputError
+from .output import writable_folder
 
 
 class _Parser(argparse.ArgumentParser):
@@ -241,8 +242,6 @@ def _cmd_model(args: argparse.Namespace, out: TextIO) -> int:
     params = _run_params(args)
     target = Path(args.output)
     if target.parent != Path(""):
-        from .output import writable_folder
-
         writable_folder(target.parent, "output")
     write_text(target, build_mjcf(params))
     out.write(f"wrote {target}\n")
@@ -265,8 +264,6 @@ def _cmd_run(args: argparse.Namespace, out: TextIO) -> int:
     from .runfiles import run_and_write
 
     params = _run_params(args)
-    from .output import writable_folder
-
     if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
         raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
     folder = writable_folder(args.out)
@@ -303,8 +300,6 @@ def _cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
     run = read_run(args.file)
     if args.csv:
         target = Path(args.csv)
-        from .output import writable_folder
-
         writable_folder(target.parent if target.parent != Path("") else Path("."), "csv")
         write_text(target, csv_text({k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")},
                                     format_value))

@@ -107,6 +107,12 @@ class McapRecorder:
         self.layout = ModelLayout.of(params)
         self.scale = params.material.radius  # R in metres
         self._atomic = atomic_path(self.target)
+        # the pins and the indenter's size do not change: built once, not per frame
+        s, lay = self.scale, self.layout
+        self._indenter_size = Vector3(x=2 * lay.indenter_half_width * s, y=2 * INDENTER_HALF_HEIGHT * s, z=0.3 * s)
+        self._pins = [CylinderPrimitive(pose=_pose(x, lay.pin_y, s),
+                                        size=Vector3(x=2 * lay.pin_radius * s, y=2 * lay.pin_radius * s, z=0.3 * s),
+                                        color=_STEEL) for x in (-lay.pin_x, lay.pin_x)]
 
     def __enter__(self) -> "McapRecorder":
         temporary = self._atomic.__enter__()
@@ -138,12 +144,8 @@ class McapRecorder:
         stamp = Timestamp(sec=int(frame.time), nsec=int(round((frame.time % 1.0) * 1e9)) % 1_000_000_000)
         shell = LinePrimitive(type=LinePrimitiveLineType.LineStrip, thickness=2 * lay.capsule_radius * s,
                               points=[_point(x, y, s) for x, y in frame.vertices], color=_SHELL)
-        width = 2 * (math.sin(self.params.opening.phi) + 0.6)
         indenter = CubePrimitive(pose=_pose(0.0, frame.indenter_face + INDENTER_HALF_HEIGHT, s),
-                                 size=Vector3(x=width * s, y=2 * INDENTER_HALF_HEIGHT * s, z=0.3 * s), color=_GLASS)
-        pins = [CylinderPrimitive(pose=_pose(x, lay.pin_y, s), size=Vector3(x=2 * lay.pin_radius * s,
-                                                                              y=2 * lay.pin_radius * s, z=0.3 * s),
-                                  color=_STEEL) for x in (-lay.pin_x, lay.pin_x)]
+                                 size=self._indenter_size, color=_GLASS)
         spheres, arrows = [], []
         c = frame.contacts
         for k in range(len(CONTACT_NAMES)):
@@ -163,7 +165,7 @@ class McapRecorder:
         entities = [
             SceneEntity(timestamp=stamp, frame_id=FRAME_ID, id="shell", lines=[shell]),
             SceneEntity(timestamp=stamp, frame_id=FRAME_ID, id="indenter", cubes=[indenter]),
-            SceneEntity(timestamp=stamp, frame_id=FRAME_ID, id="pins", cylinders=pins),
+            SceneEntity(timestamp=stamp, frame_id=FRAME_ID, id="pins", cylinders=self._pins),
             SceneEntity(timestamp=stamp, frame_id=FRAME_ID, id="contacts", spheres=spheres, arrows=arrows),
         ]
         return SceneUpdate(entities=entities)

@@ -82,6 +82,7 @@ class ModelLayout:
     pin_x: float
     pin_y: float
     pin_radius: float
+    indenter_half_width: float  # the box spans |x| <= this, beyond the tips at any ε
 
     @classmethod
     def of(cls, params: RunParams) -> "ModelLayout":
@@ -97,6 +98,7 @@ class ModelLayout:
             segments=n, link_angles=angles, corner_link=corner_link, capsule_radius=r,
             tip_height=op.tip_height, indenter_face_start=op.tip_height + r,
             pin_x=reach * math.sin(op.psi), pin_y=math.cos(op.psi) - reach * math.cos(op.psi), pin_radius=r_pin,
+            indenter_half_width=math.sin(op.phi) + 0.6,
         )
 
     @property
@@ -156,7 +158,7 @@ def build_mjcf(params: RunParams) -> str:
     num, fr = params.numerics, params.friction
     op = params.opening
     bottom_y = math.cos(op.psi) - 1.0
-    half_width = math.sin(op.phi) + 0.6
+    half_width = lay.indenter_half_width
     contact_timeconst = 2.0 * num.timestep
     middle = lay.link_angles[0]
     left_start = (

@@ -19,7 +19,7 @@ from . import __version__
 from .classify import Classification
 from .contacts import CONTACT_NAMES
 from .simulate import RunOutput
-from .theory.elastica import follow_path
+from .theory.elastica import ElasticaPath, follow_path
 from .theory.linear import predict
 from .theory.onset import find_slip_onset
 
@@ -42,11 +42,12 @@ class TheoryAtPoint:
     elastica_status: str
 
     @classmethod
-    def of(cls, run: RunOutput) -> "TheoryAtPoint":
+    def of(cls, run: RunOutput, path: ElasticaPath | None = None) -> "TheoryAtPoint":
+        """``path``: the pinned elastica to the run's eps_max, if the caller already has it."""
         p = run.params
         op, fr = p.opening, p.friction
         linear = predict(op.psi, op.phi, fr.mu_i, fr.mu_e)
-        path = follow_path(op, p.numerics.eps_max)
+        path = path or follow_path(op, p.numerics.eps_max)
         onset = find_slip_onset(path, fr.mu_i, fr.mu_e)
         return cls(
             linear.mode.value, linear.slip.value if linear.slip else None,

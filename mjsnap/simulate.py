@@ -188,6 +188,7 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     slipping = np.zeros(4, dtype=bool)
     next_record = 0.0
     next_frame = 0.0
+    tip_chord = float(layout.chords[-1])
 
     step = 0
     while True:
@@ -201,13 +202,13 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
             snapshot = measure(model, data, index, indenter_speed(data.time, num.speed, num.ramp_time))
             slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
             model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
-        if on_frame is not None and (step % CONTROL_INTERVAL == 0 or due) and data.time >= next_frame - 1e-12:
-            next_frame += frame_interval
-            on_frame(Frame(data.time, eps, snapshot.indenter_force, _vertices(data, chain, float(layout.chords[-1])),
-                           layout.indenter_face_start - eps, snapshot, slipping.copy()))
+            vertices = _vertices(data, chain, tip_chord)
+            if on_frame is not None and data.time >= next_frame - 1e-12:
+                next_frame += frame_interval
+                on_frame(Frame(data.time, eps, snapshot.indenter_force, vertices,
+                               layout.indenter_face_start - eps, snapshot, slipping.copy()))
         if due:
             next_record += num.record_spacing
-            vertices = _vertices(data, chain, float(layout.chords[-1]))
             safe_normal = np.where(snapshot.active, snapshot.normal_force, np.nan)
             recorder.add(
                 eps=eps, time=data.time, force=snapshot.indenter_force,
