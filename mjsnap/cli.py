@@ -12,7 +12,7 @@ from typing import Sequence, TextIO
 
 from . import __version__
 from .angles import parse_angle_over_pi
-from .errors import InputError
+from .errors import InputError, Interrupted
 from .output import writable_folder
 
 
@@ -184,16 +184,28 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     geometry.add_argument("--psi", metavar="ANGLE", help="hole half opening angle Ψ/π (e.g. 0.15), or 27deg")
     geometry.add_argument("--length-mm", type=float, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
     geometry.add_argument("--mouth-mm", type=float, metavar="MM", help="half width W of the hole's mouth [mm] (Ψ = asin(W/R))")
+    _add_material(parser)
+    friction = parser.add_argument_group("friction")
+    _add_friction(friction)
+    _add_kinetic(friction)
+    _add_numerics(parser)
+
+
+def _add_material(parser: argparse.ArgumentParser) -> None:
     material = parser.add_argument_group("material (defaults: the paper's PETG strip)")
     material.add_argument("--radius-mm", type=float, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
     material.add_argument("--thickness-mm", type=float, default=0.5, metavar="MM", help="thickness t [mm] (default 0.5)")
     material.add_argument("--width-mm", type=float, default=9.0, metavar="MM", help="width b [mm] (default 9)")
     material.add_argument("--youngs-gpa", type=float, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
-    friction = parser.add_argument_group("friction")
-    _add_friction(friction)
-    friction.add_argument("--kinetic-ratio", type=float, default=0.8, metavar="R",
-                          help="kinetic/static friction while sliding (default 0.8, as in the paper)")
-    friction.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
+
+
+def _add_kinetic(group) -> None:
+    group.add_argument("--kinetic-ratio", type=float, default=0.8, metavar="R",
+                       help="kinetic/static friction while sliding (default 0.8, as in the paper)")
+    group.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
+
+
+def _add_numerics(parser: argparse.ArgumentParser) -> None:
     numerics = parser.add_argument_group("numerics (defaults are converged: benchmarks/convergence.py)")
     defaults = _numerics_defaults()
     numerics.add_argument("--segments", type=int, default=defaults.segments, metavar="N",
@@ -212,16 +224,33 @@ def _numerics_defaults():
     return Numerics()
 
 
-def _run_params(args: argparse.Namespace):
-    from .params import Friction, Material, Numerics, RunParams
+def _material(args: argparse.Namespace):
+    from .params import Material
 
-    material = Material(youngs_modulus=args.youngs_gpa * 1e9, thickness=args.thickness_mm * 1e-3,
-                        width=args.width_mm * 1e-3, radius=args.radius_mm * 1e-3)
+    return Material(youngs_modulus=args.youngs_gpa * 1e9, thickness=args.thickness_mm * 1e-3,
+                    width=args.width_mm * 1e-3, radius=args.radius_mm * 1e-3)
+
+
+def _kinetic_ratio(args: argparse.Namespace) -> float | None:
     if args.kinetic_ratio is not None and not 0.0 < args.kinetic_ratio <= 1.0:
         raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
+    return None if args.no_kinetic else args.kinetic_ratio
+
+
+def _numerics(args: argparse.Namespace):
+    from .params import Numerics
+
+    return Numerics(segments=args.segments, timestep=args.timestep, speed=args.speed, eps_max=args.eps_max)
+
+
+def _run_params(args: argparse.Namespace):
+    from .params import Friction, RunParams
+
+    material = _material(args)
+    kinetic = _kinetic_ratio(args)
     mu_i, mu_e = _friction(args)
-    friction = Friction(mu_i, mu_e, None if args.no_kinetic else args.kinetic_ratio)
-    numerics = Numerics(segments=args.segments, timestep=args.timestep, speed=args.speed, eps_max=args.eps_max)
+    friction = Friction(mu_i, mu_e, kinetic)
+    numerics = _numerics(args)
     angles, si = (args.phi, args.psi), (args.length_mm, args.mouth_mm)
     if all(a is not None for a in angles) and all(v is None for v in si):
         return RunParams(_opening(args), material, friction, numerics)
@@ -438,6 +467,10 @@ def build_parser() -> argparse.ArgumentParser:
     inspect.add_argument("--json", action="store_true", help="print one JSON object")
     inspect.add_argument("--csv", metavar="FILE", help="export the force curve (eps, mm, F) from the MCAP alone")
     inspect.set_defaults(handler=_cmd_inspect)
+
+    from .sweepcli import add_commands
+
+    add_commands(commands)
     return parser
 
 
@@ -459,6 +492,9 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
             return 2
         except KeyboardInterrupt:
             print("mjsnap: interrupted", file=sys.stderr)
+            return 130
+        except Interrupted as stopped:
+            print(f"mjsnap {args.command}: {stopped}", file=sys.stderr)
             return 130
 
 

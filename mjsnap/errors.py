@@ -24,3 +24,7 @@ class InputError(ValueError):
 
 class OutsidePaperRangeWarning(UserWarning):
     """A physically valid value outside the range the paper's experiments cover."""
+
+
+class Interrupted(Exception):
+    """Long work stopped gracefully (Ctrl-C); finished results are saved and the message says how to resume."""

@@ -200,3 +200,90 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, *, pins: tuple[float, f
     ax.set_title(title + "  (dashed: indenter face)", fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     return fig
+
+
+# ----------------------------------------------------------------------------- sweeps over theory
+
+#: Simulated modes as open symbols (the paper's Fig. 3a), plus the two outcomes the paper has not.
+SIM_MARKERS = {
+    "folding": dict(marker="v", color="#1f4fa8"),
+    "pinning": dict(marker="o", color="#b22222"),
+    "unfolding": dict(marker="^", color="#1e7a1e"),
+    "edge-outward": dict(marker="s", color="#7a3da8"),
+    "diverged": dict(marker="x", color="k"),
+}
+
+
+def _draw_sim_points(ax, points, *, size: float = 34.0) -> None:
+    for mode, style in SIM_MARKERS.items():
+        chosen = [p for p in points if p.sim == mode]
+        if not chosen:
+            continue
+        filled = mode == "diverged"
+        ax.scatter([p.psi for p in chosen], [p.phi for p in chosen], s=size, marker=style["marker"],
+                   facecolors=style["color"] if filled else "none", edgecolors=style["color"], linewidths=1.4,
+                   label=f"simulation: {mode}", zorder=4)
+    wrong = [p for p in points if p.sim != p.linear]
+    if wrong:
+        ax.scatter([p.psi for p in wrong], [p.phi for p in wrong], s=size * 3.2, marker="o", facecolors="none",
+                   edgecolors="k", linewidths=0.6, linestyle=":", label="differs from the paper's rule", zorder=3)
+
+
+def sim_phase_figure(panels: list[tuple[LinearPhaseMap, list]], *, title: str = "") -> Figure:
+    """Fig. 3a style: the linear theory as background and boundaries, simulated modes as symbols.
+
+    ``panels``: (linear phase map, point comparisons at that map's μ_i, μ_e) per panel.
+    """
+    count = len(panels)
+    fig = Figure(figsize=(4.6 * count + 3.2, 4.8), layout="constrained")
+    for k, (phase_map, points) in enumerate(panels):
+        ax = fig.add_subplot(1, count, k + 1)
+        _draw_linear_phase(ax, phase_map, legend=False)
+        _draw_sim_points(ax, points)
+        ax.set_title(rf"$\mu_i={phase_map.mu_i:g}$, $\mu_e={phase_map.mu_e:g}$", fontsize=10)
+        if k == count - 1:
+            handles, _ = ax.get_legend_handles_labels()
+            handles += [Patch(facecolor=MODE_COLOURS[c], label=f"linear theory: {MODE_NAMES[c]}") for c in (0, 1, 2)]
+            handles += [Line2D([], [], label=BOUNDARY_LABELS[n], **s) for n, s in BOUNDARY_STYLES.items()]
+            handles.append(Patch(facecolor="none", edgecolor="k", hatch="///",
+                                 label=r"corner needs $|\eta_e|>\mu_e$ outward"))
+            ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7, borderaxespad=0.0)
+    if title:
+        fig.suptitle(title, fontsize=10)
+    return fig
+
+
+def friction_force_figure(panels: list[dict]) -> Figure:
+    """Fig. 2: F_y(ε) at each canonical point for several μ_i, with × at the first slip of each contact.
+
+    Each panel: {"title", "slope", "elastica": (eps, F) or None, "curves": [(mu_i, eps, F, events)]},
+    events being (eps, contact, direction) tuples.
+    """
+    from matplotlib import colormaps
+
+    fig = Figure(figsize=(4.4 * len(panels), 4.0), layout="constrained")
+    for k, panel in enumerate(panels):
+        ax = fig.add_subplot(1, len(panels), k + 1)
+        curves = panel["curves"]
+        shades = colormaps["viridis"](np.linspace(0.15, 0.8, len(curves)))
+        top = 1e-9
+        for colour, (mu_i, eps, force, events) in zip(shades, curves):
+            ax.plot(eps, force, color=colour, linewidth=1.5, label=rf"MuJoCo, $\mu_i={mu_i:g}$ (× first slip of each contact)")
+            seen = set()
+            for e, contact, _direction in events:
+                if contact not in seen:
+                    seen.add(contact)
+                    ax.plot(e, np.interp(e, eps, force), "x", color=colour, markersize=9, mew=2)
+            top = max(top, float(np.nanmax(force)) if len(force) else top)
+            span = eps
+        if panel.get("elastica") is not None:
+            ax.plot(*panel["elastica"], color="0.45", linestyle=":", linewidth=1.3, label="elastica, pinned")
+        ax.plot(span, panel["slope"] * np.asarray(span), color="k", linestyle="--", linewidth=1.0,
+                label=f"linear slope {panel['slope']:.3g}")
+        ax.set_ylim(0, top * 1.2)
+        ax.set_xlim(0, float(span[-1]))
+        ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
+        ax.set_ylabel(r"$F_y R^2/B$")
+        ax.set_title(f"({'abcdefgh'[k]}) {panel['title']}", fontsize=9)
+        ax.legend(fontsize=7, loc="upper left")
+    return fig

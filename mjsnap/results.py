@@ -52,7 +52,8 @@ class TheoryAtPoint:
         return cls(
             linear.mode.value, linear.slip.value if linear.slip else None,
             float(linear.response.eta_i), float(linear.response.eta_e), float(linear.response.force_slope),
-            _finite(onset.eps), onset.slip.value if onset.slip else None, path.status,
+            None if onset is None else _finite(onset.eps), None if onset is None else onset.slip.value,
+            path.status.value,
         )
 
     def to_dict(self) -> dict:

@@ -1,0 +1,221 @@
+"""Sweeps: the same answers as single runs, resumable, the same on Dask, and compare's counts by hand."""
+
+import csv
+import json
+import sqlite3
+import subprocess
+import sys
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from mjsnap.classify import classify
+from mjsnap.compare import compare
+from mjsnap.errors import InputError
+from mjsnap.grid import SweepGrid, parse_axis
+from mjsnap.params import Friction, Numerics, RunParams
+from mjsnap.simulate import simulate
+from mjsnap.sweep import InProcess, make_executor, plan, run_sweep
+from mjsnap.sweepcli import execute_sweep
+from mjsnap.sweepdb import SweepWriter, choose_option_set, open_existing, points
+from mjsnap.theory.geometry import Opening
+
+#: Short runs (to ε = 0.1) at the canonical points: the first slips all come before ε = 0.03.
+SHORT = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(eps_max=0.1))
+#: Columns that may differ between two runs of the same point: when and how long.
+MACHINE_COLUMNS = ("wall_s", "finished_at")
+
+
+def canonical_grid(template=SHORT) -> SweepGrid:
+    # (Φ̃, Ψ̃) in {0.6, 0.75} x {0.15}, plus (0.9, 0.35) through a second Ψ̃ (Φ̃ 0.6/0.75 at 0.35 are valid too).
+    return SweepGrid((0.6, 0.75), (0.15,), (0.2,), (0.2,), template)
+
+
+def table(db) -> dict[str, dict]:
+    connection = sqlite3.connect(db)
+    connection.row_factory = sqlite3.Row
+    rows = {r["key"]: {k: r[k] for k in r.keys() if k not in MACHINE_COLUMNS} for r in connection.execute("SELECT * FROM points")}
+    connection.close()
+    return rows
+
+
+@pytest.fixture(scope="module")
+def local_db(tmp_path_factory):
+    db = tmp_path_factory.mktemp("sweep") / "local.db"
+    sweep, outcome, _ = execute_sweep(canonical_grid(), db, jobs=2)
+    assert outcome.ran == 2 and not outcome.failures and not outcome.interrupted
+    return db
+
+
+def test_grid_spec_is_inclusive_and_lists_work():
+    assert parse_axis("0.55:0.9:8", "phi") == pytest.approx(np.linspace(0.55, 0.9, 8))
+    assert parse_axis("0.55:0.9:8", "phi")[1] == 0.6
+    assert parse_axis("0.1, 0.2,0.2", "psi") == (0.1, 0.2)
+    assert parse_axis("0.3:0.3:1", "psi") == (0.3,)
+    for bad in ("0.5:0.4:x", "0.5:0.4:3", "0.1:0.2:0", "a,b", "", "0.1:0.2", "nan", "0.1,inf"):
+        with pytest.raises(InputError) as caught:
+            parse_axis(bad, "phi")
+        assert caught.value.parameter == "phi"
+
+
+def test_grid_skips_points_that_are_not_runs():
+    grid = SweepGrid((0.2, 0.6), (0.15, 0.3), (0.2,), (0.2,), SHORT)
+    runs, skipped = grid.points()
+    assert {(r.opening.phi_over_pi, r.opening.psi_over_pi) for r in runs} == {(0.6, 0.15), (0.6, 0.3)}
+    # Y/R = cos(0.15 pi) - cos(0.2 pi) = 0.0820 < eps_max = 0.1: the tips would reach the corners.
+    assert skipped == ("phi = 0.2, psi = 0.15: eps_max = 0.1 reaches the tip height 0.082",
+                       "phi = 0.2, psi = 0.3: needs psi < phi (the shell must span the mouth)")
+
+
+def test_sweep_gives_the_single_runs_modes_bit_for_bit(local_db):
+    rows = {(r["phi"], r["psi"]): r for r in table(local_db).values()}
+    for phi in (0.6, 0.75):
+        single = simulate(replace(SHORT, opening=Opening.from_over_pi(phi, 0.15)))
+        row = rows[(phi, 0.15)]
+        assert row["mode"] == classify(single).mode.value
+        assert json.loads(row["curve_force"]) == single.recording.force.tolist()
+    assert rows[(0.6, 0.15)]["mode"] == "unfolding" and rows[(0.75, 0.15)]["mode"] == "edge-outward"
+
+
+class _StopAfter:
+    """An executor that is interrupted (as by Ctrl-C) after ``count`` results."""
+
+    def __init__(self, count: int) -> None:
+        self.inner, self.count = InProcess(), count
+
+    def results(self, tasks):
+        for k, result in enumerate(self.inner.results(tasks)):
+            yield result
+            if k + 1 == self.count:
+                raise KeyboardInterrupt
+
+    def drain(self):
+        return iter(())
+
+    def close(self) -> None:
+        pass
+
+
+def test_an_interrupted_sweep_resumes_without_losing_or_repeating_a_point(tmp_path):
+    grid = SweepGrid((0.6, 0.7, 0.8), (0.15,), (0.2,), (0.2,), replace(SHORT, numerics=Numerics(eps_max=0.03)))
+    runs, _ = grid.points()
+    db = tmp_path / "resume.db"
+    with SweepWriter(db) as writer:
+        outcome = run_sweep(writer, plan(runs, writer.finished_keys()), _StopAfter(1))
+    assert outcome.interrupted and outcome.ran == 1
+    sweep, outcome, _ = execute_sweep(grid, db, jobs=1)
+    assert (sweep.finished, outcome.ran) == (1, 2)
+    sweep, outcome, _ = execute_sweep(grid, db, jobs=1)
+    assert (sweep.finished, outcome.ran) == (3, 0)
+    assert len(table(db)) == 3
+
+
+def test_dask_cluster_gives_the_same_table_as_the_process_pool(local_db, tmp_path):
+    db = tmp_path / "dask.db"
+    _, outcome, _ = execute_sweep(canonical_grid(), db, jobs=2, executor="dask")
+    assert outcome.ran == 2 and not outcome.failures
+    assert table(db) == table(local_db)
+
+
+def test_jobs_one_and_two_give_identical_results(local_db, tmp_path):
+    db = tmp_path / "serial.db"
+    execute_sweep(canonical_grid(), db, jobs=1)
+    assert table(db) == table(local_db)
+
+
+def test_a_changed_run_option_makes_new_points_and_readers_refuse_to_mix_them(local_db, tmp_path):
+    db = tmp_path / "mixed.db"
+    grid = SweepGrid((0.75,), (0.15,), (5.0,), (5.0,), replace(SHORT, numerics=Numerics(eps_max=0.03)))
+    execute_sweep(grid, db, jobs=1)
+    _, outcome, _ = execute_sweep(replace(grid, template=replace(SHORT, numerics=Numerics(eps_max=0.04))), db, jobs=1)
+    assert outcome.ran == 1 and len(table(db)) == 2
+    connection = open_existing(db)
+    with pytest.raises(InputError) as caught:
+        choose_option_set(connection, db, None)
+    assert caught.value.parameter == "options"
+
+
+def test_high_friction_pins_and_the_elastica_agrees(tmp_path):
+    # Nothing can slip with mu = 5: the run pins, and the elastica finds no onset (a None, not a crash).
+    db = tmp_path / "pinned.db"
+    execute_sweep(SweepGrid((0.75,), (0.15,), (5.0,), (5.0,), SHORT), db, jobs=1)
+    (row,) = table(db).values()
+    assert row["mode"] == "pinning" and row["elastica_slip"] is None and row["elastica_status"] == "complete"
+    assert compare([row]).agreement["elastica"]["all"].fraction == 1.0
+
+
+def _row(phi, psi, mode, elastica_slip=None, diverged=False):
+    """A hand-made database row: only what compare reads is meaningful."""
+    return {
+        "key": f"{phi}-{psi}-{mode}", "options_id": "hand", "phi": phi, "psi": psi, "mu_i": 0.2, "mu_e": 0.2,
+        "mode": None if diverged else mode, "status": "diverged" if diverged else "completed", "message": "",
+        "reason": "by hand", "eps_first_slip": 0.05, "first_slip_contact": "tip-left", "first_slip_direction": "inward",
+        "reverse_corner_slip": int(mode == "edge-outward"), "peak_force": 1.0, "peak_force_N": 1.0, "eps_reached": 0.3,
+        "tip_left": 0.0, "tip_right": 0.0, "linear_mode": "-", "linear_slip": None, "eta_i": 0.0, "eta_e": 0.0,
+        "force_slope": 1.0, "elastica_slip": elastica_slip, "elastica_eps_first_slip": None,
+        "elastica_status": "complete", "slip_events": "[]", "curve_eps": "[]", "curve_force": "[]", "summary": "{}",
+        "wall_s": 1.0, "steps": 1, "finished_at": "now",
+    }
+
+
+def test_compare_counts_a_hand_built_database(tmp_path):
+    # The paper's rule at mu = 0.2 (tests/test_linear.py): (0.6, 0.15) unfolding, (0.75, 0.15) pinning with the
+    # corner needing |eta_e| > mu_e outward, (0.9, 0.35) folding.  The simulated modes below are made up.
+    rows = [
+        _row(0.6, 0.15, "unfolding", "tip-outward"),         # agrees with all three
+        _row(0.75, 0.15, "edge-outward", "edge-outward"),    # rule: pinning; extended and elastica: edge-outward
+        _row(0.75, 0.15001, "pinning", "edge-outward"),      # rule agrees, extended and elastica do not
+        _row(0.9, 0.35, "folding", "edge-inward"),           # agrees with all three
+        _row(0.9, 0.34999, "unfolding", "tip-inward"),       # disagrees with all three
+        _row(0.6, 0.15001, "unfolding", diverged=True),      # diverged: counted, never compared
+    ]
+    db = tmp_path / "hand.db"
+    with SweepWriter(db) as writer:
+        writer.add_option_set("hand", {}, "now")
+        for row in rows:
+            writer.add_point(row)
+    connection = open_existing(db)
+    result = compare(list(points(connection, choose_option_set(connection, db, None).id)))
+    assert result.linear.columns == ("folding", "pinning", "unfolding")
+    assert dict(zip(result.linear.rows, result.linear.counts)) == {
+        "folding": (1, 0, 0), "pinning": (0, 1, 0), "unfolding": (1, 0, 1), "edge-outward": (0, 1, 0),
+        "diverged": (0, 0, 1)}
+    assert (result.agreement["linear"]["all"].agree, result.agreement["linear"]["all"].compared) == (3, 5)
+    assert (result.agreement["linear_extended"]["all"].agree, result.agreement["linear_extended"]["all"].compared) == (3, 5)
+    assert (result.agreement["elastica"]["all"].agree, result.agreement["elastica"]["all"].compared) == (3, 5)
+    assert len(result.disagreements) == 3   # edge-outward vs pinning, unfolding vs folding, the diverged point
+    # Distances to the linear boundaries at mu = 0.2 (closed-form eta, contoured): (0.6, 0.15) lies 0.016 from
+    # eta_i = -mu_i and (0.9, 0.35) 0.003 from eta_e = +mu_e, so only the two (0.75, 0.15) points are "away".
+    near = {(p.phi, round(p.psi, 3)): p.boundary_distance < 0.02 for p in result.points}
+    assert near == {(0.6, 0.15): True, (0.75, 0.15): False, (0.9, 0.35): True}
+    away = result.agreement["linear"]["away from boundaries"]
+    assert (away.agree, away.compared) == (1, 2)
+
+
+def _cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "mjsnap.cli", *args], capture_output=True, text=True, timeout=300, cwd=cwd)
+
+
+def test_sweep_export_and_compare_from_the_command_line(tmp_path):
+    db = tmp_path / "cli.db"
+    done = _cli("sweep", "--phi", "0.6,0.75", "--psi", "0.15", "--eps-max", "0.05", "--db", str(db), "--jobs", "2",
+                "--json", "--quiet", "--mcap", str(tmp_path / "mcap"))
+    assert done.returncode == 0, done.stderr
+    outcome = json.loads(done.stdout)
+    assert (outcome["points"], outcome["ran"]) == (2, 2)
+    assert len(list((tmp_path / "mcap").glob("*.mcap"))) == 2
+    assert _cli("export", str(db), "--csv", str(tmp_path / "points.csv")).returncode == 0
+    with open(tmp_path / "points.csv", newline="") as handle:
+        exported = list(csv.DictReader(handle))
+    stored = table(db)
+    assert len(exported) == 2
+    for line in exported:
+        row = stored[line["key"]]
+        for column in ("phi", "psi", "mu_i", "mu_e", "peak_force"):
+            assert float(line[column]) == row[column]
+        assert line["mode"] == row["mode"] and line["status"] == row["status"]
+    done = _cli("compare", str(db), "--json", "--out", str(tmp_path / "cmp"))
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["points"] == 2
+    assert (tmp_path / "cmp" / "phase_sim_vs_theory.png").stat().st_size > 10_000
