@@ -203,12 +203,17 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
                           f"{folds} of {len(large_psi)} simulated points with Ψ/π ≥ 0.3 fold",
                           _verdict(folds == len(large_psi))))
     if len(pinning) >= 2:
-        sim_fraction = [s for _, s, _ in pinning]
-        text = "; ".join(f"μ_i {mu:g}: sim {100 * s:.0f} %, theory {100 * t:.0f} %" for mu, s, t in pinning)
-        found.append(("Fig. 4c-e: pinning grows with μ_i.", f"share of points pinned: {text}",
-                      _verdict(all(b >= a for a, b in zip(sim_fraction, sim_fraction[1:]))
-                               and sim_fraction[-1] > sim_fraction[0])))
+        held = [h for _, _, _, h in pinning]
+        text = "; ".join(f"μ_i {mu:g}: tips held {100 * h:.0f} % (pinned outright {100 * s:.0f} %), "
+                         f"theory pins {100 * t:.0f} %" for mu, s, t, h in pinning)
+        found.append(("Fig. 4c-e: pinning (tips held on the indenter) grows with μ_i.", f"share of points: {text}",
+                      _verdict(all(b >= a for a, b in zip(held, held[1:])) and held[-1] > held[0])))
     return found
+
+
+def _tips_held(point) -> bool:
+    """No tip slip event in the whole run: the paper's "tips pinned to the indenter", corners aside."""
+    return point.sim != "diverged" and not any(e["contact"].startswith("tip") for e in point.evidence["slip_events"])
 
 
 def _pct(agreement) -> str:
@@ -277,8 +282,10 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
                               f"{p.boundary_distance:.3f} ({p.nearest_boundary})"] for p in wrong])
     if pinning:
         lines += ["", "## Pinning against μ_i (Fig. 4c-e)", ""]
-        lines += _table(["μ_i", "simulated share pinned", "linear theory share pinned"],
-                        [[f"{mu:g}", f"{100 * s:.0f} %", f"{100 * t:.0f} %"] for mu, s, t in pinning])
+        lines += ["Tips held: no tip slips in the whole run (the corners may slide); pinned: nothing slips.", ""]
+        lines += _table(["μ_i", "simulated, tips held", "simulated, pinned", "linear theory, pinned"],
+                        [[f"{mu:g}", f"{100 * h:.0f} %", f"{100 * s:.0f} %", f"{100 * t:.0f} %"]
+                         for mu, s, t, h in pinning])
     lines += ["", "## Files", ""] + [f"- `{f}`" for f in files] + [""]
     return "\n".join(lines)
 
@@ -311,7 +318,8 @@ def write_paper(plan: PaperPlan, folder: Path, run: Callable[[SweepGrid, str], N
         if (mu_i, mu_e) in comparisons:
             c = comparisons[(mu_i, mu_e)]
             pinning.append((mu_i, np.mean([p.sim == "pinning" for p in c.points]),
-                            np.mean([p.linear == "pinning" for p in c.points])))
+                            np.mean([p.linear == "pinning" for p in c.points]),
+                            np.mean([_tips_held(p) for p in c.points])))
     found = claims(table, comparisons, pinning)
     written.append(write_json(folder / "comparison.json",
                               {f"mu_i={k[0]:g},mu_e={k[1]:g}": c.to_dict() for k, c in sorted(comparisons.items())}))

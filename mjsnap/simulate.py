@@ -23,9 +23,13 @@ from .params import RunParams
 
 #: Steps between contact checks (friction switching and slip detection).
 CONTROL_INTERVAL = 10
-#: A contact slides when its tangential speed exceeds this fraction of the indenter speed
-#: (MuJoCo's soft friction creeps at a few per cent of it well inside the cone) ...
-SLIP_SPEED_FRACTION = 0.05
+#: A contact slides when its tangential speed exceeds a fraction of the indenter speed, per
+#: contact in CONTACT_NAMES order (tips, then corners).  Each sits above MuJoCo's creep well
+#: inside the cone (measured with mu = 5: tips 3-4 % of the indenter speed, p95 6.5 %; corners
+#: exactly 0) and below the slowest real slide: a corner on its cone at small Psi slides out of
+#: the hole at only 0.6-1 % of the indenter speed, which a 5 % threshold missed
+#: (tests/test_simulate.py::test_slow_corner_slide_is_slip).
+SLIP_SPEED_FRACTION = np.array([0.05, 0.05, 0.002, 0.002])
 #: ... and its |F_t| is at least this fraction of μ F_n with the coefficient in force.
 CONE_FRACTION = 0.99
 #: No slip is detected before this ε: while the contacts form, the shell's inertia

@@ -11,7 +11,7 @@ import pytest
 
 from mjsnap.classify import RunMode, classify
 from mjsnap.params import Friction, Material, RunParams
-from mjsnap.simulate import RunStatus, simulate
+from mjsnap.simulate import SLIP_SPEED_FRACTION, RunStatus, simulate
 from mjsnap.theory.elastica import follow_path
 from mjsnap.theory.geometry import Opening
 from mjsnap.theory.linear import predict
@@ -119,3 +119,24 @@ def test_a_diverging_run_is_a_status_with_a_message_and_no_mode():
     assert run.status is RunStatus.DIVERGED and "diverged" in run.message
     assert np.all(np.isfinite(run.recording.force))  # what was recorded before the failure is clean
     assert classify(run).mode is None
+
+
+def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
+    """(Φ̃, Ψ̃) = (0.75, 0.10): the linear theory needs η_e = −2.33 at the corner, far past μ_e = 0.2.
+
+    The corner then sits on its cone and slides out of the hole slowly (about 1 % of the indenter
+    speed); it must be called slip, so the mode is edge-outward, as the elastica says (its onset is
+    at ε = 0).  With μ_e = 5 the same corner is well inside its cone and does not move at all: that
+    creep floor is what the corners' speed threshold must sit above.
+    """
+    opening = Opening.from_over_pi(0.75, 0.10)
+    onset = find_slip_onset(follow_path(opening, 0.3), 0.2, 0.2)
+    assert onset.slip is Slip.EDGE_OUTWARD and onset.eps == 0.0
+    sliding = simulate(RunParams(opening, friction=Friction(0.2, 0.2)))
+    assert classify(sliding).mode is RunMode.EDGE_OUTWARD
+    held = simulate(RunParams(opening, friction=Friction(0.2, 5.0)))
+    rec = held.recording
+    late = rec.active[:, EDGE] & (rec.eps[:, None] > 0.02)
+    speed = np.abs(rec.tangential_velocity[:, EDGE][late]) / held.params.numerics.speed
+    assert np.max(speed) < SLIP_SPEED_FRACTION[2] / 10
+    assert classify(held).mode is RunMode.PINNING
