@@ -25,6 +25,21 @@ class _Parser(argparse.ArgumentParser):
 
 # ----------------------------------------------------------------------------- arguments
 
+def number(text: str) -> float:
+    """An argparse type: any float, NaN and inf included (range checks come later and name them)."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: a number, e.g. 0.2") from None
+
+
+def integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: a whole number, e.g. 60") from None
+
+
 def _add_opening(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--phi", required=True, metavar="ANGLE",
                         help="shell half opening angle Φ/π (e.g. 0.75), or with a unit: 135deg, 2.356rad")
@@ -33,9 +48,9 @@ def _add_opening(parser: argparse.ArgumentParser) -> None:
 
 
 def _add_friction(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--mu-i", type=float, default=0.2, metavar="MU",
+    parser.add_argument("--mu-i", type=number, default=0.2, metavar="MU",
                         help="static friction coefficient at the indenter (default 0.2)")
-    parser.add_argument("--mu-e", type=float, default=0.2, metavar="MU",
+    parser.add_argument("--mu-e", type=number, default=0.2, metavar="MU",
                         help="static friction coefficient at the hole corners (default 0.2)")
 
 
@@ -128,7 +143,7 @@ def _cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
         "f_ly": [s.f_ly for s in path.states], "residual": [s.residual for s in path.states],
         "slip_onset": None if onset is None else {
             "eps": onset.eps, "where": onset.where, "direction": onset.direction, "slip": onset.slip.value},
-        "status": path.status.value, "message": path.message,
+        "status": path.status.value, "message": path.message, "last_residual": _finite_or_none(path.last_residual),
         "linear": {"force_slope": float(lin.force_slope), "eta_i": float(lin.eta_i), "eta_e": float(lin.eta_e)},
     }
     if args.json:
@@ -182,8 +197,8 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     geometry = parser.add_argument_group("geometry (give --phi and --psi, or --length-mm and --mouth-mm)")
     geometry.add_argument("--phi", metavar="ANGLE", help="shell half opening angle Φ/π (e.g. 0.75), or 135deg, 2.356rad")
     geometry.add_argument("--psi", metavar="ANGLE", help="hole half opening angle Ψ/π (e.g. 0.15), or 27deg")
-    geometry.add_argument("--length-mm", type=float, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
-    geometry.add_argument("--mouth-mm", type=float, metavar="MM", help="half width W of the hole's mouth [mm] (Ψ = asin(W/R))")
+    geometry.add_argument("--length-mm", type=number, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
+    geometry.add_argument("--mouth-mm", type=number, metavar="MM", help="half width W of the hole's mouth [mm] (Ψ = asin(W/R))")
     _add_material(parser)
     friction = parser.add_argument_group("friction")
     _add_friction(friction)
@@ -193,14 +208,14 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
 
 def _add_material(parser: argparse.ArgumentParser) -> None:
     material = parser.add_argument_group("material (defaults: the paper's PETG strip)")
-    material.add_argument("--radius-mm", type=float, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
-    material.add_argument("--thickness-mm", type=float, default=0.5, metavar="MM", help="thickness t [mm] (default 0.5)")
-    material.add_argument("--width-mm", type=float, default=9.0, metavar="MM", help="width b [mm] (default 9)")
-    material.add_argument("--youngs-gpa", type=float, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
+    material.add_argument("--radius-mm", type=number, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
+    material.add_argument("--thickness-mm", type=number, default=0.5, metavar="MM", help="thickness t [mm] (default 0.5)")
+    material.add_argument("--width-mm", type=number, default=9.0, metavar="MM", help="width b [mm] (default 9)")
+    material.add_argument("--youngs-gpa", type=number, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
 
 
 def _add_kinetic(group) -> None:
-    group.add_argument("--kinetic-ratio", type=float, default=0.8, metavar="R",
+    group.add_argument("--kinetic-ratio", type=number, default=0.8, metavar="R",
                        help="kinetic/static friction while sliding (default 0.8, as in the paper)")
     group.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
 
@@ -208,13 +223,13 @@ def _add_kinetic(group) -> None:
 def _add_numerics(parser: argparse.ArgumentParser) -> None:
     numerics = parser.add_argument_group("numerics (defaults are converged: benchmarks/convergence.py)")
     defaults = _numerics_defaults()
-    numerics.add_argument("--segments", type=int, default=defaults.segments, metavar="N",
+    numerics.add_argument("--segments", type=integer, default=defaults.segments, metavar="N",
                           help=f"capsules in the chain, even (default {defaults.segments})")
-    numerics.add_argument("--eps-max", type=float, default=defaults.eps_max, metavar="EPS",
+    numerics.add_argument("--eps-max", type=number, default=defaults.eps_max, metavar="EPS",
                           help=f"stop at this indentation Δy/R (default {defaults.eps_max:g})")
-    numerics.add_argument("--timestep", type=float, default=defaults.timestep, metavar="DT",
+    numerics.add_argument("--timestep", type=number, default=defaults.timestep, metavar="DT",
                           help=f"time step (default {defaults.timestep:g}; time unit sqrt(ρA R⁴/B))")
-    numerics.add_argument("--speed", type=float, default=defaults.speed, metavar="V",
+    numerics.add_argument("--speed", type=number, default=defaults.speed, metavar="V",
                           help=f"indenter speed in R per time unit (default {defaults.speed:g})")
 
 
@@ -362,9 +377,9 @@ def _grid_over_pi(low: float, high: float, count: int):
 
 
 def _save(fig, directory: Path, stem: str, fmt: str, written: list[Path]) -> None:
-    path = directory / f"{stem}.{fmt}"
-    fig.savefig(path, dpi=150)
-    written.append(path)
+    from .output import save_figure
+
+    written.append(save_figure(directory / f"{stem}.{fmt}", fig))
 
 
 def _cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
@@ -378,8 +393,7 @@ def _cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
         raise InputError("resolution", args.resolution, "resolution >= 4")
     if not 0.0 < args.eps_max <= 0.5:
         raise InputError("eps_max", args.eps_max, "0 < eps_max <= 0.5")
-    directory = Path(args.out)
-    directory.mkdir(parents=True, exist_ok=True)
+    directory = writable_folder(args.out)
     fine_psi, fine_phi = _grid_over_pi(*PAPER_PSI_RANGE, 251), _grid_over_pi(*PAPER_PHI_RANGE, 251)
     written: list[Path] = []
     base = linear_phase_map(fine_psi, fine_phi, 0.2, 0.2)
@@ -421,8 +435,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    description="Follow the pinned nonlinear elastica from eps = 0 to eps_max.")
     _add_opening(elastica)
     _add_friction(elastica)
-    elastica.add_argument("--eps-max", type=float, default=0.3, help="largest indentation Δy/R (default 0.3)")
-    elastica.add_argument("--points", type=int, default=31, help="equally spaced eps values (default 31)")
+    elastica.add_argument("--eps-max", type=number, default=0.3, help="largest indentation Δy/R (default 0.3)")
+    elastica.add_argument("--points", type=integer, default=31, help="equally spaced eps values (default 31)")
     elastica.add_argument("--json", action="store_true", help="print one JSON object")
     elastica.set_defaults(handler=_cmd_elastica)
 
@@ -435,9 +449,9 @@ def build_parser() -> argparse.ArgumentParser:
                                   description="Write the theory figures into a folder.")
     figures.add_argument("--out", "-o", required=True, help="output folder")
     figures.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
-    figures.add_argument("--resolution", type=int, default=36,
+    figures.add_argument("--resolution", type=integer, default=36,
                          help="grid points per axis for the elastica phase map (default 36)")
-    figures.add_argument("--eps-max", type=float, default=0.3, help="elastica phase map up to this eps (default 0.3)")
+    figures.add_argument("--eps-max", type=number, default=0.3, help="elastica phase map up to this eps (default 0.3)")
     figures.add_argument("--no-elastica", action="store_true", help="skip the (slower) elastica phase map")
     figures.add_argument("--quiet", action="store_true", help="no progress bar")
     figures.set_defaults(handler=_cmd_figures)
@@ -455,7 +469,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_run_options(run)
     run.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
-    run.add_argument("--frame-interval", type=float, default=0.1, metavar="T",
+    run.add_argument("--frame-interval", type=number, default=0.1, metavar="T",
                      help="simulated time between 3D frames in run.mcap (default 0.1)")
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     run.add_argument("--quiet", action="store_true", help="no progress bar")

@@ -160,7 +160,7 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
     ax.set_ylabel(r"$F_y R^2/B$")
     top = max(float(np.nanmax(force)) if len(force) else 1.0, 1e-9) * 1.15
     ax.set_ylim(min(0.0, float(np.nanmin(force))) if len(force) else 0.0, top)
-    ax.set_xlim(0, float(eps[-1]) if len(eps) else 1)
+    ax.set_xlim(0, max(float(eps[-1]), 1e-3) if len(eps) else 1)
     if force_unit_N:
         right = ax.secondary_yaxis("right", functions=(lambda f: f * force_unit_N, lambda n: n / force_unit_N))
         right.set_ylabel(r"$F_y$ [N]")

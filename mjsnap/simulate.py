@@ -36,6 +36,8 @@ CONE_FRACTION = 0.99
 #: (the indenter accelerates through its ramp) is several per cent of the elastic
 #: force, and a tip can skid for an instant (tests/test_simulate.py measures it).
 SETTLE_EPS = 0.01
+#: Divergence: a contact deeper than this fraction of the capsule radius (t/2).
+PENETRATION_FRACTION = 0.5
 
 
 class RunStatus(str, enum.Enum):
@@ -143,9 +145,11 @@ def _travel_time(travel: float, speed: float, ramp_time: float) -> float:
     return hi
 
 
-def _diverged(data: mujoco.MjData) -> str | None:
+def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
     if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
         return "non-finite state"
+    if data.ncon and (deepest := -float(np.min(data.contact.dist[:data.ncon]))) > penetration_limit:
+        return f"a contact penetrates {deepest:.3g} R, beyond {penetration_limit:.3g} R (half the strip's thickness)"
     for warning in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL):
         if data.warning[warning].number > 0:
             return f"MuJoCo warning {warning.name}"
@@ -193,13 +197,16 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     next_record = 0.0
     next_frame = 0.0
     tip_chord = float(layout.chords[-1])
+    # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
+    # halfway through the strip means the contact solver has lost the shell.
+    penetration_limit = PENETRATION_FRACTION * layout.capsule_radius
 
     step = 0
     while True:
         eps = min(indenter_travel(data.time, num.speed, num.ramp_time), num.eps_max)
         due = eps >= next_record - 1e-12 or step >= total_steps
         if step % CONTROL_INTERVAL == 0 or due:
-            reason = _diverged(data)  # NaN and MuJoCo's warning counters persist, so a check per interval suffices
+            reason = _diverged(data, penetration_limit)  # NaN and MuJoCo's warnings persist: a check per interval suffices
             if reason is not None:
                 status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
                 break

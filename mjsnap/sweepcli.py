@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import TextIO
 
 from . import cli
+from .cli import integer, number
 from .errors import InputError, Interrupted, OutsidePaperRangeWarning
 
 
@@ -28,14 +29,14 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     cli._add_numerics(parser)
     where = parser.add_argument_group("execution")
     where.add_argument("--db", required=True, metavar="FILE.db", help="results database (SQLite); resumed if it exists")
-    where.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, metavar="N",
+    where.add_argument("--jobs", "-j", type=integer, default=os.cpu_count() or 1, metavar="N",
                        help=f"worker processes (default: the number of cores, {os.cpu_count()})")
     where.add_argument("--executor", choices=("local", "dask"), default="local",
                        help="local process pool (default), or a Dask distributed cluster")
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="Dask scheduler, e.g. tcp://host:8786 (default with --executor dask: a LocalCluster of --jobs workers)")
     where.add_argument("--mcap", metavar="DIR", help="also write one MCAP per point into DIR")
-    where.add_argument("--frame-interval", type=float, default=0.1, metavar="T",
+    where.add_argument("--frame-interval", type=number, default=0.1, metavar="T",
                        help="simulated time between 3D frames in the MCAPs (default 0.1)")
     where.add_argument("--json", action="store_true", help="print the outcome as one JSON object")
     where.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -57,12 +58,16 @@ def _grid(args: argparse.Namespace):
     # The template's opening is replaced at every point; it only has to admit eps_max.
     template = RunParams(Opening.from_over_pi(0.99, 0.01, warn=False), cli._material(args),
                          Friction(axes["mu_i"][0], axes["mu_e"][0], cli._kinetic_ratio(args)), numerics)
-    for name, (low, high) in (("phi", PAPER_PHI_RANGE), ("psi", PAPER_PSI_RANGE)):
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
+    if not grid.points()[0]:
+        raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
+                         "at least one point with psi < phi and eps_max below its tip height")
+    for name, (low, high) in (("phi", PAPER_PHI_RANGE), ("psi", PAPER_PSI_RANGE)):   # warn once all is valid
         outside = [v for v in axes[name] if not low <= v <= high]
         if outside:
             warnings.warn(f"{name} values {', '.join(f'{v:g}' for v in outside)} are outside the paper's range "
                           f"[{low:g}, {high:g}]; results are extrapolated", OutsidePaperRangeWarning)
-    return SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
+    return grid
 
 
 def _check_execution(args: argparse.Namespace) -> None:
@@ -89,12 +94,13 @@ def execute_sweep(grid, db: Path, *, jobs: int, executor: str = "local", schedul
 
     from .output import writable_folder
     from .sweep import PointFailure, make_executor, plan, run_sweep
-    from .sweepdb import SweepWriter
+    from .sweepdb import SweepWriter, check_target
 
     runs, skipped = grid.points()
     if not runs:
         raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
                          "at least one point with psi < phi and eps_max below its tip height")
+    check_target(db)   # every refusal comes before the first file is made
     mcap_folder = writable_folder(mcap, "mcap") if mcap is not None else None
     modes: Counter = Counter()
     with SweepWriter(db) as writer:
@@ -260,6 +266,8 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
     from .compare import format_confusion_rows
     from .output import save_figure, write_json, writable_folder
 
+    if args.list < 0:
+        raise InputError("list", args.list, "list >= 0")
     chosen, comparison = _comparison(args.db, args.options, args.near)
     folder = writable_folder(args.out or Path(args.db).with_suffix("").as_posix() + "_compare", "out")
     record = {"db": args.db, "options_id": chosen.id, "options": chosen.options, **comparison.to_dict()}
@@ -344,12 +352,12 @@ def add_commands(commands) -> None:
                      "evidence; a Fig. 3a-style phase diagram."))
     compare.add_argument("db", metavar="DB")
     compare.add_argument("--options", metavar="ID", help="the option set to compare (needed if the database has several)")
-    compare.add_argument("--near", type=float, default=0.02, metavar="D",
+    compare.add_argument("--near", type=number, default=0.02, metavar="D",
                          help="points closer than D (in Ψ/π, Φ/π) to a linear boundary are 'near' (default 0.02)")
     compare.add_argument("--out", "-o", metavar="DIR", help="where to write comparison.json and the figure "
                                                             "(default: DB's name + _compare)")
     compare.add_argument("--format", choices=("png", "svg", "pdf"), default="png")
-    compare.add_argument("--list", type=int, default=20, metavar="N", help="disagreements to print (default 20)")
+    compare.add_argument("--list", type=integer, default=20, metavar="N", help="disagreements to print (default 20)")
     compare.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
     compare.set_defaults(handler=cmd_compare)
 
@@ -360,7 +368,7 @@ def add_commands(commands) -> None:
                      "about 7 min on 2 cores; --quick a coarse one in well under 2 min."))
     paper.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     paper.add_argument("--quick", action="store_true", help="coarse grids (CI runs this)")
-    paper.add_argument("--jobs", "-j", type=int, default=os.cpu_count() or 1, metavar="N",
+    paper.add_argument("--jobs", "-j", type=integer, default=os.cpu_count() or 1, metavar="N",
                        help=f"worker processes (default {os.cpu_count()})")
     paper.add_argument("--quiet", action="store_true", help="no progress bars")
     paper.set_defaults(handler=cmd_paper)

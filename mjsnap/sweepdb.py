@@ -6,6 +6,7 @@
 - A point's row is keyed by ``grid.point_key`` (every parameter and the versions), and
   belongs to an *option set* (every run option but the grid coordinates).  Rows from
   different option sets are never mixed silently: readers pick one (``option_sets``).
+- WAL while a sweep writes (readers never block it), a single plain file when it is done.
 - One sweep writes a database at a time: ``writer`` takes an exclusive ``flock`` on the
   file (released by the kernel even if the process is killed); a second sweep is refused.
   Readers (export, compare) need no lock: WAL lets them read while a sweep writes.
@@ -125,6 +126,19 @@ def _create_or_open(path: Path) -> sqlite3.Connection:
     return connection
 
 
+def check_target(path: str | Path) -> None:
+    """Refuse, before anything is written anywhere, a --db that exists and is not a usable mjsnap database."""
+    path = Path(path)
+    if path.is_dir():
+        raise _refuse(path, "a database file (this is a folder)")
+    if path.is_file() and path.stat().st_size > 0:
+        connection = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        try:
+            _check(connection, path)
+        finally:
+            connection.close()
+
+
 class SweepWriter:
     """The one writer of a database during a sweep.  Use as a context manager."""
 
@@ -156,6 +170,10 @@ class SweepWriter:
         self.close()
 
     def close(self) -> None:
+        with contextlib.suppress(sqlite3.Error):
+            # At rest the database is one plain file: readers then make no -wal/-shm files beside it.
+            # (If a reader has it open this fails harmlessly and the file stays in WAL mode.)
+            self.connection.execute("PRAGMA journal_mode = DELETE")
         with contextlib.suppress(sqlite3.Error):
             self.connection.close()
         os.close(self._lock)  # releases the flock

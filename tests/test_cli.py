@@ -66,31 +66,7 @@ def test_elastica_json_contract(capsys):
     assert slope == pytest.approx(out["linear"]["force_slope"], rel=0.05)
 
 
-BAD_INPUTS = [
-    (["theory", "--phi", "0.2", "--psi", "0.3"], "psi"),          # Φ̃ ≤ Ψ̃
-    (["theory", "--phi", "0.3", "--psi", "0.3"], "psi"),
-    (["theory", "--phi", "1.0", "--psi", "0.1"], "phi"),          # Φ̃ ≥ 1
-    (["theory", "--phi", "0.7", "--psi", "0"], "psi"),            # Ψ̃ ≤ 0
-    (["theory", "--phi", "0.7", "--psi", "-0.1"], "psi"),
-    (["theory", "--phi", "0.7", "--psi", "0.1", "--mu-i", "-0.1"], "mu_i"),
-    (["elastica", "--phi", "0.7", "--psi", "0.1", "--mu-e", "-1"], "mu_e"),
-    (["elastica", "--phi", "0.7", "--psi", "0.1", "--eps-max", "0"], "eps_max"),
-    (["elastica", "--phi", "0.7", "--psi", "0.1", "--eps-max", "-0.1"], "eps_max"),
-    (["elastica", "--phi", "0.6", "--psi", "0.35", "--eps-max", "0.77"], "eps_max"),   # beyond Y/R ≈ 0.763
-    (["theory", "--phi", "abc", "--psi", "0.1"], "phi"),
-    (["theory", "--phi", "0.7", "--psi", "12furlongs"], "psi"),
-    (["theory", "--phi", "0.7", "--psi", "0.1", "--mu-i", "lots"], "mu-i"),
-]
-
-
-@pytest.mark.parametrize("args, parameter", BAD_INPUTS)
-def test_bad_input_is_one_line_with_exit_2(args, parameter):
-    result = run(*args)
-    assert result.returncode == 2
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1, result.stderr
-    assert "Traceback" not in result.stderr and parameter in lines[0]
-    assert result.stdout == ""
+# Bad input for every subcommand: tests/test_bad_input.py.
 
 
 def test_outside_paper_range_warns_but_runs():
@@ -114,34 +90,3 @@ def test_figures_in_svg(tmp_path):
     assert main(["figures", "--out", str(tmp_path), "--format", "svg", "--no-elastica", "--quiet"]) == 0
     text = (tmp_path / "fig3a_linear_phase.svg").read_text()
     assert text.lstrip().startswith("<?xml") and "<svg" in text
-
-
-RUN_BAD = [
-    (["--phi", "0.3", "--psi", "0.5"], "psi"),
-    (["--phi", "0.75", "--psi", "0.15", "--segments", "7"], "segments"),
-    (["--phi", "0.75", "--psi", "0.15", "--speed", "-1"], "speed"),
-    (["--phi", "0.75", "--psi", "0.15", "--timestep", "0"], "timestep"),
-    (["--phi", "0.75", "--psi", "0.15", "--eps-max", "2"], "eps_max"),
-    (["--phi", "0.75", "--psi", "0.15", "--mu-e", "-0.1"], "mu_e"),
-    (["--phi", "inf", "--psi", "0.15"], "phi"),
-    (["--psi", "0.15"], "geometry"),
-    (["--phi", "0.75", "--psi", "0.15", "--kinetic-ratio", "1.5"], "kinetic_ratio"),
-    (["--length-mm", "40", "--mouth-mm", "25"], "W"),
-]
-
-
-@pytest.mark.parametrize("args, parameter", RUN_BAD, ids=[p for _, p in RUN_BAD])
-def test_run_bad_input_is_one_line_exit_2_and_leaves_no_folder(tmp_path, args, parameter):
-    out = tmp_path / "out"
-    result = run("run", *args, "--out", str(out), "--quiet")
-    assert result.returncode == 2
-    assert result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
-    assert result.stderr.startswith("mjsnap run: error: ") and parameter in result.stderr
-    assert not out.exists()
-
-
-def test_run_refuses_an_unwritable_out(tmp_path):
-    blocker = tmp_path / "file"
-    blocker.write_text("x")
-    result = run("run", "--phi", "0.75", "--psi", "0.15", "--out", str(blocker / "sub"), "--quiet")
-    assert result.returncode == 2 and "out" in result.stderr and result.stderr.count("\n") == 1

@@ -14,9 +14,9 @@ from mjsnap.classify import classify
 from mjsnap.compare import compare
 from mjsnap.errors import InputError
 from mjsnap.grid import SweepGrid, parse_axis
-from mjsnap.params import Friction, Numerics, RunParams
+from mjsnap.params import Numerics, RunParams
 from mjsnap.simulate import simulate
-from mjsnap.sweep import InProcess, make_executor, plan, run_sweep
+from mjsnap.sweep import InProcess, plan, run_sweep
 from mjsnap.sweepcli import execute_sweep
 from mjsnap.sweepdb import SweepWriter, choose_option_set, open_existing, points
 from mjsnap.theory.geometry import Opening

@@ -255,6 +255,8 @@ class ElasticaPath:
     states: tuple[ElasticaState, ...]
     status: PathStatus
     message: str
+    #: max |residual| of the last Newton attempt: the failed one if the path did not converge
+    last_residual: float = 0.0
 
     @property
     def eps(self) -> np.ndarray:
@@ -309,9 +311,11 @@ def follow_path(opening: Opening, eps_max: float, *, points: int = 31, nodes: in
         state = _continue(opening, grid, states, float(eps))
         if not state.converged:
             return ElasticaPath(opening, grid, states, PathStatus.NOT_CONVERGED,
-                                f"{_PATH_MESSAGES[PathStatus.NOT_CONVERGED]} at eps = {eps:.4g}")
+                                f"{_PATH_MESSAGES[PathStatus.NOT_CONVERGED]} at eps = {eps:.4g} (last residual "
+                                f"{state.residual:.3g}, tolerance {RESIDUAL_TOLERANCE:g})", state.residual)
         states = states + (state,)
         if _contact_lost(state):
             return ElasticaPath(opening, grid, states, PathStatus.CONTACT_LOST,
                                 f"{_PATH_MESSAGES[PathStatus.CONTACT_LOST]} at eps = {eps:.4g}")
-    return ElasticaPath(opening, grid, states, PathStatus.COMPLETE, _PATH_MESSAGES[PathStatus.COMPLETE])
+    return ElasticaPath(opening, grid, states, PathStatus.COMPLETE, _PATH_MESSAGES[PathStatus.COMPLETE],
+                        states[-1].residual)

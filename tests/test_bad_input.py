@@ -1,0 +1,199 @@
+"""Bad input, across every subcommand: exit 2, one line naming the parameter, the value and what is
+allowed, no traceback, nothing written.  Then a fuzz test of the validation behind it."""
+
+import math
+import os
+import sqlite3
+import subprocess
+import sys
+from argparse import Namespace
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mjsnap import cli
+from mjsnap.errors import InputError
+from mjsnap.grid import parse_axis
+from mjsnap.sweepdb import SweepWriter
+
+GEOMETRY = ["--phi", "0.75", "--psi", "0.15"]
+GRID = ["--phi", "0.6,0.75", "--psi", "0.15"]
+
+#: (arguments, the parameter the message must name, the value it must quote or None).
+#: {tmp} is a fresh folder holding the fixtures made by ``fixtures``; {db} a valid sweep database.
+BAD = [
+    # angles out of range or in the wrong order, non-numbers, NaN, inf
+    (["theory", "--phi", "0.2", "--psi", "0.3"], "psi", "0.3"),
+    (["theory", "--phi", "0.3", "--psi", "0.3"], "psi", "0.3"),
+    (["theory", "--phi", "1.0", "--psi", "0.1"], "phi", "1.0"),
+    (["theory", "--phi", "0.7", "--psi", "0"], "psi", "0"),
+    (["theory", "--phi", "0.7", "--psi", "-0.1"], "psi", "-0.1"),
+    (["theory", "--phi", "abc", "--psi", "0.1"], "phi", "abc"),
+    (["theory", "--phi", "0.7", "--psi", "12furlongs"], "psi", "12furlongs"),
+    (["theory", "--phi", "nan", "--psi", "0.1"], "phi", "nan"),
+    (["run", "--phi", "inf", "--psi", "0.15", "--out", "{tmp}/out"], "phi", "inf"),
+    (["run", "--phi", "0.3", "--psi", "0.5", "--out", "{tmp}/out"], "psi", "0.5"),
+    (["run", "--psi", "0.15", "--out", "{tmp}/out"], "geometry", "None"),
+    (["run", "--length-mm", "40", "--mouth-mm", "25", "--out", "{tmp}/out"], "W", "0.025"),
+    # friction
+    (["theory", *GEOMETRY, "--mu-i", "-0.1"], "mu_i", "-0.1"),
+    (["theory", *GEOMETRY, "--mu-i", "lots"], "mu-i", "lots"),
+    (["elastica", *GEOMETRY, "--mu-e", "-1"], "mu_e", "-1"),
+    (["canonical", "--mu-i", "nan"], "mu_i", "nan"),
+    (["run", *GEOMETRY, "--mu-e", "-0.1", "--out", "{tmp}/out"], "mu_e", "-0.1"),
+    (["run", *GEOMETRY, "--kinetic-ratio", "1.5", "--out", "{tmp}/out"], "kinetic_ratio", "1.5"),
+    (["sweep", *GRID, "--mu-i", "0.1,-0.2", "--db", "{tmp}/new.db"], "mu_i", "-0.2"),
+    # discretisation, loading and ε_max
+    (["run", *GEOMETRY, "--segments", "7", "--out", "{tmp}/out"], "segments", "7"),
+    (["run", *GEOMETRY, "--segments", "4", "--out", "{tmp}/out"], "segments", "4"),
+    (["model", *GEOMETRY, "--segments", "x", "-o", "{tmp}/m.xml"], "segments", "x"),
+    (["run", *GEOMETRY, "--speed", "0", "--out", "{tmp}/out"], "speed", "0"),
+    (["run", *GEOMETRY, "--speed", "-1", "--out", "{tmp}/out"], "speed", "-1"),
+    (["run", *GEOMETRY, "--timestep", "0", "--out", "{tmp}/out"], "timestep", "0"),
+    (["run", *GEOMETRY, "--timestep=-1e-3", "--out", "{tmp}/out"], "timestep", "-0.001"),
+    (["run", *GEOMETRY, "--timestep", "0.1", "--out", "{tmp}/out"], "timestep", "0.1"),
+    (["run", *GEOMETRY, "--eps-max", "2", "--out", "{tmp}/out"], "eps_max", "2"),
+    (["elastica", "--phi", "0.6", "--psi", "0.35", "--eps-max", "0.77"], "eps_max", "0.77"),  # Y/R ≈ 0.763
+    (["elastica", *GEOMETRY, "--eps-max", "0"], "eps_max", "0"),
+    (["elastica", *GEOMETRY, "--points", "1"], "points", "1"),
+    (["run", *GEOMETRY, "--frame-interval", "0", "--out", "{tmp}/out"], "frame_interval", "0"),
+    (["figures", "--out", "{tmp}/figs", "--resolution", "2"], "resolution", "2"),
+    (["sweep", *GRID, "--eps-max", "0", "--db", "{tmp}/new.db"], "eps_max", "0"),
+    # grid specs and execution
+    (["sweep", "--phi", "0.5:0.4:x", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "0.5:0.4:x"),
+    (["sweep", "--phi", "0.6:0.9:0", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "0.6:0.9:0"),
+    (["sweep", "--phi", "0.9:0.6:3", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "0.9:0.6:3"),
+    (["sweep", "--phi", "0.6,1.2", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "1.2"),
+    (["sweep", "--phi", "0.6", "--psi", "0.1:nan:3", "--db", "{tmp}/new.db"], "psi", "0.1:nan:3"),
+    (["sweep", "--phi", "0.3", "--psi", "0.35", "--db", "{tmp}/new.db"], "grid", "0.3"),
+    (["sweep", *GRID, "--jobs", "0", "--db", "{tmp}/new.db"], "jobs", "0"),
+    (["sweep", *GRID, "--scheduler", "tcp://x:1", "--db", "{tmp}/new.db"], "scheduler", "tcp://x:1"),
+    (["sweep", *GRID, "--executor", "slurm", "--db", "{tmp}/new.db"], "executor", "slurm"),
+    # unwritable outputs
+    (["run", *GEOMETRY, "--out", "{tmp}/blocker/sub"], "out", "blocker/sub"),
+    (["model", *GEOMETRY, "-o", "{tmp}/blocker/m.xml"], "output", "blocker"),
+    (["figures", "--out", "{tmp}/blocker/figs", "--no-elastica"], "out", "blocker/figs"),
+    (["paper", "--out", "{tmp}/blocker/paper", "--quick"], "out", "blocker/paper"),
+    (["sweep", *GRID, "--db", "{tmp}/blocker/s.db"], "db", "blocker/s.db"),
+    (["sweep", *GRID, "--db", "{db}", "--mcap", "{tmp}/blocker/m"], "mcap", "blocker/m"),
+    (["export", "{db}", "--csv", "{tmp}/blocker/p.csv"], "csv", "blocker"),
+    # databases that are not mjsnap's, or not this version's
+    (["sweep", *GRID, "--db", "{tmp}/text.db"], "db", "text.db"),
+    (["sweep", *GRID, "--db", "{tmp}/foreign.db"], "db", "foreign.db"),
+    (["sweep", *GRID, "--db", "{tmp}/future.db"], "db", "future.db"),
+    (["sweep", *GRID, "--db", "{tmp}"], "db", "{tmp}"),
+    (["export", "{tmp}/text.db", "--csv", "{tmp}/p.csv"], "db", "text.db"),
+    (["export", "{tmp}/missing.db", "--csv", "{tmp}/p.csv"], "db", "missing.db"),
+    (["compare", "{tmp}/future.db"], "db", "future.db"),
+    (["compare", "{tmp}/foreign.db"], "db", "foreign.db"),
+    (["compare", "{db}", "--options", "nosuchset"], "options", "nosuchset"),
+    (["compare", "{db}", "--near", "-1"], "near", "-1"),
+    # MCAP files that are truncated or not MCAP at all
+    (["inspect", "{tmp}/text.db"], "mcap", "text.db"),
+    (["inspect", "{tmp}/truncated.mcap"], "mcap", "truncated.mcap"),
+    (["inspect", "{tmp}/missing.mcap"], "mcap", "missing.mcap"),
+    (["paper", "--out", "{tmp}/p", "--jobs", "0"], "jobs", "0"),
+]
+
+
+@pytest.fixture(scope="module")
+def fixtures(tmp_path_factory):
+    """A folder of bad files (made once), and a valid one-point sweep database."""
+    root = tmp_path_factory.mktemp("fixtures")
+    (root / "blocker").write_text("a file where a folder is wanted")
+    (root / "text.db").write_text("not a database\n" * 20)
+    with sqlite3.connect(root / "foreign.db") as connection:
+        connection.execute("CREATE TABLE t (x)")
+    with SweepWriter(root / "future.db") as writer:
+        writer.connection.execute("PRAGMA user_version = 99")
+    done = subprocess.run([sys.executable, "-m", "mjsnap.cli", "sweep", "--phi", "0.75", "--psi", "0.15",
+                           "--eps-max", "0.02", "--db", str(root / "valid.db"), "--jobs", "1", "--quiet"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    run = subprocess.run([sys.executable, "-m", "mjsnap.cli", "run", "--phi", "0.75", "--psi", "0.15", "--eps-max",
+                          "0.02", "--out", str(root / "run"), "--quiet"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    data = (root / "run" / "run.mcap").read_bytes()
+    (root / "truncated.mcap").write_bytes(data[: len(data) // 2])
+    return root
+
+
+def _listing(folder: Path) -> dict[str, tuple[int, int]]:
+    return {str(p.relative_to(folder)): (p.stat().st_size, p.stat().st_mtime_ns)
+            for p in sorted(folder.rglob("*"))}
+
+
+def test_the_table_is_broad():
+    assert len(BAD) >= 25
+    assert {args[0] for args, _, _ in BAD} == {"theory", "elastica", "canonical", "figures", "model", "run", "sweep",
+                                               "export", "compare", "inspect", "paper"}
+
+
+@pytest.mark.parametrize("args, parameter, value", BAD, ids=[f"{a[0]}-{p}-{k}" for k, (a, p, _) in enumerate(BAD)])
+def test_bad_input_is_one_line_exit_2_and_writes_nothing(fixtures, args, parameter, value):
+    tmp = str(fixtures)
+    argv = [a.replace("{tmp}", tmp).replace("{db}", str(fixtures / "valid.db")) for a in args]
+    before = _listing(fixtures)
+    done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *argv, "--quiet"] if args[0] in ("run", "figures", "paper", "sweep")
+                          else [sys.executable, "-m", "mjsnap.cli", *argv], capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "PYTHONWARNINGS": "ignore"})
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1, done.stderr
+    line = lines[0]
+    assert "Traceback" not in done.stderr and done.stdout == ""
+    assert line.startswith(f"mjsnap {args[0]}: error: ")
+    assert parameter in line and value.replace("{tmp}", tmp) in line
+    assert "not allowed" in line or "choose from" in line
+    assert _listing(fixtures) == before
+
+
+# ----------------------------------------------------------------------------- fuzz
+
+_ANY_NUMBER = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10, 10).map(float),
+                        st.sampled_from([0.0, -0.0, 1e-300, 5e-3, 0.02, 0.3, 0.75, 0.15]))
+
+
+def _namespace(phi, psi, mu_i, mu_e, segments, timestep, speed, eps_max, thickness) -> Namespace:
+    return Namespace(phi=str(phi), psi=str(psi), length_mm=None, mouth_mm=None, radius_mm=19.0,
+                     thickness_mm=thickness, width_mm=9.0, youngs_gpa=2.2, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=0.8,
+                     no_kinetic=False, segments=segments, timestep=timestep, speed=speed, eps_max=eps_max)
+
+
+@settings(max_examples=400, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(phi=_ANY_NUMBER, psi=_ANY_NUMBER, mu_i=_ANY_NUMBER, mu_e=_ANY_NUMBER,
+       segments=st.integers(-5, 200), timestep=_ANY_NUMBER, speed=_ANY_NUMBER, eps_max=_ANY_NUMBER,
+       thickness=_ANY_NUMBER)
+def test_run_parameters_either_validate_or_raise_the_documented_error(phi, psi, mu_i, mu_e, segments, timestep, speed,
+                                                                      eps_max, thickness):
+    import warnings
+
+    args = _namespace(phi, psi, mu_i, mu_e, segments, timestep, speed, eps_max, thickness)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            params = cli._run_params(args)
+        except InputError as error:
+            assert error.parameter and str(error).count("\n") == 0 and "is not allowed" in str(error)
+            return
+    # Whatever validated is a model the simulator can take: every number finite, in its range.
+    o, n, f = params.opening, params.numerics, params.friction
+    assert 0 < o.psi < o.phi < math.pi
+    assert 0 < n.eps_max < o.tip_height
+    assert 0 < n.timestep <= 5e-3 and n.speed > 0 and n.segments >= 8 and n.segments % 2 == 0
+    assert math.isfinite(f.mu_i) and f.mu_i >= 0 and math.isfinite(f.mu_e) and f.mu_e >= 0
+    assert 0 < params.material.thickness < 0.2 * params.material.radius
+
+
+@settings(max_examples=400, deadline=None)
+@given(st.one_of(st.text(max_size=20), st.builds(lambda a, b, c: f"{a}:{b}:{c}", _ANY_NUMBER, _ANY_NUMBER,
+                                                 st.integers(-3, 50))))
+def test_grid_specs_either_parse_to_finite_values_or_raise_the_documented_error(text):
+    try:
+        values = parse_axis(text, "phi")
+    except InputError as error:
+        assert error.parameter == "phi" and "is not allowed" in str(error)
+        return
+    assert values and all(math.isfinite(v) for v in values) and len(set(values)) == len(values)
