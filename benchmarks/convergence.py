@@ -7,7 +7,9 @@ where the indenter touches the shell at its tips in both runs.  (At large Φ the
 shell's side reaches the indenter and the contact then jumps from vertex to
 vertex of the polygon; the ε of each jump moves with N, a discretisation event
 rather than a smooth error.)  Also the slip onset at (0.78, 0.20), μ_i = 0.2,
-μ_e = 5 (pitfall 4) for the time step, speed and N.
+μ_e = 5 (pitfall 4) for every change, and at (0.80, 0.15), μ_i = 0.18, thin strip, where the
+margin η_i − μ_i is smallest, for the loading ramp: a ramp of 5 time units let the forming
+contacts' inertia push the tip onto its cone at ε = 0.01 there; 10 is converged.
 
     python benchmarks/convergence.py            # about 1 min on one core
 """
@@ -19,7 +21,7 @@ import dataclasses
 import numpy as np
 
 from mjsnap.classify import classify
-from mjsnap.params import Friction, Numerics, RunParams
+from mjsnap.params import Friction, Material, Numerics, RunParams
 from mjsnap.simulate import simulate
 from mjsnap.theory.geometry import Opening
 
@@ -67,6 +69,12 @@ def main() -> None:
     for label, numerics in {"shipped": base, **variants(base)}.items():
         result = classify(simulate(RunParams(onset_point, friction=Friction(0.2, 5.0), numerics=numerics)))
         print(f"  {label:<28} eps_first_slip = {result.eps_first_slip:.4f}")
+    print("\nslip onset at (0.80, 0.15), mu_i = 0.18, mu_e = 5, t/R = 0.0026 (elastica: 0.0595)")
+    near = Opening.from_over_pi(0.80, 0.15)
+    for ramp in (base.ramp_time / 2, base.ramp_time, 2 * base.ramp_time):
+        params = RunParams(near, Material(thickness=0.05e-3), Friction(0.18, 5.0),
+                           dataclasses.replace(base, ramp_time=ramp))
+        print(f"  ramp {ramp:<5g} eps_first_slip = {classify(simulate(params)).eps_first_slip:.4f}")
 
 
 if __name__ == "__main__":

@@ -77,7 +77,7 @@ class Numerics:
     segments: int = 60
     timestep: float = 2e-3
     speed: float = 0.02
-    ramp_time: float = 5.0
+    ramp_time: float = 10.0
     eps_max: float = 0.3
     armature: float = 1e-4
     damping: float = 0.02

@@ -36,3 +36,27 @@ def shipped():
 def test_refining_a_setting_changes_the_force_less_than_the_bound(shipped, change, bound):
     refined = force(dataclasses.replace(Numerics(), **change))
     assert np.abs(refined / shipped - 1).max() < bound
+
+
+def test_slip_onset_near_a_boundary_is_converged_in_the_loading_ramp():
+    """(Φ̃, Ψ̃) = (0.80, 0.15), corners held, μ_i = 0.2, thin strip: η_i = 0.16 at ε → 0, so the tip holds
+    until the nonlinear η_i reaches μ_i at ε* = 0.1198 (elastica).  While the contacts form, inertia adds to
+    F_t/F_n; too short a ramp (5 time units) pushed the tip onto its cone at ε < 0.01, and kinetic friction
+    (0.16 < η_i) then kept it sliding: a slip at ε = 0.01 that the quasi-static problem does not have.
+    """
+    from mjsnap.classify import classify
+    from mjsnap.params import Material
+    from mjsnap.theory.elastica import follow_path
+    from mjsnap.theory.onset import find_slip_onset
+
+    opening = Opening.from_over_pi(0.80, 0.15)
+    expected = find_slip_onset(follow_path(opening, 0.2), 0.2, 5.0).eps
+
+    def onset(ramp_time):
+        params = RunParams(opening, Material(thickness=0.05e-3), Friction(0.2, 5.0),
+                           dataclasses.replace(Numerics(), ramp_time=ramp_time, eps_max=0.2))
+        return classify(simulate(params)).eps_first_slip
+
+    shipped_ramp = Numerics().ramp_time
+    assert onset(shipped_ramp) == pytest.approx(onset(2 * shipped_ramp), abs=0.005)
+    assert onset(shipped_ramp) == pytest.approx(expected, abs=0.012)   # the detector lags by a few records

@@ -4,7 +4,7 @@ The same problem as mjsnap's with corners held (μ_e = 5) and a sticky indenter 
 a naturally curved rod of radius R = 1 and half angle Φ, bending stiffness B = 1 and linear
 density 1 (so the units of length, force and time are mjsnap's), held at the two corner points
 (±sin Ψ, 0) and pressed at its tips by a flat indenter that moves down with mjsnap's loading
-ramp (speed 0.02, smoothed over 5 time units).
+ramp (speed 0.02, smoothed over the same ramp time).
 
 The rod (PyElastica's documented practice):
 - ``CosseratRod.straight_rod`` given the arc's node positions and directors, then
@@ -33,6 +33,7 @@ import elastica as ea
 import numpy as np
 from elastica.rod.cosserat_rod import _compute_bending_twist_strains
 
+from mjsnap.params import Numerics
 from mjsnap.simulate import indenter_travel
 
 
@@ -45,7 +46,7 @@ class PeerSettings:
     contact_stiffness: float = 1e4
     friction: float = 5.0
     speed: float = 0.02
-    ramp_time: float = 5.0
+    ramp_time: float = Numerics().ramp_time   # mjsnap's loading, exactly
 
 
 @dataclass(frozen=True)
