@@ -93,7 +93,7 @@ def execute_sweep(grid, db: Path, *, jobs: int, executor: str = "local", schedul
     from collections import Counter
 
     from .output import writable_folder
-    from .sweep import PointFailure, make_executor, plan, run_sweep
+    from .sweep import InProcess, PointFailure, make_executor, plan, run_sweep
     from .sweepdb import SweepWriter, check_target
 
     runs, skipped = grid.points()
@@ -113,23 +113,11 @@ def execute_sweep(grid, db: Path, *, jobs: int, executor: str = "local", schedul
                     bar.set_postfix_str(", ".join(f"{k} {v}" for k, v in sorted(modes.items())), refresh=False)
                 bar.update(1)
 
-            outcome = run_sweep(writer, sweep, make_executor(executor, jobs=min(jobs, max(len(sweep.tasks), 1)),
-                                                             scheduler=scheduler) if sweep.tasks else _Nothing(),
-                                on_point)
+            # No more workers than points; nothing left to run needs no workers at all.
+            runner = (make_executor(executor, jobs=min(jobs, len(sweep.tasks)), scheduler=scheduler)
+                      if sweep.tasks else InProcess())
+            outcome = run_sweep(writer, sweep, runner, on_point)
     return sweep, outcome, dict(modes)
-
-
-class _Nothing:
-    """The executor of a sweep with nothing left to run."""
-
-    def results(self, tasks):
-        return iter(())
-
-    def drain(self):
-        return iter(())
-
-    def close(self) -> None:
-        pass
 
 
 def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
