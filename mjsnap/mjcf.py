@@ -21,8 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import InputError
 from .params import RunParams
+from .partition import corner_centred_partition
 
 #: Geom names the measurement code looks up.
 INDENTER_LEFT, INDENTER_RIGHT = "indenter_left", "indenter_right"
@@ -39,29 +39,6 @@ def _f(x: float) -> str:
 
 def _v(*xs: float) -> str:
     return " ".join(_f(x) for x in xs)
-
-
-def corner_centred_partition(phi: float, psi: float, links_per_side: int) -> tuple[float, ...]:
-    """Arc angles of one side's links, middle outward, with the corner at a link's middle.
-
-    A pin on a polygon vertex touches two capsules at one point, and MuJoCo then
-    splits the corner force between two contacts arbitrarily; at a link's middle
-    there is one contact on a straight chord.  The corner link has the nominal
-    angle h = Φ/n (or spans the middle when Ψ < h); the links inside and outside
-    it share their arcs equally.
-    """
-    nominal = phi / links_per_side
-    inner_arc = psi - 0.5 * nominal
-    if inner_arc < 0.5 * nominal:
-        inner_links, corner = 0, 2.0 * psi
-    else:
-        inner_links, corner = max(1, int(round(inner_arc / nominal))), nominal
-    outer_links = links_per_side - 1 - inner_links
-    outer_arc = phi - psi - 0.5 * corner
-    if outer_links < 1 or outer_arc <= 0:
-        raise InputError("segments", 2 * links_per_side, "enough segments to put links on both sides of the corner")
-    inner = [(psi - 0.5 * corner) / inner_links] * inner_links if inner_links else []
-    return tuple(inner + [corner] + [outer_arc / outer_links] * outer_links)
 
 
 @dataclass(frozen=True)

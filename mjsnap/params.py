@@ -10,6 +10,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 from .errors import InputError
+from .partition import corner_centred_partition
 from .theory.geometry import Opening, validate_eps_max, validate_friction
 
 
@@ -99,6 +100,10 @@ class Numerics:
             raise InputError("timestep", self.timestep, "timestep <= 5e-3 (explicit joint springs go unstable)")
 
 
+#: The longest run accepted: 2e7 steps is about half an hour at this machine's 11k steps/s.
+MAX_STEPS = 2e7
+
+
 @dataclass(frozen=True)
 class RunParams:
     """Everything that defines one run."""
@@ -110,6 +115,22 @@ class RunParams:
 
     def __post_init__(self) -> None:
         validate_eps_max(self.numerics.eps_max, self.opening)
+        corner_centred_partition(self.opening.phi, self.opening.psi, self.numerics.segments // 2)  # raises if N is too few
+        self._check_length()
+
+    def _check_length(self) -> None:
+        """Refuse a run that would take more than MAX_STEPS steps (a tiny speed is valid but never ends)."""
+        n = self.numerics
+        ramp_steps = 0.5 * n.ramp_time / n.timestep
+        if ramp_steps > MAX_STEPS:
+            raise InputError("ramp_time", n.ramp_time, f"ramp_time <= {2 * MAX_STEPS * n.timestep:.3g} "
+                                                       f"(at most {MAX_STEPS:.0e} steps a run)")
+        steps = n.eps_max / n.speed / n.timestep + ramp_steps
+        if steps > MAX_STEPS:
+            slowest = n.eps_max / ((MAX_STEPS - ramp_steps) * n.timestep)
+            raise InputError("speed", n.speed, f"speed >= {slowest:.3g} with eps_max = {n.eps_max:g} and timestep = "
+                                               f"{n.timestep:g} (the run would take {steps:.2g} steps; at most "
+                                               f"{MAX_STEPS:.0e})")
 
     @classmethod
     def from_si(cls, *, length: float, mouth_half_width: float, material: Material = Material(),

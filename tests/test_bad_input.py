@@ -55,6 +55,7 @@ BAD = [
     (["run", *GEOMETRY, "--timestep=-1e-3", "--out", "{tmp}/out"], "timestep", "-0.001"),
     (["run", *GEOMETRY, "--timestep", "0.1", "--out", "{tmp}/out"], "timestep", "0.1"),
     (["run", *GEOMETRY, "--eps-max", "2", "--out", "{tmp}/out"], "eps_max", "2"),
+    (["run", *GEOMETRY, "--speed", "1e-9", "--out", "{tmp}/out"], "speed", "1e-09"),     # would never end
     (["elastica", "--phi", "0.6", "--psi", "0.35", "--eps-max", "0.77"], "eps_max", "0.77"),  # Y/R ≈ 0.763
     (["elastica", *GEOMETRY, "--eps-max", "0"], "eps_max", "0"),
     (["elastica", *GEOMETRY, "--points", "1"], "points", "1"),
@@ -197,3 +198,31 @@ def test_grid_specs_either_parse_to_finite_values_or_raise_the_documented_error(
         assert error.parameter == "phi" and "is not allowed" in str(error)
         return
     assert values and all(math.isfinite(v) for v in values) and len(set(values)) == len(values)
+
+
+# Wide but plausible values (the test above covers the bad ones): some combinations are still refused
+# (psi >= phi, eps_max above the tips); the rest must run.  Speeds and steps are kept large enough for
+# short runs: a valid but tiny speed is a run of hours (bounded by params.MAX_STEPS, not by a test).
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(phi=st.floats(0.3, 0.98), psi=st.floats(0.02, 0.6), mu_i=st.floats(0.0, 3.0), mu_e=st.floats(0.0, 3.0),
+       segments=st.integers(4, 20).map(lambda k: 2 * k), timestep=st.floats(1e-3, 5e-3),
+       speed=st.floats(0.01, 1.0), thickness=st.floats(0.05, 3.0))
+def test_random_parameters_either_run_to_a_status_or_raise_the_documented_error(phi, psi, mu_i, mu_e, segments,
+                                                                                timestep, speed, thickness):
+    """Whatever validates must also run: a short indentation ends with a status, never an exception."""
+    import warnings
+
+    from mjsnap.classify import classify
+    from mjsnap.simulate import RunStatus, simulate
+
+    args = _namespace(phi, psi, mu_i, mu_e, segments, timestep, speed, 0.004, thickness)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            params = cli._run_params(args)
+        except InputError:
+            return
+        run = simulate(params)
+    assert run.status in tuple(RunStatus) and run.message
+    result = classify(run)
+    assert (result.mode is None) == (run.status is RunStatus.DIVERGED)

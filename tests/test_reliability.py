@@ -24,8 +24,10 @@ from mjsnap.simulate import RunStatus, simulate
 from mjsnap.sweepcli import execute_sweep
 from mjsnap.theory.geometry import Opening
 
-#: Eight short points (to ε = 0.1, ~0.3 s each): long enough to be killed mid-sweep.
-SWEEP = ["sweep", "--phi", "0.6:0.9:4", "--psi", "0.15,0.3", "--eps-max", "0.1", "--quiet"]
+#: Sixteen short points (to ε = 0.1, ~0.35 s each, ~3 s on 2 workers): long enough to be stopped mid-sweep
+#: even on a loaded machine.
+SWEEP = ["sweep", "--phi", "0.6:0.9:8", "--psi", "0.15,0.3", "--eps-max", "0.1", "--quiet"]
+POINTS = 16
 MACHINE_COLUMNS = ("wall_s", "finished_at")
 
 
@@ -81,7 +83,7 @@ def reference(tmp_path_factory):
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     rows = stored(db)
-    assert len(rows) == 8
+    assert len(rows) == POINTS
     return rows
 
 
@@ -93,7 +95,7 @@ def test_a_sweep_killed_three_times_loses_nothing_and_repeats_nothing(reference,
         before = count(db)
         process = start(db)
         wait_for_points(db, before + 1, process)   # the sweep is under way ...
-        time.sleep(chance.uniform(0.0, 0.3))       # ... then a random moment, points ~0.3 s each, two in flight
+        time.sleep(chance.uniform(0.0, 0.5))       # ... then a random moment, points ~0.35 s each, two in flight
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGKILL)
             kills += 1
@@ -105,7 +107,7 @@ def test_a_sweep_killed_three_times_loses_nothing_and_repeats_nothing(reference,
             assert row == reference[key]
     assert kills == 3
     print(f"points committed after each kill: {committed}")
-    assert all(0 < c < 8 for c in committed)    # every kill landed mid-sweep, with work in flight
+    assert all(0 < c < POINTS for c in committed)    # every kill landed mid-sweep, with work in flight
     done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *SWEEP, "--db", str(db), "--jobs", "2", "--json"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
@@ -122,8 +124,8 @@ def test_ctrl_c_stops_gracefully_commits_and_says_how_to_resume(reference, tmp_p
     message = stderr.strip().splitlines()[-1]
     assert "interrupted" in message and "run the same command again to resume" in message
     rows = stored(db)
-    assert f"{len(rows)} of 8 points" in message
-    assert 1 <= len(rows) < 8 and all(row == reference[key] for key, row in rows.items())
+    assert f"{len(rows)} of {POINTS} points" in message
+    assert 1 <= len(rows) < POINTS and all(row == reference[key] for key, row in rows.items())
     assert holders(db) == []                    # the workers ended too
     done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *SWEEP, "--db", str(db), "--jobs", "2"],
                           capture_output=True, text=True, timeout=300)
