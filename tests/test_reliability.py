@@ -4,6 +4,7 @@ Sweeps here run in subprocesses, as a user runs them, and are killed or interrup
 (or an out-of-memory killer) would: SIGKILL to the whole process group, SIGINT as Ctrl-C sends it.
 """
 
+import json
 import os
 import random
 import signal
@@ -114,22 +115,30 @@ def test_a_sweep_killed_three_times_loses_nothing_and_repeats_nothing(reference,
     assert stored(db) == reference              # every point exactly once (the key is the primary key)
 
 
-def test_ctrl_c_stops_gracefully_commits_and_says_how_to_resume(reference, tmp_path):
+def test_ctrl_c_stops_gracefully_commits_and_says_how_to_resume(tmp_path):
+    # Full-length runs (~1 s a point, 16 points, ~8 s on 2 workers): the sweep is surely still going
+    # when the signal lands, however loaded the machine.
+    long_sweep = [a if a != "0.1" else "0.3" for a in SWEEP]
     db = tmp_path / "interrupted.db"
-    process = start(db)
+    process = subprocess.Popen([sys.executable, "-m", "mjsnap.cli", *long_sweep, "--db", str(db), "--jobs", "2"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     wait_for_points(db, 1, process)
+    at_signal = count(db)
     os.killpg(process.pid, signal.SIGINT)       # what Ctrl-C in a terminal does
-    _, stderr = process.communicate(timeout=60)
-    assert process.returncode == 130, stderr
+    _, stderr = process.communicate(timeout=120)
+    assert at_signal < POINTS
+    assert process.returncode == 130, (at_signal, stderr)
     message = stderr.strip().splitlines()[-1]
     assert "interrupted" in message and "run the same command again to resume" in message
     rows = stored(db)
     assert f"{len(rows)} of {POINTS} points" in message
-    assert 1 <= len(rows) < POINTS and all(row == reference[key] for key, row in rows.items())
+    assert at_signal <= len(rows) < POINTS      # the running points finished and were committed; no more
     assert holders(db) == []                    # the workers ended too
-    done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *SWEEP, "--db", str(db), "--jobs", "2"],
+    done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *long_sweep, "--db", str(db), "--jobs", "2", "--json"],
                           capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0 and stored(db) == reference
+    assert done.returncode == 0 and len(stored(db)) == POINTS
+    resumed = json.loads(done.stdout)
+    assert resumed["already_done"] == len(rows) and resumed["ran"] == POINTS - len(rows)
 
 
 def test_a_second_sweep_on_the_same_database_is_refused_and_the_first_finishes(reference, tmp_path):
