@@ -120,8 +120,11 @@ def test_ctrl_c_stops_gracefully_commits_and_says_how_to_resume(tmp_path):
     # when the signal lands, however loaded the machine.
     long_sweep = [a if a != "0.1" else "0.3" for a in SWEEP]
     db = tmp_path / "interrupted.db"
+    # A shell starts background jobs with SIGINT ignored, and children inherit that (this suite may run so,
+    # e.g. under `nohup ... &`); the sweep then rightly ignores Ctrl-C.  Restore the default, as a terminal has it.
     process = subprocess.Popen([sys.executable, "-m", "mjsnap.cli", *long_sweep, "--db", str(db), "--jobs", "2"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                               preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     wait_for_points(db, 1, process)
     at_signal = count(db)
     os.killpg(process.pid, signal.SIGINT)       # what Ctrl-C in a terminal does
