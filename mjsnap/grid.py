@@ -41,8 +41,10 @@ def parse_axis(text: str, parameter: str) -> tuple[float, ...]:
 def _linspace(start: float, stop: float, count: int) -> tuple[float, ...]:
     if count < 1 or (count > 1 and not start < stop):
         raise ValueError
-    # Rounded to 12 digits so that 0.55:0.9:8 gives 0.6 rather than 0.6000000000000001.
-    return tuple(float(round(v, 12)) for v in np.linspace(start, stop, count))
+    # Rounded to 12 digits so that 0.55:0.9:8 gives 0.6 rather than 0.6000000000000001.  Ends near the
+    # float limit overflow to inf, which parse_axis then refuses: no warning needed on the way.
+    with np.errstate(over="ignore", invalid="ignore"):
+        return tuple(float(round(v, 12)) if np.isfinite(v) else float(v) for v in np.linspace(start, stop, count))
 
 
 @dataclass(frozen=True)
