@@ -68,6 +68,12 @@ def _friction(args: argparse.Namespace) -> tuple[float, float]:
     return args.mu_i, args.mu_e
 
 
+def print_json(record: dict, out: TextIO) -> None:
+    """One JSON object on one line: what every --json prints."""
+    json.dump(record, out)
+    out.write("\n")
+
+
 def _angles_json(opening) -> dict:
     return {"phi": opening.phi_over_pi, "psi": opening.psi_over_pi, "phi_rad": opening.phi, "psi_rad": opening.psi}
 
@@ -93,8 +99,7 @@ def _cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
         "violated": [s.value for s in p.violated],
     }
     if args.json:
-        json.dump(result, out)
-        out.write("\n")
+        print_json(result, out)
         return 0
     rows = [
         ("Φ/π, Ψ/π", f"{result['phi']:.4f}, {result['psi']:.4f}"),
@@ -147,8 +152,7 @@ def _cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
         "linear": {"force_slope": float(lin.force_slope), "eta_i": float(lin.eta_i), "eta_e": float(lin.eta_e)},
     }
     if args.json:
-        json.dump(result, out)
-        out.write("\n")
+        print_json(result, out)
         return 0
     out.write(f"nonlinear elastica, Φ/π = {opening.phi_over_pi:.4f}, Ψ/π = {opening.psi_over_pi:.4f}: "
               f"{path.status.value} ({path.message})\n")
@@ -316,8 +320,7 @@ def _cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         record, written = run_and_write(params, folder, progress=update, mcap=not args.no_mcap,
                                         frame_interval=args.frame_interval)
     if args.json:
-        json.dump(record, out)
-        out.write("\n")
+        print_json(record, out)
         return 0
     events = record["slip_events"]
     first = record["first_slip"]
@@ -351,8 +354,7 @@ def _cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
               "mode": run.mode, "status": run.status, "slip_events": run.events, "params": run.params,
               "versions": run.versions}
     if args.json:
-        json.dump(record, out)
-        out.write("\n")
+        print_json(record, out)
         return 0
     p = run.params
     out.write(f"{args.file}: {run.message_count} messages over {run.duration_s:.3f} s of simulated time\n")

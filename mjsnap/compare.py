@@ -86,6 +86,9 @@ class Agreement:
     def to_dict(self) -> dict:
         return {"agree": self.agree, "compared": self.compared, "fraction": self.fraction}
 
+    def text(self) -> str:
+        return "n/a" if self.fraction is None else f"{100 * self.fraction:.0f} % ({self.agree}/{self.compared})"
+
 
 def _agreement(points: list[PointComparison], theory: str, exclude: tuple[str, ...]) -> Agreement:
     usable = [p for p in points if p.sim != "diverged" and getattr(p, theory) not in exclude]
@@ -192,6 +195,19 @@ def compare(rows, near: float = 0.02) -> Comparison:
         Confusion.of([(p.sim, p.elastica) for p in points], SIM_MODES, ELASTICA_MODES),
         agreement,
     )
+
+
+def phase_panels(points) -> list[tuple[LinearPhaseMap, list[PointComparison]]]:
+    """One (linear phase map, points) panel per friction pair, over the paper's range widened to hold the points."""
+    from .theory.geometry import PAPER_PHI_RANGE, PAPER_PSI_RANGE
+
+    points = list(points)
+    psi = np.linspace(min([PAPER_PSI_RANGE[0]] + [p.psi for p in points]) - 0.01,
+                      max([PAPER_PSI_RANGE[1]] + [p.psi for p in points]) + 0.01, 201)
+    phi = np.linspace(min([PAPER_PHI_RANGE[0]] + [p.phi for p in points]) - 0.01,
+                      max([PAPER_PHI_RANGE[1]] + [p.phi for p in points]) + 0.01, 201)
+    frictions = sorted({(p.mu_i, p.mu_e) for p in points})
+    return [(linear_phase_map(psi, phi, *f), [p for p in points if (p.mu_i, p.mu_e) == f]) for f in frictions]
 
 
 def format_confusion_rows(confusion: Confusion) -> list[str]:

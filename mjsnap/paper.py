@@ -16,7 +16,7 @@ from typing import Callable
 import numpy as np
 
 from . import plots
-from .compare import Comparison, compare, format_confusion_rows
+from .compare import Comparison, compare, format_confusion_rows, phase_panels
 from .grid import SweepGrid, options_id
 from .output import save_figure, write_json, write_text
 from .params import Friction, RunParams
@@ -124,9 +124,7 @@ CAPTION_POINTS = ((CAPTION_FOLDING, "folding (caption)", BASE_MU), (CAPTION_FOLD
 
 
 def _sim_panels(comparisons: dict[tuple[float, float], Comparison], frictions) -> list:
-    psi = np.linspace(PAPER_PSI_RANGE[0] - 0.01, PAPER_PSI_RANGE[1] + 0.01, 201)
-    phi = np.linspace(PAPER_PHI_RANGE[0] - 0.01, PAPER_PHI_RANGE[1] + 0.01, 201)
-    return [(linear_phase_map(psi, phi, *f), list(comparisons[f].points)) for f in frictions if f in comparisons]
+    return phase_panels(p for f in frictions if f in comparisons for p in comparisons[f].points)
 
 
 # ----------------------------------------------------------------------------- claims
@@ -192,9 +190,9 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
         far = base.agreement["linear"]["away from boundaries"]
         every = base.agreement["linear"]["all"]
         found.append(("Fig. 3a: simulations agree with the linear theory except near the phase boundaries.",
-                      f"agreement {_pct(every)} overall, {_pct(far)} farther than {base.near:g} from a boundary; "
+                      f"agreement {every.text()} overall, {far.text()} farther than {base.near:g} from a boundary; "
                       f"extended rule (corner slip out of the hole as its own outcome): "
-                      f"{_pct(base.agreement['linear_extended']['away from boundaries'])} away from boundaries",
+                      f"{base.agreement['linear_extended']['away from boundaries'].text()} away from boundaries",
                       _verdict(far.fraction is not None and far.fraction >= 0.9)))
         large_psi = [p for p in base.points if p.psi >= 0.3]
         if large_psi:
@@ -214,10 +212,6 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
 def _tips_held(point) -> bool:
     """No tip slip event in the whole run: the paper's "tips pinned to the indenter", corners aside."""
     return point.sim != "diverged" and not any(e["contact"].startswith("tip") for e in point.evidence["slip_events"])
-
-
-def _pct(agreement) -> str:
-    return "n/a" if agreement.fraction is None else f"{100 * agreement.fraction:.0f} % ({agreement.agree}/{agreement.compared})"
 
 
 def sensitivity() -> tuple[float, float]:
@@ -267,7 +261,7 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
         for name, heading in (("linear", "paper's rule"), ("linear_extended", "extended rule"),
                               ("elastica", "elastica")):
             a = comparison.agreement[name]
-            lines.append(f"- simulation vs {heading}: {_pct(a['all'])} agree; {_pct(a['away from boundaries'])} "
+            lines.append(f"- simulation vs {heading}: {a['all'].text()} agree; {a['away from boundaries'].text()} "
                          f"farther than {comparison.near:g} from a linear boundary")
         lines += ["", "Simulation (rows) against the paper's rule (columns):", "", "```"]
         lines += format_confusion_rows(comparison.linear)
@@ -290,7 +284,7 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
     return "\n".join(lines)
 
 
-def write_paper(plan: PaperPlan, folder: Path, run: Callable[[SweepGrid, str], None], *, quiet: bool = True) -> list[Path]:
+def write_paper(plan: PaperPlan, folder: Path, run: Callable[[SweepGrid, str], None]) -> list[Path]:
     """Run every grid (``run`` does it, e.g. a sweep into folder/paper.db), then write figures and report."""
     for label, grid in plan.grids():
         run(grid, label)

@@ -57,10 +57,9 @@ def _now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
 
 
-def row_of(task: PointTask, record: dict, wall_s: float) -> dict:
-    """The database row of one finished run, from its summary record (``results.summary``)."""
+def row_of(task: PointTask, record: dict, curve: tuple[list, list], wall_s: float) -> dict:
+    """The database row of one finished run: its summary record (``results.summary``) and (ε, F) curve."""
     p, theory, first = task.params, record["theory"], record["first_slip"]
-    curve = record.pop("_curve")
     return {
         "key": task.key, "options_id": task.options_id,
         "phi": p.opening.phi_over_pi, "psi": p.opening.psi_over_pi, "mu_i": p.friction.mu_i, "mu_e": p.friction.mu_e,
@@ -102,8 +101,7 @@ def run_point(task: PointTask) -> dict | PointFailure:
                 result = classify(run)
                 record = summary(run, result, TheoryAtPoint.of(run))
                 recorder.finish(run, result, record)
-        record["_curve"] = (run.recording.eps.tolist(), run.recording.force.tolist())
-        return row_of(task, record, run.wall_time)
+        return row_of(task, record, (run.recording.eps.tolist(), run.recording.force.tolist()), run.wall_time)
     except Exception:  # noqa: BLE001 - reported with its traceback, and the sweep goes on
         return PointFailure(task.key, label(task.params), traceback.format_exc(limit=3).strip().splitlines()[-1])
 

@@ -138,8 +138,7 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
               "failed": len(outcome.failures), "skipped": list(sweep.skipped), "modes_this_run": modes,
               "wall_s": elapsed, "option_sets": list(sweep.option_sets)}
     if args.json:
-        json.dump(record, out)
-        out.write("\n")
+        cli.print_json(record, out)
     else:
         rate = f", {60 * outcome.ran / elapsed:.0f} runs/min" if outcome.ran else ""
         out.write(f"sweep: {sweep.total} points: {outcome.ran} ran, {sweep.finished} already in {args.db}"
@@ -230,24 +229,9 @@ def _comparison(db: str, wanted: str | None, near: float):
 
 def comparison_figure(comparison, title: str = ""):
     from . import plots
-    from .theory.geometry import PAPER_PHI_RANGE, PAPER_PSI_RANGE
-    from .theory.phase import linear_phase_map
+    from .compare import phase_panels
 
-    import numpy as np
-
-    frictions = sorted({(p.mu_i, p.mu_e) for p in comparison.points})
-    psi_low = min([PAPER_PSI_RANGE[0]] + [p.psi for p in comparison.points]) - 0.01
-    psi_high = max([PAPER_PSI_RANGE[1]] + [p.psi for p in comparison.points]) + 0.01
-    phi_low = min([PAPER_PHI_RANGE[0]] + [p.phi for p in comparison.points]) - 0.01
-    phi_high = max([PAPER_PHI_RANGE[1]] + [p.phi for p in comparison.points]) + 0.01
-    psi, phi = np.linspace(psi_low, psi_high, 201), np.linspace(phi_low, phi_high, 201)
-    panels = [(linear_phase_map(psi, phi, mu_i, mu_e), [p for p in comparison.points if (p.mu_i, p.mu_e) == (mu_i, mu_e)])
-              for mu_i, mu_e in frictions]
-    return plots.sim_phase_figure(panels, title=title)
-
-
-def _percent(agreement) -> str:
-    return "n/a" if agreement.fraction is None else f"{100 * agreement.fraction:.0f} % ({agreement.agree}/{agreement.compared})"
+    return plots.sim_phase_figure(phase_panels(comparison.points), title=title)
 
 
 def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
@@ -263,8 +247,7 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
                save_figure(folder / f"phase_sim_vs_theory.{args.format}",
                            comparison_figure(comparison, f"{args.db}: simulation over the linear theory"))]
     if args.json:
-        json.dump(record, out)
-        out.write("\n")
+        cli.print_json(record, out)
         return 0
     out.write(f"{args.db}: {len(comparison.points)} points (option set {chosen.id}), "
               f"{record['near_boundary_points']} within {args.near:g} of a linear boundary\n")
@@ -272,8 +255,8 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
                           ("linear_extended", "linear theory with corner slip out of the hole"),
                           ("elastica", "nonlinear elastica, first slip up to eps_max")):
         a = comparison.agreement[name]
-        out.write(f"\nsimulation vs {heading}: agree {_percent(a['all'])}; "
-                  f"away from boundaries {_percent(a['away from boundaries'])}\n")
+        out.write(f"\nsimulation vs {heading}: agree {a['all'].text()}; "
+                  f"away from boundaries {a['away from boundaries'].text()}\n")
         for line in format_confusion_rows(getattr(comparison, name)):
             out.write("  " + line + "\n")
     wrong = comparison.disagreements
@@ -310,7 +293,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
         for failure in outcome.failures:
             print(f"mjsnap paper: point failed ({failure.label}): {failure.error}", file=sys.stderr)
 
-    written = write_paper(paper_plan, folder, run, quiet=args.quiet)
+    written = write_paper(paper_plan, folder, run)
     for path in written:
         out.write(f"wrote {path}\n")
     return 0
