@@ -29,26 +29,25 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
-from mjsnap.mjcf import build_mjcf
+from mjsnap.engines.mujoco.build import build_mjcf
+from mjsnap.engines.mujoco.loop import CONTROL_INTERVAL
 from mjsnap.params import RunParams
-from mjsnap.simulate import CONTROL_INTERVAL, indenter_travel
-from mjsnap.theory.geometry import Opening
+from mjsnap.scenario import Opening
 
 FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 MOCAP = mujoco.mjtState.mjSTATE_MOCAP_POS
 
 
 def _model(phi: float) -> tuple[mujoco.MjModel, RunParams]:
-    params = RunParams(Opening.from_over_pi(phi, 0.15))
+    params = RunParams.of(Opening.from_over_pi(phi, 0.15))
     return mujoco.MjModel.from_xml_string(build_mjcf(params)), params
 
 
 def _mocap_path(model: mujoco.MjModel, params: RunParams, steps: int) -> np.ndarray:
     data = mujoco.MjData(model)
-    num = params.numerics
     clock = np.cumsum(np.full(steps, model.opt.timestep))
     path = np.tile(data.mocap_pos[0], (steps, 1))
-    path[:, 1] -= [indenter_travel(t, num.speed, num.ramp_time) for t in clock]
+    path[:, 1] -= [params.loading.travel(t) for t in clock]
     return path
 
 

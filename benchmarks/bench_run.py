@@ -16,10 +16,12 @@ import tempfile
 import time
 from pathlib import Path
 
+from mjsnap.engines.mujoco.loop import simulate
+from mjsnap.io.mcap_writer import McapSink
+from mjsnap.io.runfolder import RunFolder
 from mjsnap.params import RunParams
-from mjsnap.runfiles import run_and_write
-from mjsnap.simulate import simulate
-from mjsnap.theory.geometry import Opening
+from mjsnap.pipeline import run
+from mjsnap.scenario import Opening
 
 POINT = Opening.from_over_pi(0.75, 0.15)
 
@@ -37,14 +39,14 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=7)
     args = parser.parse_args()
-    params = RunParams(POINT)
+    params = RunParams.of(POINT)
     simulate(params)  # warm caches and imports
     walls = timed(lambda: simulate(params), args.repeats)
-    run = simulate(params)
+    steps = simulate(params).steps
     print(f"one run, (0.75, 0.15), defaults (N = {params.numerics.segments}, dt = {params.numerics.timestep:g}, "
-          f"speed = {params.numerics.speed:g}): {run.steps} steps")
+          f"speed = {params.loading.speed:g}): {steps} steps")
     print(f"  simulate(): median {statistics.median(walls):.3f} s (min {min(walls):.3f}, max {max(walls):.3f}, "
-          f"{args.repeats} runs); {run.steps / statistics.median(walls):,.0f} steps/s")
+          f"{args.repeats} runs); {steps / statistics.median(walls):,.0f} steps/s")
 
     profile = cProfile.Profile()
     profile.enable()
@@ -62,8 +64,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         plain = timed(lambda: simulate(params), args.repeats)
-        files = timed(lambda: run_and_write(params, folder, mcap=False), args.repeats)
-        logged = timed(lambda: run_and_write(params, folder, mcap=True), args.repeats)
+        files = timed(lambda: run(params, sinks=[RunFolder(folder)]), args.repeats)
+        logged = timed(lambda: run(params, sinks=[RunFolder(folder), McapSink(folder / "run.mcap")]), args.repeats)
         size = (folder / "run.mcap").stat().st_size
     p, f, m = (statistics.median(x) for x in (plain, files, logged))
     print(f"  run + summary/csv/png: median {f:.3f} s;  + MCAP: median {m:.3f} s")

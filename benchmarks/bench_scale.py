@@ -27,9 +27,10 @@ import time
 
 import numpy as np
 
-from mjsnap.params import Numerics, RunParams
-from mjsnap.simulate import simulate
-from mjsnap.theory.geometry import Opening
+from mjsnap.engines.mujoco.loop import simulate
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.params import RunParams
+from mjsnap.scenario import Opening
 
 SEGMENTS = (20, 40, 80, 160)
 
@@ -38,7 +39,7 @@ def scaling(repeats: int) -> float:
     print(f"cost per run against N, (0.75, 0.15), eps to 0.3, dt 0.002, median of {repeats}:")
     walls = []
     for n in SEGMENTS:
-        params = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=n))
+        params = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=n))
         runs = [simulate(params) for _ in range(repeats)]
         wall = statistics.median(r.wall_time for r in runs)
         walls.append(wall)

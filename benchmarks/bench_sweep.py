@@ -27,10 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
-from mjsnap.grid import SweepGrid
+from mjsnap.batch.grid import SweepGrid
+from mjsnap.batch.sweep import execute_sweep
 from mjsnap.params import RunParams
-from mjsnap.sweepcli import execute_sweep
-from mjsnap.theory.geometry import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Opening
+from mjsnap.scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Opening
 
 
 def one_sweep(grid: SweepGrid, jobs: int, folder: Path) -> tuple[float, float, int]:
@@ -45,9 +45,9 @@ def one_sweep(grid: SweepGrid, jobs: int, folder: Path) -> tuple[float, float, i
 
 
 def _simulate_wall(_: int) -> float:
-    from mjsnap.simulate import simulate
+    from mjsnap.engines.mujoco.loop import simulate
 
-    return simulate(RunParams(Opening.from_over_pi(0.75, 0.15))).wall_time
+    return simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15))).wall_time
 
 
 def hardware_ceiling(repeats: int) -> tuple[float, float]:
@@ -67,7 +67,7 @@ def main() -> None:
     parser.add_argument("--psi", type=int, default=5, help="Ψ̃ values (default 5)")
     args = parser.parse_args()
     grid = SweepGrid(tuple(np.linspace(*PAPER_PHI_RANGE, args.phi)), tuple(np.linspace(*PAPER_PSI_RANGE, args.psi)),
-                     (0.2,), (0.2,), RunParams(Opening.from_over_pi(0.75, 0.15)))
+                     (0.2,), (0.2,), RunParams.of(Opening.from_over_pi(0.75, 0.15)))
     samples = {1: [], 2: []}
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(args.repeats):

@@ -13,8 +13,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
+from mjsnap.scenario import Opening  # noqa: E402
 from mjsnap.theory.elastica import follow_path  # noqa: E402
-from mjsnap.theory.geometry import Opening  # noqa: E402
 from mjsnap.theory.linear import linear_response  # noqa: E402
 
 

@@ -20,61 +20,63 @@ import dataclasses
 
 import numpy as np
 
-from mjsnap.classify import classify
-from mjsnap.params import Friction, Material, Numerics, RunParams
-from mjsnap.simulate import simulate
-from mjsnap.theory.geometry import Opening
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import DisplacementRamp, Friction, Material, Opening
 
 POINTS = ((0.6, 0.15), (0.75, 0.15), (0.9, 0.35))
 HELD = Friction(5.0, 5.0)
 EPS = np.linspace(0.05, 0.3, 26)
 
 
-def variants(base: Numerics) -> dict[str, Numerics]:
-    r = dataclasses.replace
+def variants(base: RunParams) -> dict[str, RunParams]:
+    """Each shipped setting refined once: the engine's numerics, the loading and the corner's radius."""
+    n, load, r = base.numerics, base.loading, dataclasses.replace
+    corner = base.scenario.corner_radius
     return {
-        f"N {base.segments} -> {2 * base.segments}": r(base, segments=2 * base.segments),
-        f"dt {base.timestep:g} -> {base.timestep / 2:g}": r(base, timestep=base.timestep / 2),
-        f"speed {base.speed:g} -> {base.speed / 2:g}": r(base, speed=base.speed / 2),
-        f"pin radius {base.pin_radius:g} -> {base.pin_radius / 2:g}": r(base, pin_radius=base.pin_radius / 2),
-        f"ramp {base.ramp_time:g} -> {2 * base.ramp_time:g}": r(base, ramp_time=2 * base.ramp_time),
-        f"armature {base.armature:g} -> {base.armature / 2:g}": r(base, armature=base.armature / 2),
+        f"N {n.segments} -> {2 * n.segments}": base.with_changes(numerics=r(n, segments=2 * n.segments)),
+        f"dt {n.timestep:g} -> {n.timestep / 2:g}": base.with_changes(numerics=r(n, timestep=n.timestep / 2)),
+        f"speed {load.speed:g} -> {load.speed / 2:g}": base.with_changes(loading=r(load, speed=load.speed / 2)),
+        f"pin radius {corner:g} -> {corner / 2:g}": base.with_changes(corner_radius=corner / 2),
+        f"ramp {load.ramp_time:g} -> {2 * load.ramp_time:g}": base.with_changes(loading=r(load, ramp_time=2 * load.ramp_time)),
+        f"armature {n.armature:g} -> {n.armature / 2:g}": base.with_changes(numerics=r(n, armature=n.armature / 2)),
     }
 
 
-def curve(opening: Opening, numerics: Numerics) -> tuple[np.ndarray, np.ndarray]:
-    rec = simulate(RunParams(opening, friction=HELD, numerics=numerics)).recording
+def curve(params: RunParams) -> tuple[np.ndarray, np.ndarray]:
+    rec = simulate(params).curve
     return np.interp(EPS, rec.eps, rec.force), np.interp(EPS, rec.eps, rec.arclength[:, 1])
 
 
 def main() -> None:
-    base = Numerics()
-    print(f"shipped: N = {base.segments}, dt = {base.timestep:g}, speed = {base.speed:g}, "
-          f"ramp = {base.ramp_time:g}, pin radius = {base.pin_radius:g}, armature = {base.armature:g}")
+    shipped = RunParams.of(Opening.from_over_pi(*POINTS[0]), friction=HELD)
+    n, load = shipped.numerics, shipped.loading
+    print(f"shipped: N = {n.segments}, dt = {n.timestep:g}, speed = {load.speed:g}, ramp = {load.ramp_time:g}, "
+          f"pin radius = {shipped.scenario.corner_radius:g}, armature = {n.armature:g}")
     print("max |ΔF/F| over eps in [0.05, 0.3] (in brackets: where both runs touch the indenter at the tips)")
     header = f"{'change':<28}" + "".join(f"{f'({phi}, {psi})':>22}" for phi, psi in POINTS)
     print(header)
-    reference = {pt: curve(Opening.from_over_pi(*pt), base) for pt in POINTS}
-    for label, numerics in variants(base).items():
+    at = {pt: shipped.with_changes(opening=Opening.from_over_pi(*pt)) for pt in POINTS}
+    reference = {pt: curve(params) for pt, params in at.items()}
+    for label in variants(shipped):
         cells = []
         for pt in POINTS:
             opening = Opening.from_over_pi(*pt)
-            force, tip_s = curve(opening, numerics)
+            force, tip_s = curve(variants(at[pt])[label])
             change = np.abs(force / reference[pt][0] - 1)
             at_tips = (np.abs(tip_s) > opening.phi - 1e-6) & (np.abs(reference[pt][1]) > opening.phi - 1e-6)
             cells.append(f"{100 * change.max():6.2f} % ({100 * change[at_tips].max():5.2f} %)")
         print(f"{label:<28}" + "".join(f"{c:>22}" for c in cells))
     print("\nslip onset at (0.78, 0.20), mu_i = 0.2, mu_e = 5 (elastica, thin limit: 0.0771)")
-    onset_point = Opening.from_over_pi(0.78, 0.20)
-    for label, numerics in {"shipped": base, **variants(base)}.items():
-        result = classify(simulate(RunParams(onset_point, friction=Friction(0.2, 5.0), numerics=numerics)))
-        print(f"  {label:<28} eps_first_slip = {result.eps_first_slip:.4f}")
+    onset_point = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0))
+    for label, params in {"shipped": onset_point, **variants(onset_point)}.items():
+        print(f"  {label:<28} eps_first_slip = {simulate(params).eps_first_slip:.4f}")
     print("\nslip onset at (0.80, 0.15), mu_i = 0.18, mu_e = 5, t/R = 0.0026 (elastica: 0.0595)")
     near = Opening.from_over_pi(0.80, 0.15)
-    for ramp in (base.ramp_time / 2, base.ramp_time, 2 * base.ramp_time):
-        params = RunParams(near, Material(thickness=0.05e-3), Friction(0.18, 5.0),
-                           dataclasses.replace(base, ramp_time=ramp))
-        print(f"  ramp {ramp:<5g} eps_first_slip = {classify(simulate(params)).eps_first_slip:.4f}")
+    for ramp in (load.ramp_time / 2, load.ramp_time, 2 * load.ramp_time):
+        params = RunParams.of(near, material=Material(thickness=0.05e-3), friction=Friction(0.18, 5.0),
+                              loading=DisplacementRamp(ramp_time=ramp))
+        print(f"  ramp {ramp:<5g} eps_first_slip = {simulate(params).eps_first_slip:.4f}")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,8 @@
 """Bad input, across every subcommand: exit 2, one line naming the parameter, the value and what is
 allowed, no traceback, nothing written.  Then a fuzz test of the validation behind it."""
 
+import io
 import math
-import os
 import sqlite3
 import subprocess
 import sys
@@ -13,10 +13,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from mjsnap import cli
+from mjsnap.batch.grid import parse_axis
+from mjsnap.cli import args as cli_args
 from mjsnap.errors import InputError
-from mjsnap.grid import parse_axis
-from mjsnap.sweepdb import SweepWriter
+from mjsnap.io.sweepdb import SweepWriter
 
 GEOMETRY = ["--phi", "0.75", "--psi", "0.15"]
 GRID = ["--phi", "0.6,0.75", "--psi", "0.15"]
@@ -132,23 +132,44 @@ def test_the_table_is_broad():
                                                "export", "compare", "inspect", "paper"}
 
 
+def _main_in_process(argv: list[str], capsys) -> tuple[int, str, str]:
+    """``main(argv)`` as the console script runs it: argparse's own errors exit through SystemExit."""
+    from mjsnap.cli import main
+
+    out = io.StringIO()
+    try:
+        code = main(argv, out=out)
+    except SystemExit as stopped:
+        code = stopped.code
+    return code, out.getvalue(), capsys.readouterr().err
+
+
 @pytest.mark.parametrize("args, parameter, value", BAD, ids=[f"{a[0]}-{p}-{k}" for k, (a, p, _) in enumerate(BAD)])
-def test_bad_input_is_one_line_exit_2_and_writes_nothing(fixtures, args, parameter, value):
+def test_bad_input_is_one_line_exit_2_and_writes_nothing(fixtures, capsys, args, parameter, value):
     tmp = str(fixtures)
     argv = [a.replace("{tmp}", tmp).replace("{db}", str(fixtures / "valid.db")) for a in args]
     before = _listing(fixtures)
-    done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *argv, "--quiet"] if args[0] in ("run", "figures", "paper", "sweep")
-                          else [sys.executable, "-m", "mjsnap.cli", *argv], capture_output=True, text=True, timeout=120,
-                          env={**os.environ, "PYTHONWARNINGS": "ignore"})
-    assert done.returncode == 2, done.stderr
-    lines = done.stderr.strip().splitlines()
-    assert len(lines) == 1, done.stderr
+    quiet = args[0] in ("run", "figures", "paper", "sweep")
+    code, stdout, stderr = _main_in_process([*argv, "--quiet"] if quiet else argv, capsys)
+    assert code == 2, stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1, stderr
     line = lines[0]
-    assert "Traceback" not in done.stderr and done.stdout == ""
+    assert "Traceback" not in stderr and stdout == ""
     assert line.startswith(f"mjsnap {args[0]}: error: ")
     assert parameter in line and value.replace("{tmp}", tmp) in line
     assert "not allowed" in line or "choose from" in line
     assert _listing(fixtures) == before
+
+
+@pytest.mark.parametrize("argv", [["theory", "--phi", "0.3", "--psi", "0.5"], ["run", "--phi", "1.2", "--psi", "0.1",
+                                                                             "--out", "x", "--quiet"]])
+def test_the_console_script_itself_exits_2_with_one_line(argv, tmp_path):
+    """The in-process table above stands for the real process: same exit status, one line, no traceback."""
+    done = subprocess.run([sys.executable, "-m", "mjsnap", *argv], capture_output=True, text=True, timeout=120,
+                          cwd=tmp_path)
+    assert done.returncode == 2 and done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+    assert list(tmp_path.iterdir()) == []
 
 
 # ----------------------------------------------------------------------------- fuzz
@@ -175,7 +196,7 @@ def test_run_parameters_either_validate_or_raise_the_documented_error(phi, psi, 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            params = cli._run_params(args)
+            params = cli_args.run_params(args)
         except InputError as error:
             assert error.parameter and str(error).count("\n") == 0 and "is not allowed" in str(error)
             return
@@ -212,17 +233,17 @@ def test_random_parameters_either_run_to_a_status_or_raise_the_documented_error(
     """Whatever validates must also run: a short indentation ends with a status, never an exception."""
     import warnings
 
-    from mjsnap.classify import classify
-    from mjsnap.simulate import RunStatus, simulate
+    from mjsnap.engines.recording import RunStatus
+    from mjsnap.pipeline import run as simulate
 
     args = _namespace(phi, psi, mu_i, mu_e, segments, timestep, speed, 0.004, thickness)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         try:
-            params = cli._run_params(args)
+            params = cli_args.run_params(args)
         except InputError:
             return
         run = simulate(params)
     assert run.status in tuple(RunStatus) and run.message
-    result = classify(run)
+    result = run.classification
     assert (result.mode is None) == (run.status is RunStatus.DIVERGED)

@@ -21,11 +21,24 @@ def run_json(capsys, *args):
     return json.loads(capsys.readouterr().out)
 
 
+COMMANDS = ("theory", "elastica", "canonical", "figures", "model", "run", "inspect", "sweep", "export", "compare",
+            "paper")
+
+
 def test_help_lists_every_subcommand():
     result = run("--help")
     assert result.returncode == 0
-    for command in ("theory", "elastica", "figures"):
-        assert command in result.stdout
+    listed = [line.split()[0] for line in result.stdout.splitlines() if line.startswith("    ") and line.split()
+              and not line.startswith("     ")]
+    assert sorted(listed) == sorted(COMMANDS)
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_subcommand_has_help(capsys, command):
+    with pytest.raises(SystemExit) as stopped:
+        main([command, "--help"])
+    assert stopped.value.code == 0
+    assert f"usage: mjsnap {command}" in capsys.readouterr().out
 
 
 def test_theory_json_contract(capsys):

@@ -9,18 +9,20 @@ import dataclasses
 import numpy as np
 import pytest
 
-from mjsnap.params import Friction, Numerics, RunParams
-from mjsnap.simulate import RunStatus, simulate
-from mjsnap.theory.geometry import Opening
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.engines.recording import RunStatus
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import DisplacementRamp, Friction, Opening
 
 EPS = np.linspace(0.05, 0.3, 26)
 POINT = Opening.from_over_pi(0.75, 0.15)
 
 
-def force(numerics):
-    run = simulate(RunParams(POINT, friction=Friction(5.0, 5.0), numerics=numerics))
+def force(numerics, loading=DisplacementRamp()):
+    run = simulate(RunParams.of(POINT, friction=Friction(5.0, 5.0), numerics=numerics, loading=loading))
     assert run.status is RunStatus.COMPLETED
-    return np.interp(EPS, run.recording.eps, run.recording.force)
+    return np.interp(EPS, run.curve.eps, run.curve.force)
 
 
 @pytest.fixture(scope="module")
@@ -30,11 +32,13 @@ def shipped():
 
 @pytest.mark.parametrize("change, bound", [
     (dict(timestep=Numerics().timestep / 2), 0.005),
-    (dict(speed=Numerics().speed / 2), 0.005),
+    (dict(speed=DisplacementRamp().speed / 2), 0.005),
     (dict(segments=2 * Numerics().segments), 0.01),
 ])
 def test_refining_a_setting_changes_the_force_less_than_the_bound(shipped, change, bound):
-    refined = force(dataclasses.replace(Numerics(), **change))
+    engine = {k: v for k, v in change.items() if k in ("timestep", "segments")}
+    loading = {k: v for k, v in change.items() if k == "speed"}
+    refined = force(dataclasses.replace(Numerics(), **engine), DisplacementRamp(**loading))
     assert np.abs(refined / shipped - 1).max() < bound
 
 
@@ -44,8 +48,7 @@ def test_slip_onset_near_a_boundary_is_converged_in_the_loading_ramp():
     F_t/F_n; too short a ramp (5 time units) pushed the tip onto its cone at ε < 0.01, and kinetic friction
     (0.16 < η_i) then kept it sliding: a slip at ε = 0.01 that the quasi-static problem does not have.
     """
-    from mjsnap.classify import classify
-    from mjsnap.params import Material
+    from mjsnap.scenario import Material
     from mjsnap.theory.elastica import follow_path
     from mjsnap.theory.onset import find_slip_onset
 
@@ -53,10 +56,10 @@ def test_slip_onset_near_a_boundary_is_converged_in_the_loading_ramp():
     expected = find_slip_onset(follow_path(opening, 0.2), 0.2, 5.0).eps
 
     def onset(ramp_time):
-        params = RunParams(opening, Material(thickness=0.05e-3), Friction(0.2, 5.0),
-                           dataclasses.replace(Numerics(), ramp_time=ramp_time, eps_max=0.2))
-        return classify(simulate(params)).eps_first_slip
+        params = RunParams.of(opening, material=Material(thickness=0.05e-3), friction=Friction(0.2, 5.0),
+                              loading=DisplacementRamp(ramp_time=ramp_time, eps_max=0.2))
+        return simulate(params).classification.eps_first_slip
 
-    shipped_ramp = Numerics().ramp_time
+    shipped_ramp = DisplacementRamp().ramp_time
     assert onset(shipped_ramp) == pytest.approx(onset(2 * shipped_ramp), abs=0.005)
     assert onset(shipped_ramp) == pytest.approx(expected, abs=0.012)   # the detector lags by a few records

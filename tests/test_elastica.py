@@ -5,11 +5,10 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.integrate import solve_ivp
 
+from mjsnap.scenario import Opening, Slip
 from mjsnap.theory import elastica as el
 from mjsnap.theory.elastica import Discretisation, PathStatus, follow_path, solve_pinned
-from mjsnap.theory.geometry import Opening
 from mjsnap.theory.linear import linear_response
-from mjsnap.theory.modes import Slip
 from mjsnap.theory.onset import find_slip_onset
 
 POINTS = [(0.60, 0.15), (0.75, 0.15), (0.90, 0.35), (0.70, 0.25)]

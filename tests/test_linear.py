@@ -5,8 +5,8 @@ import pytest
 from numpy.testing import assert_allclose
 from scipy.integrate import quad
 
+from mjsnap.scenario.modes import Mode, Slip, paper_mode_code
 from mjsnap.theory.linear import constraint_matrix, linear_response, predict
-from mjsnap.theory.modes import Mode, Slip, paper_mode_code
 
 POINTS = [(0.15, 0.60), (0.15, 0.75), (0.35, 0.90), (0.10, 0.55), (0.25, 0.80), (0.05, 0.95), (0.45, 0.50)]
 
@@ -50,7 +50,9 @@ def test_paper_printed_matrix_gives_negative_ky():
     """Pitfall 1: the appendix's printed elements are not the integrals of its own ϑ₁±."""
     psi, phi = 0.15 * np.pi, 0.75 * np.pi
     cp, sp, cf, sf = np.cos(psi), np.sin(psi), np.cos(phi), np.sin(phi)
-    q = lambda f, a, b: quad(f, a, b)[0]
+    def q(f, a, b):
+        return quad(f, a, b)[0]
+
     printed = np.array([
         [q(lambda t: (t * cp - np.sin(t)) * np.sin(t), 0, psi), q(lambda t: t * (cf - cp) * np.sin(t), 0, psi),
          q(lambda t: t * (sf - sp) * np.sin(t), 0, psi)],

@@ -6,15 +6,17 @@ import mujoco
 import numpy as np
 import pytest
 
+from mjsnap.engines.mujoco.build import build_mjcf
+from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.engines.mujoco.loop import _vertices
+from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.errors import InputError
-from mjsnap.mjcf import ModelLayout, build_mjcf
-from mjsnap.params import Friction, Material, Numerics, RunParams
-from mjsnap.simulate import _vertices
-from mjsnap.theory.geometry import Opening
+from mjsnap.params import RunParams
+from mjsnap.scenario import DisplacementRamp, Friction, Material, Opening
 
 
 def params(phi=0.75, psi=0.15, **numerics):
-    return RunParams(Opening.from_over_pi(phi, psi), numerics=Numerics(**numerics))
+    return RunParams.of(Opening.from_over_pi(phi, psi), numerics=Numerics(**numerics))
 
 
 def compiled(p):
@@ -81,7 +83,7 @@ def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi,
     p = params(phi, psi)
     layout = ModelLayout.of(p)
     _, _, points, angles = vertex_angles(p)
-    pin = np.array([layout.pin_x, layout.pin_y])
+    pin = np.array(next(p.centre for p in layout.primitives if p.name == "pin_right"))
     centre = np.array([0.0, math.cos(p.opening.psi)])
     direction = (pin - centre) / np.linalg.norm(pin - centre)
     assert math.atan2(direction[0], -direction[1]) == pytest.approx(p.opening.psi, abs=1e-12)
@@ -92,11 +94,11 @@ def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi,
     a, b = points[k], points[k + 1]
     foot = a + np.dot(pin - a, b - a) / np.dot(b - a, b - a) * (b - a)
     assert np.linalg.norm(foot - 0.5 * (a + b)) < 1e-10
-    assert np.linalg.norm(pin - foot) == pytest.approx(layout.capsule_radius + layout.pin_radius, abs=1e-10)
+    assert np.linalg.norm(pin - foot) == pytest.approx(layout.capsule_radius + p.scenario.corner_radius, abs=1e-10)
 
 
 def test_no_self_contact_and_per_pair_friction():
-    p = RunParams(Opening.from_over_pi(0.75, 0.15), friction=Friction(mu_i=0.3, mu_e=0.1))
+    p = RunParams.of(Opening.from_over_pi(0.75, 0.15), friction=Friction(mu_i=0.3, mu_e=0.1))
     model, _ = compiled(p)
     names = [model.geom(g).name for g in range(model.ngeom)]
     shell = [g for g, n in enumerate(names) if n.startswith("link_")]
@@ -125,11 +127,17 @@ def test_stress_free_start_nothing_moves():
 
 @pytest.mark.parametrize("kwargs, parameter", [
     (dict(segments=7), "segments"), (dict(segments=41), "segments"), (dict(timestep=0), "timestep"),
-    (dict(timestep=0.01), "timestep"), (dict(speed=-1.0), "speed"), (dict(armature=-1e-4), "armature"),
+    (dict(timestep=0.01), "timestep"), (dict(armature=-1e-4), "armature"),
 ])
 def test_bad_numerics_name_the_parameter(kwargs, parameter):
     with pytest.raises(InputError, match=parameter):
         Numerics(**kwargs)
+
+
+@pytest.mark.parametrize("kwargs, parameter", [(dict(speed=-1.0), "speed"), (dict(ramp_time=float("nan")), "ramp_time")])
+def test_bad_loading_names_the_parameter(kwargs, parameter):
+    with pytest.raises(InputError, match=parameter):
+        DisplacementRamp(**kwargs)
 
 
 def test_bad_material_and_friction_name_the_parameter():
@@ -138,7 +146,7 @@ def test_bad_material_and_friction_name_the_parameter():
     with pytest.raises(InputError, match="mu_e"):
         Friction(mu_e=-0.1)
     with pytest.raises(InputError, match="eps_max"):
-        RunParams(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(eps_max=0.9))
+        RunParams.of(Opening.from_over_pi(0.6, 0.35), loading=DisplacementRamp(eps_max=0.9))
 
 
 def test_si_geometry_maps_to_the_opening_angles():

@@ -9,7 +9,7 @@ import time
 import pytest
 from PIL import Image
 
-from mjsnap.paper import PaperPlan
+from mjsnap.studies.paper import PaperPlan
 
 FIGURES = ("fig2_force_curves.png", "fig2_caption_point.png", "fig3a_phase_sim.png", "fig4ab_ratio_surfaces.png",
            "fig4cde_friction_sim.png")

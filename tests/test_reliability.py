@@ -12,18 +12,18 @@ import sqlite3
 import subprocess
 import sys
 import time
-from dataclasses import replace
 
 import numpy as np
 import pytest
 
 import mjsnap.theory.elastica as elastica
-from mjsnap.classify import classify
-from mjsnap.grid import SweepGrid
-from mjsnap.params import Numerics, RunParams
-from mjsnap.simulate import RunStatus, simulate
-from mjsnap.sweepcli import execute_sweep
-from mjsnap.theory.geometry import Opening
+from mjsnap.batch.grid import SweepGrid
+from mjsnap.batch.sweep import execute_sweep
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.engines.recording import RunStatus
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import DisplacementRamp, Opening
 
 #: Sixteen short points (to ε = 0.1, ~0.35 s each, ~3 s on 2 workers): long enough to be stopped mid-sweep
 #: even on a loaded machine.
@@ -163,23 +163,28 @@ def test_readers_work_while_a_sweep_writes(tmp_path):
     wait_for_points(db, 1, process)
     done = subprocess.run([sys.executable, "-m", "mjsnap.cli", "export", str(db), "--csv", str(tmp_path / "p.csv")],
                           capture_output=True, text=True, timeout=120)
+    still_writing = process.poll() is None
     assert done.returncode == 0, done.stderr
+    exported = (tmp_path / "p.csv").read_text().splitlines()[1:]
     process.communicate(timeout=300)
     assert process.returncode == 0
+    assert still_writing, "the sweep had finished before export read it: the test proved nothing"
+    assert 1 <= len(exported) < POINTS   # export read a database in the middle of being written
 
 
 # ----------------------------------------------------------------------------- physical failure is data
 
 def test_penetration_beyond_the_bound_is_divergence():
     """The indenter jumping at 5 R per time unit from rest drives the tips through the contact."""
-    run = simulate(RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(speed=5.0, ramp_time=0.0)))
+    run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), loading=DisplacementRamp(speed=5.0, ramp_time=0.0)))
     assert run.status is RunStatus.DIVERGED and "penetrates" in run.message
-    assert classify(run).mode is None
+    assert run.classification.mode is None
 
 
 def test_a_sweep_records_a_diverged_point_and_goes_on(tmp_path):
     """No armature at the largest allowed time step diverges (tests/test_simulate.py); the sweep keeps going."""
-    bad = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0, eps_max=0.1))
+    bad = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0),
+                       loading=DisplacementRamp(eps_max=0.1))
     db = tmp_path / "diverged.db"
     sweep, outcome, modes = execute_sweep(SweepGrid((0.7, 0.75), (0.15,), (0.2,), (0.2,), bad), db, jobs=1)
     assert outcome.ran == 2 and not outcome.failures and modes == {"diverged": 2}
@@ -197,9 +202,9 @@ def test_elastica_non_convergence_is_a_status_with_the_last_residual(monkeypatch
 
 
 def test_a_point_whose_elastica_fails_still_gets_its_simulation(monkeypatch, tmp_path):
-    from mjsnap.results import TheoryAtPoint
+    from mjsnap.analysis.theory import TheoryAtPoint
 
     monkeypatch.setattr(elastica, "RESIDUAL_TOLERANCE", 1e-30)
-    run = simulate(replace(RunParams(Opening.from_over_pi(0.75, 0.15)), numerics=Numerics(eps_max=0.02)))
-    theory = TheoryAtPoint.of(run)
+    run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), loading=DisplacementRamp(eps_max=0.02)))
+    theory = TheoryAtPoint.of(run.params.opening, run.params.friction, run.params.loading.eps_max)
     assert theory.elastica_status == "not_converged" and theory.linear_mode == "pinning"

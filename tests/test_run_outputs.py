@@ -13,12 +13,12 @@ import pytest
 from mcap.reader import make_reader
 from PIL import Image
 
-from mjsnap.classify import classify
-from mjsnap.mcaplog import McapRecorder
-from mjsnap.mjcf import build_mjcf
+from mjsnap.engines.mujoco.build import build_mjcf
+from mjsnap.io.mcap_writer import McapSink
+from mjsnap.io.runfolder import RunFolder
 from mjsnap.params import RunParams
-from mjsnap.simulate import simulate
-from mjsnap.theory.geometry import Opening
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import Opening
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -88,7 +88,7 @@ def test_run_in_si_units_is_the_same_run_as_over_pi(tmp_path):
 @pytest.mark.parametrize("path", sorted((ROOT / "models").glob("*.xml")), ids=lambda p: p.name)
 def test_shipped_models_match_the_generator(path):
     phi, psi = (float(part[3:]) for part in path.stem.split("_"))
-    assert path.read_text() == build_mjcf(RunParams(Opening.from_over_pi(phi, psi)))
+    assert path.read_text() == build_mjcf(RunParams.of(Opening.from_over_pi(phi, psi)))
     mujoco.MjModel.from_xml_path(str(path))  # and MuJoCo compiles it
 
 
@@ -115,26 +115,18 @@ def test_mcap_passes_an_independent_structural_check(run_folder):
     assert all(schemas[t] for t in ("/indenter", "/contacts", "/events"))
 
 
-def test_mcap_curve_round_trips_exactly():
-    params = RunParams(Opening.from_over_pi(0.75, 0.15))
-    import tempfile
+def test_mcap_curve_round_trips_exactly(tmp_path):
+    params = RunParams.of(Opening.from_over_pi(0.75, 0.15))
+    target = tmp_path / "run.mcap"
+    run = simulate(params, sinks=[McapSink(target)])
+    from mjsnap.io.mcap_reader import read_run
 
-    with tempfile.TemporaryDirectory() as tmp:
-        target = Path(tmp) / "run.mcap"
-        with McapRecorder(params, target) as recorder:
-            run = simulate(params, on_frame=recorder.frame)
-            from mjsnap.results import TheoryAtPoint, summary
-
-            result = classify(run)
-            recorder.finish(run, result, summary(run, result, TheoryAtPoint.of(run)))
-        from mjsnap.mcapread import read_run
-
-        back = read_run(target)
-        assert [Path(tmp).iterdir()] and sorted(p.name for p in Path(tmp).iterdir()) == ["run.mcap"]  # no temp left
-    assert np.array_equal(back.curve["eps"], run.recording.eps)
-    assert np.array_equal(back.curve["force"], run.recording.force)
-    assert back.mode == result.mode.value and back.params == json.loads(json.dumps(params.to_dict()))
-    assert mujoco.MjModel.from_xml_string(back.mjcf).nbody == mujoco.MjModel.from_xml_string(run.mjcf).nbody
+    back = read_run(target)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.mcap"]  # no temporary file left beside it
+    assert np.array_equal(back.curve["eps"], run.curve.eps)
+    assert np.array_equal(back.curve["force"], run.curve.force)
+    assert back.mode == run.mode.value and back.params == json.loads(json.dumps(params.to_dict()))
+    assert mujoco.MjModel.from_xml_string(back.mjcf).nbody == mujoco.MjModel.from_xml_string(run.model_text).nbody
 
 
 def test_inspect_reads_the_run_and_exports_the_curve(run_folder, tmp_path):
@@ -160,12 +152,10 @@ def test_inspect_refuses_a_file_that_is_not_a_complete_mcap(run_folder, tmp_path
 
 def test_a_diverged_run_still_writes_a_valid_mcap_with_the_failure_as_an_event(tmp_path):
     """No armature at the largest allowed time step diverges (see test_simulate)."""
-    from mjsnap.mcapread import read_run
-    from mjsnap.params import Numerics
-    from mjsnap.runfiles import run_and_write
-
-    params = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0))
-    summary, _ = run_and_write(params, tmp_path)
+    from mjsnap.engines.mujoco.numerics import Numerics
+    from mjsnap.io.mcap_reader import read_run
+    params = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0))
+    summary = simulate(params, sinks=[RunFolder(tmp_path), McapSink(tmp_path / "run.mcap")]).to_dict()
     assert summary["status"] == "diverged" and summary["mode"] is None
     back = read_run(tmp_path / "run.mcap")
     assert back.status == "diverged" and back.mode is None

@@ -9,14 +9,15 @@ in test_gap_to_the_elastica_is_first_order_in_thickness.
 import numpy as np
 import pytest
 
-from mjsnap.classify import RunMode, classify
-from mjsnap.params import Friction, Material, RunParams
-from mjsnap.simulate import SLIP_SPEED_FRACTION, RunStatus, simulate
+from mjsnap.engines.mujoco.loop import SLIP_SPEED_FRACTION
+from mjsnap.engines.recording import RunStatus
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import ContactKind, Friction, Material, Opening, Slip
+from mjsnap.scenario import Mode as RunMode
 from mjsnap.theory.elastica import follow_path
-from mjsnap.theory.geometry import Opening
 from mjsnap.theory.linear import predict
 from mjsnap.theory.onset import find_slip_onset
-from mjsnap.theory.modes import Slip
 
 EDGE = slice(2, 4)
 THIN = Material(thickness=0.05e-3)
@@ -24,18 +25,18 @@ HELD = Friction(5.0, 5.0)
 
 
 def force_gap(run, path, eps):
-    rec = run.recording
+    rec = run.curve
     return np.interp(eps, rec.eps, rec.force) / np.interp(eps, path.eps, path.force) - 1
 
 
 @pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.15)])
 def test_pinned_contacts_follow_the_elastica_in_the_thin_limit(phi, psi):
     opening = Opening.from_over_pi(phi, psi)
-    run = simulate(RunParams(opening, material=THIN, friction=HELD))
+    run = simulate(RunParams.of(opening, material=THIN, friction=HELD))
     assert run.status is RunStatus.COMPLETED
-    assert classify(run).mode is RunMode.PINNING
+    assert run.classification.mode is RunMode.PINNING
     path = follow_path(opening, 0.3)
-    rec = run.recording
+    rec = run.curve
     window = (rec.eps >= 0.02) & (rec.eps <= 0.2)
     gap = rec.force[window] / np.interp(rec.eps[window], path.eps, path.force) - 1
     eta_i = rec.ratio[window, 1] * HELD.mu_i
@@ -48,7 +49,7 @@ def test_gap_to_the_elastica_is_first_order_in_thickness():
     opening = Opening.from_over_pi(0.6, 0.15)
     path = follow_path(opening, 0.3)
     eps = np.array([0.05, 0.1, 0.2])
-    gaps = {t: force_gap(simulate(RunParams(opening, material=Material(thickness=t), friction=HELD)), path, eps)
+    gaps = {t: force_gap(simulate(RunParams.of(opening, material=Material(thickness=t), friction=HELD)), path, eps)
             for t in (0.5e-3, 0.25e-3)}
     ratio = gaps[0.5e-3] / gaps[0.25e-3]
     assert np.all(gaps[0.5e-3] < 0)          # thicker is softer here
@@ -62,7 +63,7 @@ def test_tip_slip_onset_matches_the_elastica_where_the_linear_theory_says_pinnin
     assert predict(opening.psi, opening.phi, 0.2, 5.0).slip is None  # linear: pinned
     onset = find_slip_onset(follow_path(opening, 0.3), 0.2, 5.0)
     assert onset.slip is Slip.TIP_INWARD and 0.05 < onset.eps < 0.1
-    result = classify(simulate(RunParams(opening, material=THIN, friction=friction)))
+    result = simulate(RunParams.of(opening, material=THIN, friction=friction)).classification
     assert result.first_event.slip is Slip.TIP_INWARD
     # the detector needs |F_t| >= 0.99 mu F_n and a sliding speed, so it may only lag, by < 0.01
     assert 0.0 <= result.eps_first_slip - onset.eps < 0.01
@@ -82,7 +83,7 @@ def test_modes_at_the_canonical_points_follow_the_linear_slip_category(phi, psi)
     expected = {Slip.TIP_OUTWARD: RunMode.UNFOLDING, Slip.TIP_INWARD: RunMode.FOLDING,
                 Slip.EDGE_INWARD: RunMode.FOLDING, Slip.EDGE_OUTWARD: RunMode.EDGE_OUTWARD}[theory.slip]
     assert expected is CANONICAL[(phi, psi)]
-    result = classify(simulate(RunParams(opening)))
+    result = simulate(RunParams.of(opening)).classification
     assert result.mode is expected
     left, right = result.tip_displacement
     if expected is RunMode.UNFOLDING:
@@ -94,16 +95,16 @@ def test_modes_at_the_canonical_points_follow_the_linear_slip_category(phi, psi)
 def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
     """(Φ̃, Ψ̃) = (0.75, 0.15), μ = 0.2: the linear theory needs η_e ≈ −1.16 at the corners."""
     opening = Opening.from_over_pi(0.75, 0.15)
-    run = simulate(RunParams(opening, friction=Friction(0.2, 0.2)))
+    run = simulate(RunParams.of(opening, friction=Friction(0.2, 0.2)))
     theory = predict(opening.psi, opening.phi, 0.2, 0.2)
     assert float(theory.response.eta_e) < -0.2  # the pinned corner would need more than μ_e outward
     assert run.status is RunStatus.COMPLETED
-    rec = run.recording
+    rec = run.curve
     held = rec.active[:, EDGE].all(axis=1) & (rec.eps > 0.1)
     # the corners slide on the kinetic friction cone (0.8 μ_e), on the outward side ...
     kinetic = run.params.friction.kinetic_ratio
     assert np.nanmedian(rec.ratio[held][:, EDGE]) < -0.95 * kinetic
-    outward = {e.contact for e in classify(run).events if e.slip is Slip.EDGE_OUTWARD}
+    outward = {e.contact for e in run.classification.events if e.slip is Slip.EDGE_OUTWARD}
     assert outward == {"edge-left", "edge-right"}
     # ... and the contact moves toward the shell's middle: the material slides out over the corner
     start = np.abs(rec.arclength[held][0, EDGE])
@@ -113,12 +114,12 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
 
 def test_a_diverging_run_is_a_status_with_a_message_and_no_mode():
     """No armature at the largest allowed time step: the chain's explicit springs blow up."""
-    from mjsnap.params import Numerics
+    from mjsnap.engines.mujoco.numerics import Numerics
 
-    run = simulate(RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0)))
+    run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0)))
     assert run.status is RunStatus.DIVERGED and "diverged" in run.message
-    assert np.all(np.isfinite(run.recording.force))  # what was recorded before the failure is clean
-    assert classify(run).mode is None
+    assert np.all(np.isfinite(run.curve.force))  # what was recorded before the failure is clean
+    assert run.classification.mode is None
 
 
 def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
@@ -132,11 +133,11 @@ def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
     opening = Opening.from_over_pi(0.75, 0.10)
     onset = find_slip_onset(follow_path(opening, 0.3), 0.2, 0.2)
     assert onset.slip is Slip.EDGE_OUTWARD and onset.eps == 0.0
-    sliding = simulate(RunParams(opening, friction=Friction(0.2, 0.2)))
-    assert classify(sliding).mode is RunMode.EDGE_OUTWARD
-    held = simulate(RunParams(opening, friction=Friction(0.2, 5.0)))
-    rec = held.recording
+    sliding = simulate(RunParams.of(opening, friction=Friction(0.2, 0.2)))
+    assert sliding.classification.mode is RunMode.EDGE_OUTWARD
+    held = simulate(RunParams.of(opening, friction=Friction(0.2, 5.0)))
+    rec = held.curve
     late = rec.active[:, EDGE] & (rec.eps[:, None] > 0.02)
-    speed = np.abs(rec.tangential_velocity[:, EDGE][late]) / held.params.numerics.speed
-    assert np.max(speed) < SLIP_SPEED_FRACTION[2] / 10
-    assert classify(held).mode is RunMode.PINNING
+    speed = np.abs(rec.tangential_velocity[:, EDGE][late]) / held.params.loading.speed
+    assert np.max(speed) < SLIP_SPEED_FRACTION[ContactKind.EDGE] / 10
+    assert held.classification.mode is RunMode.PINNING

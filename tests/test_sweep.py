@@ -10,19 +10,17 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from mjsnap.classify import classify
-from mjsnap.compare import compare
+from mjsnap.analysis.compare import compare
+from mjsnap.batch.grid import SweepGrid, parse_axis
+from mjsnap.batch.sweep import InProcess, execute_sweep, plan, run_sweep
 from mjsnap.errors import InputError
-from mjsnap.grid import SweepGrid, parse_axis
-from mjsnap.params import Numerics, RunParams
-from mjsnap.simulate import simulate
-from mjsnap.sweep import InProcess, plan, run_sweep
-from mjsnap.sweepcli import execute_sweep
-from mjsnap.sweepdb import SweepWriter, choose_option_set, open_existing, points
-from mjsnap.theory.geometry import Opening
+from mjsnap.io.sweepdb import SweepWriter, choose_option_set, open_existing, results
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run as simulate
+from mjsnap.scenario import DisplacementRamp, Opening
 
 #: Short runs (to ε = 0.1) at the canonical points: the first slips all come before ε = 0.03.
-SHORT = RunParams(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(eps_max=0.1))
+SHORT = RunParams.of(Opening.from_over_pi(0.75, 0.15), loading=DisplacementRamp(eps_max=0.1))
 #: Columns that may differ between two runs of the same point: when and how long.
 MACHINE_COLUMNS = ("wall_s", "finished_at")
 
@@ -71,10 +69,10 @@ def test_grid_skips_points_that_are_not_runs():
 def test_sweep_gives_the_single_runs_modes_bit_for_bit(local_db):
     rows = {(r["phi"], r["psi"]): r for r in table(local_db).values()}
     for phi in (0.6, 0.75):
-        single = simulate(replace(SHORT, opening=Opening.from_over_pi(phi, 0.15)))
+        single = simulate(SHORT.with_changes(opening=Opening.from_over_pi(phi, 0.15)))
         row = rows[(phi, 0.15)]
-        assert row["mode"] == classify(single).mode.value
-        assert json.loads(row["curve_force"]) == single.recording.force.tolist()
+        assert row["mode"] == single.classification.mode.value
+        assert json.loads(row["curve_force"]) == single.curve.force.tolist()
     assert rows[(0.6, 0.15)]["mode"] == "unfolding" and rows[(0.75, 0.15)]["mode"] == "edge-outward"
 
 
@@ -84,8 +82,8 @@ class _StopAfter:
     def __init__(self, count: int) -> None:
         self.inner, self.count = InProcess(), count
 
-    def results(self, tasks):
-        for k, result in enumerate(self.inner.results(tasks)):
+    def results(self, run, tasks):
+        for k, result in enumerate(self.inner.results(run, tasks)):
             yield result
             if k + 1 == self.count:
                 raise KeyboardInterrupt
@@ -98,7 +96,7 @@ class _StopAfter:
 
 
 def test_an_interrupted_sweep_resumes_without_losing_or_repeating_a_point(tmp_path):
-    grid = SweepGrid((0.6, 0.7, 0.8), (0.15,), (0.2,), (0.2,), replace(SHORT, numerics=Numerics(eps_max=0.03)))
+    grid = SweepGrid((0.6, 0.7, 0.8), (0.15,), (0.2,), (0.2,), SHORT.with_changes(loading=DisplacementRamp(eps_max=0.03)))
     runs, _ = grid.points()
     db = tmp_path / "resume.db"
     with SweepWriter(db) as writer:
@@ -126,9 +124,9 @@ def test_jobs_one_and_two_give_identical_results(local_db, tmp_path):
 
 def test_a_changed_run_option_makes_new_points_and_readers_refuse_to_mix_them(local_db, tmp_path):
     db = tmp_path / "mixed.db"
-    grid = SweepGrid((0.75,), (0.15,), (5.0,), (5.0,), replace(SHORT, numerics=Numerics(eps_max=0.03)))
+    grid = SweepGrid((0.75,), (0.15,), (5.0,), (5.0,), SHORT.with_changes(loading=DisplacementRamp(eps_max=0.03)))
     execute_sweep(grid, db, jobs=1)
-    _, outcome, _ = execute_sweep(replace(grid, template=replace(SHORT, numerics=Numerics(eps_max=0.04))), db, jobs=1)
+    _, outcome, _ = execute_sweep(replace(grid, template=SHORT.with_changes(loading=DisplacementRamp(eps_max=0.04))), db, jobs=1)
     assert outcome.ran == 1 and len(table(db)) == 2
     connection = open_existing(db)
     with pytest.raises(InputError) as caught:
@@ -142,41 +140,38 @@ def test_high_friction_pins_and_the_elastica_agrees(tmp_path):
     execute_sweep(SweepGrid((0.75,), (0.15,), (5.0,), (5.0,), SHORT), db, jobs=1)
     (row,) = table(db).values()
     assert row["mode"] == "pinning" and row["elastica_slip"] is None and row["elastica_status"] == "complete"
-    assert compare([row]).agreement["elastica"]["all"].fraction == 1.0
+    connection = open_existing(db)
+    stored = results(connection, choose_option_set(connection, db, None).id)
+    assert compare(stored).agreement["elastica"]["all"].fraction == 1.0
 
 
-def _row(phi, psi, mode, elastica_slip=None, diverged=False):
-    """A hand-made database row: only what compare reads is meaningful."""
-    return {
-        "key": f"{phi}-{psi}-{mode}", "options_id": "hand", "phi": phi, "psi": psi, "mu_i": 0.2, "mu_e": 0.2,
-        "mode": None if diverged else mode, "status": "diverged" if diverged else "completed", "message": "",
-        "reason": "by hand", "eps_first_slip": 0.05, "first_slip_contact": "tip-left", "first_slip_direction": "inward",
-        "reverse_corner_slip": int(mode == "edge-outward"), "peak_force": 1.0, "peak_force_N": 1.0, "eps_reached": 0.3,
-        "tip_left": 0.0, "tip_right": 0.0, "linear_mode": "-", "linear_slip": None, "eta_i": 0.0, "eta_e": 0.0,
-        "force_slope": 1.0, "elastica_slip": elastica_slip, "elastica_eps_first_slip": None,
-        "elastica_status": "complete", "slip_events": "[]", "curve_eps": "[]", "curve_force": "[]", "summary": "{}",
-        "wall_s": 1.0, "steps": 1, "finished_at": "now",
-    }
+def _result(phi, psi, mode, elastica_slip=None, diverged=False):
+    """A hand-made RunResult: only what compare reads is meaningful (the linear theory it recomputes)."""
+    from mjsnap.analysis.classify import Classification
+    from mjsnap.analysis.result import RunResult
+    from mjsnap.analysis.theory import TheoryAtPoint
+    from mjsnap.engines.recording import Curve, RunStatus
+    from mjsnap.scenario import Mode
+
+    params = SHORT.with_changes(opening=Opening.from_over_pi(phi, psi, warn=False))
+    status = RunStatus.DIVERGED if diverged else RunStatus.COMPLETED
+    classification = Classification(None if diverged else Mode(mode), (), (0.0, 0.0), "by hand")
+    theory = TheoryAtPoint("-", None, 0.0, 0.0, 1.0, None, elastica_slip, "complete")
+    return RunResult(params, status, "", classification, Curve(np.zeros(0), np.zeros(0)), theory, 1)
 
 
-def test_compare_counts_a_hand_built_database(tmp_path):
+def test_compare_counts_hand_built_results():
     # The paper's rule at mu = 0.2 (tests/test_linear.py): (0.6, 0.15) unfolding, (0.75, 0.15) pinning with the
     # corner needing |eta_e| > mu_e outward, (0.9, 0.35) folding.  The simulated modes below are made up.
-    rows = [
-        _row(0.6, 0.15, "unfolding", "tip-outward"),         # agrees with all three
-        _row(0.75, 0.15, "edge-outward", "edge-outward"),    # rule: pinning; extended and elastica: edge-outward
-        _row(0.75, 0.15001, "pinning", "edge-outward"),      # rule agrees, extended and elastica do not
-        _row(0.9, 0.35, "folding", "edge-inward"),           # agrees with all three
-        _row(0.9, 0.34999, "unfolding", "tip-inward"),       # disagrees with all three
-        _row(0.6, 0.15001, "unfolding", diverged=True),      # diverged: counted, never compared
+    results = [
+        _result(0.6, 0.15, "unfolding", "tip-outward"),         # agrees with all three
+        _result(0.75, 0.15, "edge-outward", "edge-outward"),    # rule: pinning; extended and elastica: edge-outward
+        _result(0.75, 0.15001, "pinning", "edge-outward"),      # rule agrees, extended and elastica do not
+        _result(0.9, 0.35, "folding", "edge-inward"),           # agrees with all three
+        _result(0.9, 0.34999, "unfolding", "tip-inward"),       # disagrees with all three
+        _result(0.6, 0.15001, "unfolding", diverged=True),      # diverged: counted, never compared
     ]
-    db = tmp_path / "hand.db"
-    with SweepWriter(db) as writer:
-        writer.add_option_set("hand", {}, "now")
-        for row in rows:
-            writer.add_point(row)
-    connection = open_existing(db)
-    result = compare(list(points(connection, choose_option_set(connection, db, None).id)))
+    result = compare(results)
     assert result.linear.columns == ("folding", "pinning", "unfolding")
     assert dict(zip(result.linear.rows, result.linear.counts)) == {
         "folding": (1, 0, 0), "pinning": (0, 1, 0), "unfolding": (1, 0, 1), "edge-outward": (0, 1, 0),

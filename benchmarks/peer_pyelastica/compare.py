@@ -27,10 +27,12 @@ sys.path.insert(0, str(HERE))
 
 from indentation import PeerSettings, run_peer  # noqa: E402
 
-from mjsnap.params import Friction, Material, Numerics, RunParams  # noqa: E402
+from mjsnap.engines.mujoco.numerics import Numerics  # noqa: E402
+from mjsnap.params import RunParams  # noqa: E402
+from mjsnap.scenario import DisplacementRamp, Friction, Material  # noqa: E402
 from mjsnap.simulate import simulate  # noqa: E402
 from mjsnap.theory.elastica import follow_path  # noqa: E402
-from mjsnap.theory.geometry import Opening  # noqa: E402
+from mjsnap.scenario import Opening  # noqa: E402
 
 PHI, PSI, EPS_MAX = 0.75, 0.15, 0.2
 CHECKS = (0.05, 0.1, 0.2)
@@ -51,10 +53,10 @@ def errors(eps, force, path) -> list[float]:
 
 
 def run_mjsnap(segments: int):
-    params = RunParams(Opening.from_over_pi(PHI, PSI), material=THIN, friction=Friction(5.0, 5.0),
-                       numerics=Numerics(segments=segments, eps_max=EPS_MAX))
+    params = RunParams.of(Opening.from_over_pi(PHI, PSI), material=THIN, friction=Friction(5.0, 5.0),
+                          numerics=Numerics(segments=segments), loading=DisplacementRamp(eps_max=EPS_MAX))
     run = simulate(params)
-    return run.recording.eps, run.recording.force, run.wall_time, run.steps
+    return run.curve.eps, run.curve.force, run.wall_time, run.steps
 
 
 def run_pyelastica(elements: int, radius: float, **settings):

@@ -33,8 +33,7 @@ import elastica as ea
 import numpy as np
 from elastica.rod.cosserat_rod import _compute_bending_twist_strains
 
-from mjsnap.params import Numerics
-from mjsnap.simulate import indenter_travel
+from mjsnap.scenario import DisplacementRamp
 
 
 @dataclass(frozen=True)
@@ -46,7 +45,7 @@ class PeerSettings:
     contact_stiffness: float = 1e4
     friction: float = 5.0
     speed: float = 0.02
-    ramp_time: float = Numerics().ramp_time   # mjsnap's loading, exactly
+    ramp_time: float = DisplacementRamp().ramp_time   # mjsnap's loading, exactly
 
 
 @dataclass(frozen=True)
@@ -69,7 +68,7 @@ class FlatIndenter(ea.NoForces):
 
     def apply_forces(self, system, time: np.float64 = np.float64(0.0)) -> None:
         s = self.settings
-        face = self.face0 - indenter_travel(float(time), s.speed, s.ramp_time)
+        face = self.face0 - DisplacementRamp(s.speed, s.ramp_time).travel(float(time))
         total = 0.0
         for tip in self.tips:
             x, y = system.position_collection[0, tip], system.position_collection[1, tip]
@@ -103,7 +102,7 @@ class _Record(ea.CallBackBaseClass):
     def make_callback(self, system, time: float, current_step: int) -> None:
         if current_step % self.every == 0:
             s = self.indenter.settings
-            self.samples.append((indenter_travel(float(time), s.speed, s.ramp_time), self.indenter.normal_force))
+            self.samples.append((DisplacementRamp(s.speed, s.ramp_time).travel(float(time)), self.indenter.normal_force))
 
 
 def _arc_rod(phi: float, psi: float, settings: PeerSettings) -> ea.CosseratRod:

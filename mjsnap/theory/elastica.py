@@ -21,8 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..scenario.shell import Opening
 from .chebyshev import Grid
-from .geometry import Opening
 from .linear import first_order_angle, linear_response, slip_ratios
 
 #: Collocation nodes per side.  tests/test_elastica.py shows 20 is at round-off.
@@ -32,7 +32,7 @@ NEWTON_MAX_ITERATIONS = 25
 RESIDUAL_TOLERANCE = 1e-8
 
 
-class PathStatus(str, enum.Enum):
+class PathStatus(enum.StrEnum):
     COMPLETE = "complete"
     NOT_CONVERGED = "not_converged"
     CONTACT_LOST = "contact_lost"

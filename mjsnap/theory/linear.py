@@ -19,11 +19,11 @@ give k_y < 0; these do not.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from .modes import MODE_CODES, Mode, Slip, paper_mode_code
+from ..scenario.modes import MODE_CODES, Mode, Slip, paper_mode_code
 
 
 def _moments(a, b, weight):
@@ -117,14 +117,51 @@ def slip_ratios(f0x, f_lx, f_ly, *, corner_angle):
 
 @dataclass(frozen=True)
 class LinearPrediction:
-    """The linear theory's verdict at one (Ψ, Φ, μ_i, μ_e)."""
+    """The linear theory's verdict at one (Ψ, Φ, μ_i, μ_e); the response's numbers as floats."""
 
-    response: LinearResponse
+    response: LinearResponse = field(repr=False)
     mu_i: float
     mu_e: float
     mode: Mode
     slip: Slip | None
     violated: tuple[Slip, ...]
+
+    @property
+    def eta_i(self) -> float:
+        """η_i = kₓ/k_y: the tip's force ratio (slips inward above +μ_i, outward below −μ_i)."""
+        return float(self.response.eta_i)
+
+    @property
+    def eta_e(self) -> float:
+        """η_e at the corner (slides into the hole above +μ_e, out of it below −μ_e)."""
+        return float(self.response.eta_e)
+
+    @property
+    def kbar_x(self) -> float:
+        return float(self.response.kbar_x)
+
+    @property
+    def k_x(self) -> float:
+        return float(self.response.k_x)
+
+    @property
+    def k_y(self) -> float:
+        return float(self.response.k_y)
+
+    @property
+    def force_slope(self) -> float:
+        """d(F_y R²/B)/dε, both tips."""
+        return float(self.response.force_slope)
+
+    def to_dict(self) -> dict:
+        """Angles over π and in radians, the stiffnesses, ratios and the mode."""
+        psi, phi = float(self.response.psi), float(self.response.phi)
+        return {
+            "phi": phi / np.pi, "psi": psi / np.pi, "phi_rad": phi, "psi_rad": psi, "mu_i": self.mu_i, "mu_e": self.mu_e,
+            "kbar_x": self.kbar_x, "k_x": self.k_x, "k_y": self.k_y, "eta_i": self.eta_i, "eta_e": self.eta_e,
+            "force_slope": self.force_slope, "mode": self.mode.value, "slip": self.slip.value if self.slip else None,
+            "violated": [s.value for s in self.violated],
+        }
 
 
 def violated_conditions(eta_i: float, eta_e: float, mu_i: float, mu_e: float) -> tuple[Slip, ...]:

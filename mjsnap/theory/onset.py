@@ -10,21 +10,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
+from ..scenario.modes import Slip
 from .elastica import ElasticaPath, ElasticaState, solve_pinned
 from .linear import violated_conditions
-from .modes import Mode, Slip
 
 #: Slip onsets are refined to this ε accuracy (the issue asks for 1e-4).
 ONSET_EPS_TOLERANCE = 2e-5
-
-_WHERE_DIRECTION = {
-    Slip.TIP_INWARD: ("tip", "inward"),
-    Slip.TIP_OUTWARD: ("tip", "outward"),
-    Slip.EDGE_INWARD: ("edge", "inward"),
-    Slip.EDGE_OUTWARD: ("edge", "outward"),
-}
 
 
 @dataclass(frozen=True)
@@ -37,17 +29,12 @@ class SlipOnset:
 
     @property
     def where(self) -> str:
-        return _WHERE_DIRECTION[self.slip][0]
+        """The contact that slips: "tip" or "edge"."""
+        return self.slip.kind.value
 
     @property
     def direction(self) -> str:
-        return _WHERE_DIRECTION[self.slip][1]
-
-    @property
-    def mode(self) -> Mode | None:
-        """The mode this slip starts; None for corner slip outward, which the paper's modes do not cover."""
-        return {Slip.TIP_INWARD: Mode.FOLDING, Slip.EDGE_INWARD: Mode.FOLDING,
-                Slip.TIP_OUTWARD: Mode.UNFOLDING, Slip.EDGE_OUTWARD: None}[self.slip]
+        return self.slip.direction.value
 
 
 def _margins(eta_i: float, eta_e: float, mu_i: float, mu_e: float) -> dict[Slip, float]:
@@ -91,9 +78,41 @@ def _refine(path: ElasticaPath, before: ElasticaState, after: ElasticaState, sli
             return np.nan
         return _margins(state.eta_i, state.eta_e, mu_i, mu_e)[slip]
 
+    from scipy.optimize import brentq  # imported here: importing mjsnap need not load scipy
+
     low_margin = _margins(before.eta_i, before.eta_e, mu_i, mu_e)[slip]
     if low_margin >= 0.0:
         eps = before.eps
     else:
         eps = brentq(margin, before.eps, after.eps, xtol=ONSET_EPS_TOLERANCE)
     return SlipOnset(float(eps), slip, solve(eps))
+
+
+@dataclass(frozen=True)
+class ElasticaPrediction:
+    """The pinned elastica followed to ``eps_max`` and its first slip (None: nothing slips on the path)."""
+
+    path: ElasticaPath
+    onset: SlipOnset | None
+    mu_i: float
+    mu_e: float
+
+    @property
+    def status(self) -> str:
+        return self.path.status.value
+
+    def to_dict(self) -> dict:
+        """The path (ε, F_y R²/B both tips, ratios, forces per half shell, residuals) and the onset."""
+        path, onset = self.path, self.onset
+        last = path.last_residual
+        return {
+            "mu_i": self.mu_i, "mu_e": self.mu_e,
+            "eps": path.eps.tolist(), "force": path.force.tolist(),
+            "eta_i": path.eta_i.tolist(), "eta_e": path.eta_e.tolist(),
+            "f0x": [s.f0x for s in path.states], "f_lx": [s.f_lx for s in path.states],
+            "f_ly": [s.f_ly for s in path.states], "residual": [s.residual for s in path.states],
+            "slip_onset": None if onset is None else {
+                "eps": onset.eps, "where": onset.where, "direction": onset.direction, "slip": onset.slip.value},
+            "status": path.status.value, "message": path.message,
+            "last_residual": float(last) if np.isfinite(last) else None,
+        }

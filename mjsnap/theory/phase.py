@@ -8,18 +8,16 @@ from typing import Callable, Iterable
 import contourpy
 import numpy as np
 
+from ..scenario.modes import MODE_OF_SLIP, Mode, mode_code, paper_mode_code
+from ..scenario.shell import Opening
 from .elastica import PathStatus, follow_path
-from .geometry import Opening
 from .linear import linear_response
-from .modes import Slip, paper_mode_code
 from .onset import find_slip_onset
 
 #: Code for a point whose first slip is corner slip out of the hole (not one of the paper's modes).
-EDGE_OUTWARD_CODE = 3
+EDGE_OUTWARD_CODE = mode_code(Mode.EDGE_OUTWARD)
 #: Code for a point where the elastica could not be followed.
 UNRESOLVED_CODE = -1
-
-_CODE_OF_SLIP = {Slip.TIP_INWARD: 0, Slip.EDGE_INWARD: 0, Slip.TIP_OUTWARD: 2, Slip.EDGE_OUTWARD: EDGE_OUTWARD_CODE}
 
 
 @dataclass(frozen=True)
@@ -58,7 +56,6 @@ class Boundary:
     """One phase boundary: polylines in the (Ψ̃, Φ̃) plane, each of shape (k, 2)."""
 
     name: str
-    condition: str
     lines: tuple[np.ndarray, ...]
 
 
@@ -70,10 +67,10 @@ def phase_boundaries(phase_map: LinearPhaseMap) -> tuple[Boundary, ...]:
 
     mu_i, mu_e = phase_map.mu_i, phase_map.mu_e
     return (
-        Boundary("tip-inward", f"eta_i = +{mu_i:g}", lines(phase_map.eta_i, mu_i)),
-        Boundary("tip-outward", f"eta_i = -{mu_i:g}", lines(phase_map.eta_i, -mu_i)),
-        Boundary("edge-inward", f"eta_e = +{mu_e:g}", lines(phase_map.eta_e, mu_e)),
-        Boundary("edge-outward", f"eta_e = -{mu_e:g}", lines(phase_map.eta_e, -mu_e)),
+        Boundary("tip-inward", lines(phase_map.eta_i, mu_i)),
+        Boundary("tip-outward", lines(phase_map.eta_i, -mu_i)),
+        Boundary("edge-inward", lines(phase_map.eta_e, mu_e)),
+        Boundary("edge-outward", lines(phase_map.eta_e, -mu_e)),
     )
 
 
@@ -112,7 +109,7 @@ def elastica_phase_map(psi_over_pi: np.ndarray, phi_over_pi: np.ndarray, mu_i: f
         path = follow_path(opening, reachable, points=points)
         first = find_slip_onset(path, mu_i, mu_e)
         if first is not None:
-            code[i, j], onset[i, j] = _CODE_OF_SLIP[first.slip], first.eps
+            code[i, j], onset[i, j] = mode_code(MODE_OF_SLIP[first.slip]), first.eps
         elif path.status is PathStatus.COMPLETE:
-            code[i, j] = 1
+            code[i, j] = mode_code(Mode.PINNING)
     return ElasticaPhaseMap(psi_over_pi, phi_over_pi, code, onset, mu_i, mu_e, eps_max)

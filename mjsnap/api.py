@@ -1,0 +1,253 @@
+"""The public Python API: keyword-only, validated, angles over π like the command line (or with a unit).
+
+>>> import mjsnap
+>>> round(mjsnap.theory(phi=0.75, psi=0.15).eta_e, 4)
+-1.1631
+
+Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg"``,
+``"2.356rad"``).  Forces are in units of B/R², displacements in units of R.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Sequence
+
+from .analysis.compare import Comparison
+from .analysis.result import RunResult
+from .errors import InputError
+from .scenario import DisplacementRamp, Friction, Material, Opening
+from .scenario.angles import parse_angle_over_pi
+from .theory.linear import LinearPrediction
+from .theory.onset import ElasticaPrediction
+
+Angle = float | str
+
+
+def _opening(phi: Angle, psi: Angle) -> Opening:
+    return Opening.from_over_pi(parse_angle_over_pi(phi, "phi"), parse_angle_over_pi(psi, "psi"))
+
+
+def theory(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> LinearPrediction:
+    """The linear-response theory at one point: stiffnesses, slip ratios η_i and η_e, and the paper's mode.
+
+    Parameters
+    ----------
+    phi, psi : float or str
+        Half opening angles of the shell and the hole, over π (0 < psi < phi < 1), or with a unit.
+    mu_i, mu_e : float
+        Static friction at the indenter and at the hole's corners (≥ 0).
+
+    Returns
+    -------
+    LinearPrediction
+        ``eta_i``, ``eta_e``, ``k_x``, ``k_y``, ``kbar_x`` (per unit ε, units B/R²), ``force_slope``
+        (dF/dε, both tips), ``mode``, ``slip`` and ``violated``; ``to_dict()`` for JSON.
+    """
+    from .theory.linear import predict
+
+    opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
+    return predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
+
+
+def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, eps_max: float = 0.3,
+             points: int = 31) -> ElasticaPrediction:
+    """The pinned nonlinear elastica from ε = 0 to ``eps_max`` and its first slip.
+
+    Returns
+    -------
+    ElasticaPrediction
+        ``path`` (``eps``, ``force``, ``eta_i``, ``eta_e``: arrays of shape (points,) or fewer if the
+        path stopped; see ``status``) and ``onset`` (ε, where, direction; None if nothing slips).
+    """
+    from .scenario.shell import validate_eps_max
+    from .theory.elastica import follow_path
+    from .theory.onset import find_slip_onset
+
+    opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
+    validate_eps_max(eps_max, opening)
+    if not (isinstance(points, int) and points >= 2):
+        raise InputError("points", points, "points >= 2")
+    path = follow_path(opening, eps_max, points=points)
+    return ElasticaPrediction(path, find_slip_onset(path, friction.mu_i, friction.mu_e), friction.mu_i, friction.mu_e)
+
+
+def run_params(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
+               eps_max: float = 0.3, speed: float | None = None, segments: int | None = None,
+               timestep: float | None = None, material: Material | None = None):
+    """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor."""
+    return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
+                   speed=speed, segments=segments, timestep=timestep, material=material)
+
+
+def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material):
+    from .engines.mujoco.numerics import Numerics
+    from .params import RunParams
+
+    numerics = {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
+    loading = DisplacementRamp(eps_max=eps_max, **({} if speed is None else {"speed": speed}))
+    return RunParams.of(opening, material=material or Material(), friction=Friction(mu_i, mu_e, kinetic_ratio),
+                        loading=loading, numerics=Numerics(**numerics))
+
+
+def run(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
+        eps_max: float = 0.3, speed: float | None = None, segments: int | None = None, timestep: float | None = None,
+        material: Material | None = None, out: str | Path | None = None, mcap: str | Path | None = None,
+        frame_interval: float = 0.1) -> RunResult:
+    """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
+
+    Parameters
+    ----------
+    phi, psi : float or str
+        Half opening angles over π, or with a unit.
+    mu_i, mu_e : float
+        Static friction at the indenter and the corners; ``kinetic_ratio`` (0, 1] while sliding, None for none.
+    eps_max : float
+        Largest indentation Δ_y/R (below the tips' height).
+    speed, segments, timestep : optional
+        Numerics; the defaults are converged (benchmarks/convergence.py).
+    material : Material, optional
+        The strip in SI (default: the paper's PETG strip).
+    out : path, optional
+        Also write summary.json, curve.csv, force.png and shapes.png into this folder.
+    mcap : path, optional
+        Also log the run to this MCAP file for Foxglove.
+
+    Returns
+    -------
+    RunResult
+        ``mode``, ``status``, ``message``, ``events``, ``curve`` (``eps``, ``force``, shape (n,);
+        ``curve.to_pandas()``), ``theory``; ``to_dict()`` for JSON.  A diverged run is a result
+        with ``success`` False, never an exception.
+    """
+    from .pipeline import run as run_pipeline
+
+    params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
+                        speed=speed, segments=segments, timestep=timestep, material=material)
+    return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval))
+
+
+def _sinks(out, mcap, frame_interval: float) -> list:
+    from .io.files import writable_folder
+
+    if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):
+        raise InputError("frame_interval", frame_interval, "frame_interval > 0")
+    sinks = []
+    if out is not None:
+        from .io.runfolder import RunFolder
+
+        sinks.append(RunFolder(writable_folder(out)))
+    if mcap is not None:
+        from .io.mcap_writer import McapSink
+
+        target = Path(mcap)
+        writable_folder(target.parent if target.parent != Path("") else Path("."), "mcap")
+        sinks.append(McapSink(target, frame_interval=frame_interval))
+    return sinks
+
+
+def _axis(values, name: str) -> tuple[float, ...]:
+    from .batch.grid import parse_axis
+
+    if isinstance(values, str):
+        return parse_axis(values, name)
+    if isinstance(values, (int, float)):
+        return (float(values),)
+    return parse_axis(",".join(repr(float(v)) for v in values), name)
+
+
+def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, executor: str = "local",
+          scheduler: str | None = None, mcap: str | Path | None = None, kinetic_ratio: float | None = 0.8,
+          eps_max: float = 0.3, speed: float | None = None, segments: int | None = None,
+          timestep: float | None = None, material: Material | None = None):
+    """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
+
+    ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT".
+    Returns the ``SweepReport`` (plan, outcome, modes); read the points back with ``load_sweep(db)``.
+    """
+    from .batch.grid import SweepGrid
+    from .batch.sweep import execute_sweep
+
+    axes = {name: _axis(v, name) for name, v in (("phi", phi), ("psi", psi), ("mu_i", mu_i), ("mu_e", mu_e))}
+    if executor not in ("local", "dask"):
+        raise InputError("executor", executor, "'local' or 'dask'")
+    if not (isinstance(jobs, int) and jobs >= 1):
+        raise InputError("jobs", jobs, "jobs >= 1")
+    # The template's opening is replaced at every point; it only has to admit eps_max.
+    template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
+                       kinetic_ratio=kinetic_ratio, eps_max=eps_max, speed=speed, segments=segments, timestep=timestep,
+                       material=material)
+    for name in ("mu_i", "mu_e"):
+        for value in axes[name]:
+            Friction(**{name: value})
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
+    return execute_sweep(grid, Path(db), jobs=jobs, executor=executor, scheduler=scheduler,
+                         mcap=None if mcap is None else Path(mcap))
+
+
+@dataclass(frozen=True)
+class SweepResults:
+    """The runs of one option set of a sweep database, each a RunResult (curves: ε and F only)."""
+
+    results: tuple[RunResult, ...]
+    option_set: str
+    options: dict
+
+    def __len__(self) -> int:
+        return len(self.results)
+
+    def __repr__(self) -> str:
+        return f"SweepResults({len(self.results)} runs, option set {self.option_set})"
+
+    def rows(self) -> list[dict]:
+        """One flat record per run: angles over π, friction, mode, status, first slip, theory."""
+        rows = []
+        for r in self.results:
+            op, fr, t, first = r.params.opening, r.params.friction, r.theory, r.first_event
+            rows.append({"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e,
+                         "mode": r.mode.value if r.mode else None, "status": r.status.value,
+                         "eps_first_slip": r.eps_first_slip, "first_slip_contact": first.contact if first else None,
+                         "first_slip_direction": first.direction if first else None, "peak_force": r.peak_force,
+                         "linear_mode": t.linear_mode, "eta_i": t.eta_i, "eta_e": t.eta_e,
+                         "elastica_slip": t.elastica_slip, "elastica_eps_first_slip": t.elastica_eps_first_slip})
+        return rows
+
+    def to_pandas(self):
+        """``rows()`` as a pandas DataFrame (pandas is the optional extra ``mjsnap[pandas]``)."""
+        from .engines.recording import dataframe
+
+        rows = self.rows()
+        return dataframe({k: [row[k] for row in rows] for k in (rows[0] if rows else {})})
+
+
+def load_sweep(db: str | Path, *, options: str | None = None) -> SweepResults:
+    """The finished points of a sweep database (the only option set, or ``options``: an id or its prefix)."""
+    from .io.sweepdb import choose_option_set, open_existing, results
+
+    connection = open_existing(db)
+    try:
+        chosen = choose_option_set(connection, db, options)
+        return SweepResults(tuple(results(connection, chosen.id)), chosen.id, chosen.options)
+    finally:
+        connection.close()
+
+
+def compare(results: "SweepResults | Sequence[RunResult] | str | Path", *, near: float = 0.02,
+            options: str | None = None) -> Comparison:
+    """Simulated modes against the paper's rule, the extended rule and the elastica.
+
+    ``results``: RunResults, a SweepResults, or a sweep database's path.  ``near`` is the
+    distance (in the (Ψ/π, Φ/π) plane) within which a point counts as near a linear boundary.
+    """
+    import math
+
+    from .analysis.compare import compare as compare_results
+
+    if not (isinstance(near, (int, float)) and math.isfinite(near) and 0 <= near < 0.5):
+        raise InputError("near", near, "0 <= near < 0.5 (a distance in the (Ψ/π, Φ/π) plane)")
+    if isinstance(results, (str, Path)):
+        results = load_sweep(results, options=options)
+    if isinstance(results, SweepResults):
+        results = results.results
+    return compare_results(results, near)

@@ -1,0 +1,1 @@
+"""The batch layer: sweep grids, executors (in process, process pool, Dask), and the sweep itself."""

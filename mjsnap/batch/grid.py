@@ -1,0 +1,118 @@
+"""Sweep grids: axis specs parsed at the boundary, and the points of a sweep.
+
+An axis is ``START:STOP:COUNT`` (COUNT values from START to STOP inclusive) or a
+comma list.  Angles are over π, as everywhere in mjsnap.  A point's key hashes
+every parameter of its run and the versions that produced it, so changing any run
+option, or the simulator, makes new points instead of mixing old results in.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+from ..params import RunParams
+from ..scenario import Friction, Opening
+
+_SPEC_HELP = "START:STOP:COUNT with START < STOP and an integer COUNT >= 1, or a comma list of numbers"
+
+
+def parse_axis(text: str, parameter: str) -> tuple[float, ...]:
+    """The values of one axis; InputError naming ``parameter`` if ``text`` is not a valid spec."""
+    text = str(text).strip()
+    try:
+        if ":" in text:
+            start, stop, count = text.split(":")
+            values = _linspace(float(start), float(stop), int(count))
+        else:
+            values = tuple(float(item) for item in text.split(","))
+    except ValueError:
+        raise InputError(parameter, text, _SPEC_HELP) from None
+    if not values or not all(math.isfinite(v) for v in values):
+        raise InputError(parameter, text, _SPEC_HELP + ", all finite")
+    return tuple(dict.fromkeys(values))  # a repeated value is one point
+
+
+def _linspace(start: float, stop: float, count: int) -> tuple[float, ...]:
+    if count < 1 or (count > 1 and not start < stop):
+        raise ValueError
+    # Rounded to 12 digits so that 0.55:0.9:8 gives 0.6 rather than 0.6000000000000001.  Ends near the
+    # float limit overflow to inf, which parse_axis then refuses: no warning needed on the way.
+    with np.errstate(over="ignore", invalid="ignore"):
+        return tuple(float(round(v, 12)) if np.isfinite(v) else float(v) for v in np.linspace(start, stop, count))
+
+
+@dataclass(frozen=True)
+class SweepGrid:
+    """The axes of a sweep over (Φ̃, Ψ̃, μ_i, μ_e); every other run option comes from ``template``."""
+
+    phi: tuple[float, ...]
+    psi: tuple[float, ...]
+    mu_i: tuple[float, ...]
+    mu_e: tuple[float, ...]
+    template: RunParams
+
+    def __post_init__(self) -> None:
+        for value in self.phi:
+            if not 0.0 < value < 1.0:
+                raise InputError("phi", value, "0 < phi < 1 (Φ/π; the shell must be an open arc)")
+        for value in self.psi:
+            if not 0.0 < value < 1.0:
+                raise InputError("psi", value, "0 < psi < 1 (Ψ/π)")
+
+    def points(self) -> tuple[tuple[RunParams, ...], tuple[str, ...]]:
+        """The runs of the grid, and a note for each combination skipped (Φ̃ ≤ Ψ̃, or ε_max ≥ the tip height).
+
+        Raises InputError for a friction value out of range: that is the user's, not the grid's.
+        """
+        base = self.template
+        runs, skipped = [], []
+        for mu_i in self.mu_i:
+            for mu_e in self.mu_e:
+                friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio)
+                for psi in self.psi:
+                    for phi in self.phi:
+                        reason = _skip_reason(phi, psi, base.loading.eps_max)
+                        if reason:
+                            skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
+                            continue
+                        opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
+                        runs.append(base.with_changes(opening=opening, friction=friction))
+        return tuple(runs), tuple(dict.fromkeys(skipped))
+
+
+def _skip_reason(phi: float, psi: float, eps_max: float) -> str | None:
+    if not psi < phi:
+        return "needs psi < phi (the shell must span the mouth)"
+    height = Opening.from_over_pi(phi, psi, warn=False).tip_height
+    if eps_max >= height:
+        return f"eps_max = {eps_max:g} reaches the tip height {height:.3g}"
+    return None
+
+
+def options_record(params: RunParams, versions: dict) -> dict:
+    """Everything about a run except its grid coordinates: what must match for results to be comparable."""
+    record = params.to_dict()
+    for key in ("phi", "psi", "phi_rad", "psi_rad", "half_length_L", "mouth_half_width_W"):
+        record.pop(key)
+    record["friction"] = {"kinetic_ratio": record["friction"]["kinetic_ratio"]}
+    record["versions"] = {k: versions[k] for k in ("mjsnap", "mujoco")}
+    return record
+
+
+def _digest(record: dict) -> str:
+    return hashlib.sha256(json.dumps(record, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def options_id(params: RunParams, versions: dict) -> str:
+    return _digest(options_record(params, versions))
+
+
+def point_key(params: RunParams, versions: dict) -> str:
+    """A stable id of one run: its full parameters and the versions of mjsnap and MuJoCo."""
+    return _digest({"params": params.to_dict(), "versions": {k: versions[k] for k in ("mjsnap", "mujoco")}})

@@ -1,0 +1,200 @@
+"""Batch sweeps: many runs over a grid, on local processes or a Dask cluster, into one database.
+
+One point is one independent run (``run_point``): it builds its model, simulates,
+classifies, evaluates the theory at its parameters and returns one database row.
+Rows are committed by the coordinating process as they arrive (``run_sweep``), so
+whatever executes the points, a finished point is never lost and never run twice.
+
+Why one model per process rather than ``mujoco.rollout`` batches: the simulator's
+control logic (friction switching, slip detection) runs every 10 steps, and batching
+the steps in C gained nothing (benchmarks/bench_batch.py): the step itself dominates.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import traceback
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Iterable
+
+from ..errors import InputError
+from ..io.versions import versions
+from ..params import RunParams
+from .executors import Executor, InProcess, make_executor
+from .grid import SweepGrid, options_id, options_record, point_key
+
+
+@dataclass(frozen=True)
+class PointTask:
+    """One run of a sweep, as sent to a worker."""
+
+    params: RunParams
+    key: str
+    options_id: str
+    mcap_path: str | None = None
+    frame_interval: float = 0.1
+
+
+@dataclass(frozen=True)
+class PointFailure:
+    """A point whose run raised (a bug, not physics: physical failures are rows with a status)."""
+
+    key: str
+    label: str
+    error: str
+
+
+def label(params: RunParams) -> str:
+    p = params
+    return (f"phi = {p.opening.phi_over_pi:g}, psi = {p.opening.psi_over_pi:g}, "
+            f"mu_i = {p.friction.mu_i:g}, mu_e = {p.friction.mu_e:g}")
+
+
+def _now() -> str:
+    return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def run_point(task: PointTask) -> dict | PointFailure:
+    """Run one point through the pipeline and return its database row (or a PointFailure if the code raised)."""
+    from ..io.sweepdb import row_of
+    from ..pipeline import run
+
+    try:
+        sinks = []
+        if task.mcap_path is not None:
+            from ..io.mcap_writer import McapSink
+
+            sinks.append(McapSink(Path(task.mcap_path), frame_interval=task.frame_interval))
+        return row_of(run(task.params, sinks=sinks), task.key, task.options_id)
+    except Exception:  # noqa: BLE001 - reported with its traceback, and the sweep goes on
+        return PointFailure(task.key, label(task.params), traceback.format_exc(limit=3).strip().splitlines()[-1])
+
+
+# ----------------------------------------------------------------------------- planning
+
+@dataclass(frozen=True)
+class SweepPlan:
+    tasks: tuple[PointTask, ...]        # still to run
+    finished: int                        # grid points already in the database
+    skipped: tuple[str, ...]             # grid combinations that are not runs, with why
+    option_sets: dict                    # option set id -> its record
+
+    @property
+    def total(self) -> int:
+        return len(self.tasks) + self.finished
+
+
+def mcap_name(params: RunParams, key: str) -> str:
+    p = params
+    return (f"phi{p.opening.phi_over_pi:.4f}_psi{p.opening.psi_over_pi:.4f}_"
+            f"mui{p.friction.mu_i:g}_mue{p.friction.mu_e:g}_{key[:8]}.mcap")
+
+
+def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[str, ...] = (),
+         mcap_folder: Path | None = None, frame_interval: float = 0.1) -> SweepPlan:
+    """The tasks of a sweep: every run whose key is not in the database yet."""
+    stamp = versions()
+    tasks, finished, sets = [], 0, {}
+    for params in runs:
+        key = point_key(params, stamp)
+        option = options_id(params, stamp)
+        sets.setdefault(option, options_record(params, stamp))
+        if key in finished_keys:
+            finished += 1
+            continue
+        mcap = None if mcap_folder is None else str(mcap_folder / mcap_name(params, key))
+        tasks.append(PointTask(params, key, option, mcap, frame_interval))
+    return SweepPlan(tuple(tasks), finished, skipped, sets)
+
+
+# ----------------------------------------------------------------------------- the sweep
+
+@dataclass(frozen=True)
+class SweepOutcome:
+    ran: int
+    failures: tuple[PointFailure, ...]
+    interrupted: bool
+
+
+def run_sweep(writer, sweep: SweepPlan, executor: Executor,
+              on_point: Callable[[dict | PointFailure], None] = lambda _: None) -> SweepOutcome:
+    """Run the plan's tasks on ``executor``, committing each row to ``writer`` as it arrives.
+
+    A KeyboardInterrupt stops the sweep: points not started are dropped, the ones
+    running finish and are committed, and the outcome says it was interrupted.
+    """
+    for option, record in sweep.option_sets.items():
+        writer.add_option_set(option, record, _now())
+    ran, failures, interrupted = 0, [], False
+
+    def commit(result) -> None:
+        nonlocal ran
+        if isinstance(result, PointFailure):
+            failures.append(result)
+        else:
+            writer.add_point(result)
+            ran += 1
+        on_point(result)
+
+    try:
+        try:
+            for result in executor.results(run_point, sweep.tasks):
+                commit(result)
+        except KeyboardInterrupt:
+            interrupted = True
+            for result in executor.drain():
+                commit(result)
+    finally:
+        executor.close()
+    return SweepOutcome(ran, tuple(failures), interrupted)
+
+
+@dataclass(frozen=True)
+class SweepReport:
+    """What one sweep command did: its plan, its outcome, and the modes of the points it ran."""
+
+    plan: SweepPlan
+    outcome: SweepOutcome
+    modes: dict
+
+    def __iter__(self):
+        """Unpacks as ``plan, outcome, modes``."""
+        return iter((self.plan, self.outcome, self.modes))
+
+
+def execute_sweep(grid: SweepGrid, db: Path, *, jobs: int, executor: str = "local", scheduler: str | None = None,
+                  mcap: Path | None = None, frame_interval: float = 0.1,
+                  on_point: Callable[[dict | PointFailure], None] = lambda _: None,
+                  on_plan: Callable[[SweepPlan], None] = lambda _: None) -> SweepReport:
+    """Plan, run and commit a sweep of ``grid`` into ``db`` (resumed if it exists).
+
+    ``on_plan`` is told the plan before the first point runs, ``on_point`` each
+    finished point (a database row, or a PointFailure).
+    """
+    from ..io.files import writable_folder
+    from ..io.sweepdb import SweepWriter, check_target
+
+    runs, skipped = grid.points()
+    if not runs:
+        raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
+                         "at least one point with psi < phi and eps_max below its tip height")
+    check_target(db)   # every refusal comes before the first file is made
+    mcap_folder = writable_folder(mcap, "mcap") if mcap is not None else None
+    modes: Counter = Counter()
+
+    def counted(result) -> None:
+        if not isinstance(result, PointFailure):
+            modes[result["mode"] or "diverged"] += 1
+        on_point(result)
+
+    with SweepWriter(db) as writer:
+        sweep = plan(runs, writer.finished_keys(), skipped=skipped, mcap_folder=mcap_folder,
+                     frame_interval=frame_interval)
+        on_plan(sweep)
+        # No more workers than points; nothing left to run needs no workers at all.
+        runner = (make_executor(executor, jobs=min(jobs, len(sweep.tasks)), scheduler=scheduler)
+                  if sweep.tasks else InProcess())
+        outcome = run_sweep(writer, sweep, runner, counted)
+    return SweepReport(sweep, outcome, dict(modes))

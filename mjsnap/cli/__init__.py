@@ -1,0 +1,51 @@
+"""The ``mjsnap`` command line.  This is the edge: parsing, printing and file writes live here.
+
+One module per command group; ``args`` holds the shared argument builders.  Each
+command validates through the library's constructors, so a value is checked once.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+from typing import Sequence, TextIO
+
+from .._version import __version__
+from ..errors import InputError, Interrupted
+from . import paper_command, run_commands, sweep_commands, theory_commands
+from .args import Parser
+
+
+def build_parser() -> Parser:
+    parser = Parser(prog="mjsnap", description=(
+        "Mechanics of a curved elastic shell pressed into a rigid hole: linear theory, "
+        "nonlinear elastica, and MuJoCo simulation. Angles are given over π, as in the paper."))
+    parser.add_argument("--version", action="version", version=f"mjsnap {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for group in (theory_commands, run_commands, sweep_commands, paper_command):
+        group.add_commands(commands)
+    return parser
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"mjsnap: warning: {message}", file=sys.stderr)
+
+
+def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
+    out = out or sys.stdout
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    with warnings.catch_warnings():
+        warnings.showwarning = _one_line_warning
+        warnings.simplefilter("always")
+        try:
+            return args.handler(args, out)
+        except InputError as error:
+            print(f"mjsnap {args.command}: error: {error}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("mjsnap: interrupted", file=sys.stderr)
+            return 130
+        except Interrupted as stopped:
+            print(f"mjsnap {args.command}: {stopped}", file=sys.stderr)
+            return 130

@@ -1,0 +1,181 @@
+"""Shared argument builders of the command line, and the few helpers every command uses."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from typing import TextIO
+
+from ..errors import InputError
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a one-line error and exit status 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def number(text: str) -> float:
+    """An argparse type: any float, NaN and inf included (range checks come later and name them)."""
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: a number, e.g. 0.2") from None
+
+
+def integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not allowed: a whole number, e.g. 60") from None
+
+
+def print_json(record: dict, out: TextIO) -> None:
+    """One JSON object on one line: what every --json prints."""
+    json.dump(record, out)
+    out.write("\n")
+
+
+def add_opening(parser: argparse.ArgumentParser, *, required: bool = True) -> None:
+    parser.add_argument("--phi", required=required, metavar="ANGLE",
+                        help="shell half opening angle Φ/π (e.g. 0.75), or with a unit: 135deg, 2.356rad")
+    parser.add_argument("--psi", required=required, metavar="ANGLE",
+                        help="hole half opening angle Ψ/π (e.g. 0.15), or with a unit: 27deg")
+
+
+def add_friction(parser) -> None:
+    parser.add_argument("--mu-i", type=number, default=0.2, metavar="MU",
+                        help="static friction coefficient at the indenter (default 0.2)")
+    parser.add_argument("--mu-e", type=number, default=0.2, metavar="MU",
+                        help="static friction coefficient at the hole corners (default 0.2)")
+
+
+def add_material(parser: argparse.ArgumentParser) -> None:
+    material = parser.add_argument_group("material (defaults: the paper's PETG strip)")
+    material.add_argument("--radius-mm", type=number, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
+    material.add_argument("--thickness-mm", type=number, default=0.5, metavar="MM", help="thickness t [mm] (default 0.5)")
+    material.add_argument("--width-mm", type=number, default=9.0, metavar="MM", help="width b [mm] (default 9)")
+    material.add_argument("--youngs-gpa", type=number, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
+
+
+def add_kinetic(group) -> None:
+    group.add_argument("--kinetic-ratio", type=number, default=0.8, metavar="R",
+                       help="kinetic/static friction while sliding (default 0.8, as in the paper)")
+    group.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
+
+
+def add_numerics(parser: argparse.ArgumentParser) -> None:
+    from ..engines.mujoco.numerics import Numerics
+    from ..scenario import DisplacementRamp
+
+    numerics = parser.add_argument_group("numerics (defaults are converged: benchmarks/convergence.py)")
+    engine, loading = Numerics(), DisplacementRamp()
+    numerics.add_argument("--segments", type=integer, default=engine.segments, metavar="N",
+                          help=f"capsules in the chain, even (default {engine.segments})")
+    numerics.add_argument("--eps-max", type=number, default=loading.eps_max, metavar="EPS",
+                          help=f"stop at this indentation Δy/R (default {loading.eps_max:g})")
+    numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
+                          help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
+    numerics.add_argument("--speed", type=number, default=loading.speed, metavar="V",
+                          help=f"indenter speed in R per time unit (default {loading.speed:g})")
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Geometry (over π, or in SI), material, friction and numerics of one run."""
+    geometry = parser.add_argument_group("geometry (give --phi and --psi, or --length-mm and --mouth-mm)")
+    add_opening(geometry, required=False)
+    geometry.add_argument("--length-mm", type=number, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
+    geometry.add_argument("--mouth-mm", type=number, metavar="MM", help="half width W of the hole's mouth [mm] (Ψ = asin(W/R))")
+    add_material(parser)
+    friction = parser.add_argument_group("friction")
+    add_friction(friction)
+    add_kinetic(friction)
+    add_numerics(parser)
+
+
+def add_quiet(parser: argparse.ArgumentParser, what: str = "no progress bar") -> None:
+    parser.add_argument("--quiet", "-q", action="store_true", help=what)
+
+
+# ----------------------------------------------------------------------------- from arguments to parameters
+
+def opening(args: argparse.Namespace):
+    from ..scenario import Opening
+    from ..scenario.angles import parse_angle_over_pi
+
+    return Opening.from_over_pi(parse_angle_over_pi(args.phi, "phi"), parse_angle_over_pi(args.psi, "psi"))
+
+
+def material(args: argparse.Namespace):
+    from ..scenario import Material
+
+    return Material(youngs_modulus=args.youngs_gpa * 1e9, thickness=args.thickness_mm * 1e-3,
+                    width=args.width_mm * 1e-3, radius=args.radius_mm * 1e-3)
+
+
+def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | None = None):
+    """The Friction of the arguments (its constructor validates); a sweep passes its first grid values."""
+    from ..scenario import Friction
+
+    if not (math.isfinite(args.kinetic_ratio) and 0.0 < args.kinetic_ratio <= 1.0):
+        raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
+    return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e,
+                    None if args.no_kinetic else args.kinetic_ratio)
+
+
+def numerics(args: argparse.Namespace):
+    from ..engines.mujoco.numerics import Numerics
+
+    return Numerics(segments=args.segments, timestep=args.timestep)
+
+
+def loading(args: argparse.Namespace):
+    from ..scenario import DisplacementRamp
+
+    return DisplacementRamp(speed=args.speed, eps_max=args.eps_max)
+
+
+def run_params(args: argparse.Namespace):
+    from ..params import RunParams
+
+    scenario = {"material": material(args), "friction": friction(args), "loading": loading(args)}
+    engine = numerics(args)
+    angles, si = (args.phi, args.psi), (args.length_mm, args.mouth_mm)
+    if all(a is not None for a in angles) and all(v is None for v in si):
+        return RunParams.of(opening(args), numerics=engine, **scenario)
+    if all(v is not None for v in si) and all(a is None for a in angles):
+        for name, value in (("length_mm", args.length_mm), ("mouth_mm", args.mouth_mm)):
+            if not (math.isfinite(value) and value > 0):
+                raise InputError(name, value, f"{name} > 0")
+        return RunParams.from_si(length=args.length_mm * 1e-3, mouth_half_width=args.mouth_mm * 1e-3,
+                                 numerics=engine, **scenario)
+    raise InputError("geometry", f"phi={args.phi} psi={args.psi} length_mm={args.length_mm} mouth_mm={args.mouth_mm}",
+                     "either --phi and --psi, or --length-mm and --mouth-mm")
+
+
+def progress_bar(total: float, label: str, quiet: bool, unit: str = "ε"):
+    """A tqdm bar on stderr and its update function (ε-valued work, or counted with unit 'pt')."""
+    from tqdm import tqdm
+
+    if unit == "ε":
+        bar = tqdm(total=round(total, 6), desc=label, unit="ε", file=sys.stderr, disable=quiet,
+                   bar_format="{l_bar}{bar}| ε {n:.3f}/{total:.3f} [{elapsed}<{remaining}]")
+
+        def update(eps: float) -> None:
+            bar.update(max(0.0, round(eps, 6) - bar.n))
+
+        return bar, update
+    bar = tqdm(total=total, desc=label, unit=unit, file=sys.stderr, disable=quiet or total == 0, smoothing=0.1)
+    return bar, bar.update
+
+
+def check_parent(target, parameter: str) -> None:
+    from pathlib import Path
+
+    from ..io.files import writable_folder
+
+    target = Path(target)
+    writable_folder(target.parent if target.parent != Path("") else Path("."), parameter)

@@ -1,0 +1,125 @@
+"""The simulation commands: ``model``, ``run`` and ``inspect``."""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+from typing import TextIO
+
+from ..errors import InputError
+from . import args as a
+
+
+def cmd_model(args: argparse.Namespace, out: TextIO) -> int:
+    from ..engines.mujoco.build import build_mjcf
+    from ..io.files import write_text
+
+    params = a.run_params(args)
+    target = Path(args.output)
+    a.check_parent(target, "output")
+    write_text(target, build_mjcf(params))
+    out.write(f"wrote {target}\n")
+    return 0
+
+
+def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
+    from ..io.files import writable_folder
+    from ..io.runfolder import RunFolder
+    from ..pipeline import run
+
+    params = a.run_params(args)
+    if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
+        raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
+    folder = writable_folder(args.out)
+    sinks = [RunFolder(folder)]
+    if not args.no_mcap:
+        from ..io.mcap_writer import McapSink
+
+        sinks.append(McapSink(folder / "run.mcap", frame_interval=args.frame_interval))
+    bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", args.quiet)
+    with bar:
+        result = run(params, sinks=sinks, progress=update)
+    record = result.to_dict()
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    _print_run(record, out)
+    for sink in sinks:
+        for path in sink.written:
+            out.write(f"wrote {path}\n")
+    return 0
+
+
+def _print_run(record: dict, out: TextIO) -> None:
+    events = record["slip_events"]
+    out.write(f"mode: {record['mode'] or 'none'}   status: {record['status']} ({record['message']})\n")
+    out.write(f"  {record['reason']}\n")
+    peak = record["peak_force"]
+    if peak is not None:
+        out.write(f"  slip events: {len(events)}; peak force {peak:.4g} B/R² = {record['peak_force_N']:.4g} N\n")
+    theory = record["theory"]
+    out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
+              f"elastica first slip {theory['elastica_slip'] or 'none'}"
+              + (f" at ε = {theory['elastica_eps_first_slip']:.4g}" if theory["elastica_eps_first_slip"] is not None else "")
+              + "\n")
+    if record["first_slip"] is None and record["mode"] == "pinning":
+        out.write("  nothing slipped up to ε_max\n")
+
+
+def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
+    from ..io.files import csv_text, format_value, write_text
+    from ..io.mcap_reader import read_run
+
+    run = read_run(args.file)
+    if args.csv:
+        target = Path(args.csv)
+        a.check_parent(target, "csv")
+        write_text(target, csv_text({k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")},
+                                    format_value))
+    record = {"topics": run.topics, "message_count": run.message_count, "duration_s": run.duration_s,
+              "mode": run.mode, "status": run.status, "slip_events": run.events, "params": run.params,
+              "versions": run.versions}
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    p = run.params
+    out.write(f"{args.file}: {run.message_count} messages over {run.duration_s:.3f} s of simulated time\n")
+    for topic, info in sorted(run.topics.items()):
+        out.write(f"  {topic:<10} {info['messages']:>6}  {info['schema']} ({info['encoding']})\n")
+    out.write(f"  phi = {p['phi']:.4g}, psi = {p['psi']:.4g}, mu_i = {p['friction']['mu_i']:g}, "
+              f"mu_e = {p['friction']['mu_e']:g}, N = {p['numerics']['segments']}\n")
+    out.write(f"  mode: {run.mode}   status: {run.status}   slip events: {len(run.events)}\n")
+    out.write(f"  mjsnap {run.versions.get('mjsnap')}, MuJoCo {run.versions.get('mujoco')}, "
+              f"Python {run.versions.get('python')}\n")
+    if args.csv:
+        out.write(f"wrote {args.csv}\n")
+    return 0
+
+
+def add_commands(commands) -> None:
+    model = commands.add_parser("model", help="write the MJCF model of one run",
+                                description="Write the MuJoCo MJCF of one run (units R = B = 1).")
+    a.add_run_options(model)
+    model.add_argument("--output", "-o", required=True, metavar="FILE.xml", help="where to write the MJCF")
+    model.set_defaults(handler=cmd_model)
+
+    run = commands.add_parser("run", help="simulate one indentation in MuJoCo and classify its mode",
+                              description=("Lower the indenter to eps_max, record forces and slip at the four contacts, "
+                                           "classify the mode and compare with the theory. Writes summary.json, "
+                                           "curve.csv, force.png, shapes.png and run.mcap into --out."))
+    a.add_run_options(run)
+    run.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
+    run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
+    run.add_argument("--frame-interval", type=a.number, default=0.1, metavar="T",
+                     help="simulated time between 3D frames in run.mcap (default 0.1)")
+    run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
+    a.add_quiet(run)
+    run.set_defaults(handler=cmd_run)
+
+    inspect = commands.add_parser("inspect", help="summarise a run's MCAP file (read with the mcap package)",
+                                  description="Check a run.mcap (CRCs, statistics) and print its topics, parameters and mode.")
+    inspect.add_argument("file", metavar="RUN.mcap")
+    inspect.add_argument("--json", action="store_true", help="print one JSON object")
+    inspect.add_argument("--csv", metavar="FILE", help="export the force curve (eps, mm, F) from the MCAP alone")
+    inspect.set_defaults(handler=cmd_inspect)

@@ -1,0 +1,258 @@
+"""The batch commands: ``sweep``, ``export`` and ``compare``."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+import warnings
+from pathlib import Path
+from typing import TextIO
+
+from ..errors import InputError, Interrupted, OutsidePaperRangeWarning
+from . import args as a
+
+# ----------------------------------------------------------------------------- sweep
+
+def add_sweep_options(parser: argparse.ArgumentParser) -> None:
+    grid = parser.add_argument_group("grid (START:STOP:COUNT, inclusive, or a comma list; angles over π)")
+    grid.add_argument("--phi", required=True, metavar="SPEC", help="shell angles Φ/π, e.g. 0.55:0.9:8")
+    grid.add_argument("--psi", required=True, metavar="SPEC", help="hole angles Ψ/π, e.g. 0.1:0.35:6")
+    grid.add_argument("--mu-i", default="0.2", metavar="SPEC", help="indenter friction values (default 0.2)")
+    grid.add_argument("--mu-e", default="0.2", metavar="SPEC", help="corner friction values (default 0.2)")
+    a.add_material(parser)
+    a.add_kinetic(parser.add_argument_group("friction"))
+    a.add_numerics(parser)
+    where = parser.add_argument_group("execution")
+    where.add_argument("--db", required=True, metavar="FILE.db", help="results database (SQLite); resumed if it exists")
+    where.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
+                       help=f"worker processes (default: the number of cores, {os.cpu_count()})")
+    where.add_argument("--executor", choices=("local", "dask"), default="local",
+                       help="local process pool (default), or a Dask distributed cluster")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="Dask scheduler, e.g. tcp://host:8786 "
+                            "(default with --executor dask: a LocalCluster of --jobs workers)")
+    where.add_argument("--mcap", metavar="DIR", help="also write one MCAP per point into DIR")
+    where.add_argument("--frame-interval", type=a.number, default=0.1, metavar="T",
+                       help="simulated time between 3D frames in the MCAPs (default 0.1)")
+    where.add_argument("--json", action="store_true", help="print the outcome as one JSON object")
+    a.add_quiet(where)
+
+
+def _grid(args: argparse.Namespace):
+    from ..batch.grid import SweepGrid, parse_axis
+    from ..params import RunParams
+    from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Friction, Opening
+
+    axes = {name: parse_axis(getattr(args, name), name) for name in ("phi", "psi", "mu_i", "mu_e")}
+    for name in ("mu_i", "mu_e"):
+        for value in axes[name]:
+            Friction(**{name: value})   # the constructor names the bad value
+    loading = a.loading(args)
+    if not 0.0 < loading.eps_max < 1.0:
+        raise InputError("eps_max", loading.eps_max, "0 < eps_max < 1 (points whose tip height is lower are skipped)")
+    # The template's opening is replaced at every point; it only has to admit eps_max.
+    template = RunParams.of(Opening.from_over_pi(0.99, 0.01, warn=False), material=a.material(args),
+                            friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0]), loading=loading,
+                            numerics=a.numerics(args))
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
+    if not grid.points()[0]:
+        raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
+                         "at least one point with psi < phi and eps_max below its tip height")
+    for name, (low, high) in (("phi", PAPER_PHI_RANGE), ("psi", PAPER_PSI_RANGE)):   # warn once all is valid
+        outside = [v for v in axes[name] if not low <= v <= high]
+        if outside:
+            warnings.warn(f"{name} values {', '.join(f'{v:g}' for v in outside)} are outside the paper's range "
+                          f"[{low:g}, {high:g}]; results are extrapolated", OutsidePaperRangeWarning)
+    return grid
+
+
+def _check_execution(args: argparse.Namespace) -> None:
+    import math
+
+    if args.jobs < 1:
+        raise InputError("jobs", args.jobs, "jobs >= 1")
+    if args.scheduler is not None and args.executor != "dask":
+        raise InputError("scheduler", args.scheduler, "only with --executor dask")
+    if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
+        raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
+
+
+def run_with_bar(grid, db: Path, *, jobs: int, quiet: bool, label: str = "sweep", **options):
+    """``batch.sweep.execute_sweep`` with a progress bar counting points and modes (on stderr)."""
+    from collections import Counter
+
+    from ..batch.sweep import PointFailure, execute_sweep
+
+    state: dict = {}
+    modes: Counter = Counter()
+
+    def on_plan(sweep) -> None:
+        state["bar"], _ = a.progress_bar(len(sweep.tasks), label, quiet, unit="pt")
+
+    def on_point(result) -> None:
+        bar = state["bar"]
+        if not isinstance(result, PointFailure):
+            modes[result["mode"] or "diverged"] += 1
+            bar.set_postfix_str(", ".join(f"{k} {v}" for k, v in sorted(modes.items())), refresh=False)
+        bar.update(1)
+
+    try:
+        return execute_sweep(grid, db, jobs=jobs, on_plan=on_plan, on_point=on_point, **options)
+    finally:
+        if "bar" in state:
+            state["bar"].close()
+
+
+def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
+    grid = _grid(args)
+    _check_execution(args)
+    started = time.perf_counter()
+    report = run_with_bar(grid, Path(args.db), jobs=args.jobs, executor=args.executor, scheduler=args.scheduler,
+                          mcap=Path(args.mcap) if args.mcap else None, frame_interval=args.frame_interval,
+                          quiet=args.quiet)
+    sweep, outcome, modes = report.plan, report.outcome, report.modes
+    elapsed = time.perf_counter() - started
+    stored = sweep.finished + outcome.ran
+    for failure in outcome.failures:
+        print(f"mjsnap sweep: point failed ({failure.label}): {failure.error}", file=sys.stderr)
+    if outcome.interrupted:
+        raise Interrupted(f"interrupted: {stored} of {sweep.total} points are in {args.db}; "
+                               "run the same command again to resume")
+    record = {"db": args.db, "points": sweep.total, "ran": outcome.ran, "already_done": sweep.finished,
+              "failed": len(outcome.failures), "skipped": list(sweep.skipped), "modes_this_run": modes,
+              "wall_s": elapsed, "option_sets": list(sweep.option_sets)}
+    if args.json:
+        a.print_json(record, out)
+    else:
+        rate = f", {60 * outcome.ran / elapsed:.0f} runs/min" if outcome.ran else ""
+        out.write(f"sweep: {sweep.total} points: {outcome.ran} ran, {sweep.finished} already in {args.db}"
+                  f"{rate} ({elapsed:.1f} s)\n")
+        if modes:
+            out.write("  modes: " + ", ".join(f"{k} {v}" for k, v in sorted(modes.items())) + "\n")
+        if sweep.skipped:
+            out.write(f"  skipped {len(sweep.skipped)} grid combinations: {sweep.skipped[0]}"
+                      + (" ..." if len(sweep.skipped) > 1 else "") + "\n")
+        out.write(f"next: mjsnap compare {args.db}\n")
+    return 1 if outcome.failures else 0
+
+
+# ----------------------------------------------------------------------------- export
+
+def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
+    from ..io.files import csv_text, write_text
+    from ..io.sweepdb import choose_option_set, export_curves, export_table, open_existing, option_sets
+
+    connection = open_existing(args.db)
+    sets = [choose_option_set(connection, args.db, args.options)] if args.options else \
+        [s for s in option_sets(connection) if s.points]
+    if not sets:
+        raise InputError("db", args.db, "a database with at least one finished point (this one has none)")
+    target = Path(args.csv)
+    a.check_parent(target, "csv")
+    table = export_table(connection, sets)
+    write_text(target, csv_text(table, _cell))
+    if args.curves:
+        curve_target = Path(args.curves)
+        a.check_parent(curve_target, "curves")
+        write_text(curve_target, csv_text(export_curves(connection, sets), _cell))
+        out.write(f"wrote {curve_target}\n")
+    if len(sets) > 1:
+        print(f"mjsnap export: note: {len(sets)} option sets exported; the options_id column tells them apart",
+              file=sys.stderr)
+    out.write(f"wrote {target} ({len(table['key'])} points)\n")
+    return 0
+
+
+def _cell(value) -> str:
+    from ..io.files import format_value
+
+    if value is None:
+        return ""
+    return value if isinstance(value, str) else format_value(value)
+
+
+# ----------------------------------------------------------------------------- compare
+
+def comparison_figure(comparison, title: str = ""):
+    from .. import plots
+    from ..analysis.compare import phase_panels
+
+    return plots.sim_phase_figure(phase_panels(comparison.points), title=title)
+
+
+def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
+    from ..analysis.compare import format_confusion_rows
+    from ..api import compare, load_sweep
+    from ..io.files import save_figure, writable_folder, write_json
+
+    if args.list < 0:
+        raise InputError("list", args.list, "list >= 0")
+    stored = load_sweep(args.db, options=args.options)
+    comparison = compare(stored, near=args.near)
+    folder = writable_folder(args.out or Path(args.db).with_suffix("").as_posix() + "_compare", "out")
+    record = {"db": args.db, "options_id": stored.option_set, "options": stored.options, **comparison.to_dict()}
+    written = [write_json(folder / "comparison.json", record),
+               save_figure(folder / f"phase_sim_vs_theory.{args.format}",
+                           comparison_figure(comparison, f"{args.db}: simulation over the linear theory"))]
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    out.write(f"{args.db}: {len(comparison.points)} points (option set {stored.option_set}), "
+              f"{record['near_boundary_points']} within {args.near:g} of a linear boundary\n")
+    for name, heading in (("linear", "paper's rule (linear theory)"),
+                          ("linear_extended", "linear theory with corner slip out of the hole"),
+                          ("elastica", "nonlinear elastica, first slip up to eps_max")):
+        agreement = comparison.agreement[name]
+        out.write(f"\nsimulation vs {heading}: agree {agreement['all'].text()}; "
+                  f"away from boundaries {agreement['away from boundaries'].text()}\n")
+        for line in format_confusion_rows(getattr(comparison, name)):
+            out.write("  " + line + "\n")
+    wrong = comparison.disagreements
+    out.write(f"\n{len(wrong)} points differ from the paper's rule:\n")
+    for p in wrong[: args.list]:
+        e = p.evidence
+        out.write(f"  phi {p.phi:.4g} psi {p.psi:.4g} mu {p.mu_i:g}/{p.mu_e:g}: sim {p.sim}, rule {p.linear}, "
+                  f"elastica {p.elastica}; {e['first_slip'] or e['reason']}"
+                  f"{'; corner slid out of the hole' if e['reverse_corner_slip'] else ''}; "
+                  f"{p.boundary_distance:.3f} from {p.nearest_boundary}\n")
+    if len(wrong) > args.list:
+        out.write(f"  ... {len(wrong) - args.list} more in {written[0]}\n")
+    for path in written:
+        out.write(f"wrote {path}\n")
+    return 0
+
+
+def add_commands(commands) -> None:
+    sweep = commands.add_parser(
+        "sweep", help="many runs over a (Φ, Ψ, μ_i, μ_e) grid into a resumable SQLite database",
+        description=("Run the simulator over a grid on local processes or a Dask cluster. Each point is committed "
+                     "to --db as it finishes; the same command again skips finished points. Changing a run "
+                     "option makes new points (an option set of their own), never a mix."))
+    add_sweep_options(sweep)
+    sweep.set_defaults(handler=cmd_sweep)
+
+    export = commands.add_parser("export", help="write a sweep database out as CSV, one row per point",
+                                 description="Export the points of a sweep database as CSV (angles over π).")
+    export.add_argument("db", metavar="DB")
+    export.add_argument("--csv", required=True, metavar="FILE", help="the table, one row per point")
+    export.add_argument("--curves", metavar="FILE", help="also the force curves, one row per sample")
+    export.add_argument("--options", metavar="ID", help="only this option set (default: all, with an options_id column)")
+    export.set_defaults(handler=cmd_export)
+
+    compare = commands.add_parser(
+        "compare", help="simulated modes against the linear theory and the elastica",
+        description=("Confusion matrices and agreement of the simulated modes with the paper's rule, the linear "
+                     "theory with corner slip out of the hole, and the elastica; the disagreements with their "
+                     "evidence; a Fig. 3a-style phase diagram."))
+    compare.add_argument("db", metavar="DB")
+    compare.add_argument("--options", metavar="ID", help="the option set to compare (needed if the database has several)")
+    compare.add_argument("--near", type=a.number, default=0.02, metavar="D",
+                         help="points closer than D (in Ψ/π, Φ/π) to a linear boundary are 'near' (default 0.02)")
+    compare.add_argument("--out", "-o", metavar="DIR", help="where to write comparison.json and the figure "
+                                                            "(default: DB's name + _compare)")
+    compare.add_argument("--format", choices=("png", "svg", "pdf"), default="png")
+    compare.add_argument("--list", type=a.integer, default=20, metavar="N", help="disagreements to print (default 20)")
+    compare.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
+    compare.set_defaults(handler=cmd_compare)

@@ -1,0 +1,160 @@
+"""The theory commands: ``theory``, ``elastica``, ``canonical`` and ``figures``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TextIO
+
+from ..errors import InputError
+from . import args as a
+
+
+def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
+    from ..api import theory
+
+    prediction = theory(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e)
+    result = prediction.to_dict()
+    if args.json:
+        a.print_json(result, out)
+        return 0
+    rows = [
+        ("Φ/π, Ψ/π", f"{result['phi']:.4f}, {result['psi']:.4f}"),
+        ("Φ, Ψ [rad]", f"{result['phi_rad']:.4f}, {result['psi_rad']:.4f}"),
+        ("μ_i, μ_e", f"{prediction.mu_i:g}, {prediction.mu_e:g}"),
+        ("k̄ₓ  (f₀ₓ/ε)", f"{result['kbar_x']:.6g}"),
+        ("kₓ  (f_Lx/ε)", f"{result['k_x']:.6g}"),
+        ("k_y  (f_Ly/ε)", f"{result['k_y']:.6g}"),
+        ("dF/dε (F_y R²/B)", f"{result['force_slope']:.6g}"),
+        ("η_i = kₓ/k_y", f"{result['eta_i']:+.4f}   (slips at ±{prediction.mu_i:g})"),
+        ("η_e at corner", f"{result['eta_e']:+.4f}   (slips at ±{prediction.mu_e:g})"),
+        ("mode (paper's rule)", result["mode"]),
+        ("slip", result["slip"] or "none"),
+    ]
+    if "edge-outward" in result["violated"]:
+        rows.append(("note", "the corner would need more than μ_e against sliding OUT of the hole: "
+                             "the paper's pinned-corner assumption fails here"))
+    width = max(len(k) for k, _ in rows)
+    if not args.quiet:
+        out.write("linear-response theory\n")
+    for key, value in rows:
+        out.write(f"  {key:<{width}}  {value}\n")
+    return 0
+
+
+def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
+    from ..api import elastica, theory
+
+    prediction = elastica(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, eps_max=args.eps_max,
+                          points=args.points)
+    linear = theory(phi=args.phi, psi=args.psi)
+    path, onset = prediction.path, prediction.onset
+    opening = path.opening
+    result = {"phi": opening.phi_over_pi, "psi": opening.psi_over_pi, "phi_rad": opening.phi, "psi_rad": opening.psi,
+              **prediction.to_dict(), "eps_max": args.eps_max,
+              "linear": {"force_slope": linear.force_slope, "eta_i": linear.eta_i, "eta_e": linear.eta_e}}
+    if args.json:
+        a.print_json(result, out)
+        return 0
+    out.write(f"nonlinear elastica, Φ/π = {opening.phi_over_pi:.4f}, Ψ/π = {opening.psi_over_pi:.4f}: "
+              f"{path.status.value} ({path.message})\n")
+    out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'eta_i':>8} {'eta_e':>8}\n")
+    step = max(1, len(path.states) // 10)
+    for s in path.states[::step] + ((path.states[-1],) if (len(path.states) - 1) % step else ()):
+        out.write(f"  {s.eps:7.4f} {s.force:10.4f} {s.eta_i:+8.4f} {s.eta_e:+8.4f}\n")
+    if onset is None:
+        out.write(f"  no slip up to eps = {path.eps[-1]:.4g} with μ_i = {prediction.mu_i:g}, μ_e = {prediction.mu_e:g}\n")
+    else:
+        out.write(f"  first slip at eps = {onset.eps:.4f}: {onset.where} slips {onset.direction}\n")
+    return 0
+
+
+def cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
+    from ..api import elastica, theory
+    from ..scenario import CANONICAL_POINTS
+
+    rows = []
+    for psi_t, phi_t in sorted(CANONICAL_POINTS, key=lambda p: (p[0], p[1])):
+        p = theory(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e)
+        onset = elastica(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e).onset
+        rows.append((psi_t, phi_t, p, onset))
+    out.write(f"canonical points, mu_i = {args.mu_i:g}, mu_e = {args.mu_e:g}\n")
+    out.write(f"  {'psi':>5} {'phi':>5} | {'dF/deps':>8} {'eta_i':>7} {'eta_e':>7} {'linear mode':>11} {'slip':>12} | "
+              f"{'elastica first slip (to eps 0.3)':<34}\n")
+    for psi_t, phi_t, p, onset in rows:
+        nonlinear = "none" if onset is None else f"{onset.where} {onset.direction} at eps = {onset.eps:.4f}"
+        out.write(f"  {psi_t:5.2f} {phi_t:5.2f} | {p.force_slope:8.3f} {p.eta_i:+7.3f} "
+                  f"{p.eta_e:+7.3f} {p.mode.value:>11} {(p.slip.value if p.slip else '-'):>12} | "
+                  f"{nonlinear:<34}\n")
+    return 0
+
+
+def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
+    import numpy as np
+    from tqdm import tqdm
+
+    from .. import plots
+    from ..io.files import save_figure, writable_folder
+    from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE
+    from ..theory.phase import elastica_phase_map, linear_phase_map
+
+    if args.resolution < 4:
+        raise InputError("resolution", args.resolution, "resolution >= 4")
+    if not 0.0 < args.eps_max <= 0.5:
+        raise InputError("eps_max", args.eps_max, "0 < eps_max <= 0.5")
+    directory = writable_folder(args.out)
+    fine_psi, fine_phi = np.linspace(*PAPER_PSI_RANGE, 251), np.linspace(*PAPER_PHI_RANGE, 251)
+    figures = {}
+    base = linear_phase_map(fine_psi, fine_phi, 0.2, 0.2)
+    figures["fig3a_linear_phase"] = plots.linear_phase_figure(base)
+    figures["fig4ab_ratio_surfaces"] = plots.ratio_surfaces_figure(
+        linear_phase_map(np.linspace(*PAPER_PSI_RANGE, 60), np.linspace(*PAPER_PHI_RANGE, 60), 0.2, 0.2))
+    figures["fig4cde_friction"] = plots.friction_panels_figure(
+        [linear_phase_map(fine_psi, fine_phi, mu_i, 0.3) for mu_i in (0.1, 0.3, 0.5)])
+    if not args.no_elastica:
+        n = args.resolution
+        nonlinear = elastica_phase_map(
+            np.linspace(*PAPER_PSI_RANGE, n), np.linspace(*PAPER_PHI_RANGE, n), 0.2, 0.2, args.eps_max,
+            progress=lambda cells: tqdm(cells, desc="elastica phase map", unit="pt", file=sys.stderr,
+                                        disable=args.quiet))
+        figures["phase_elastica_vs_linear"] = plots.elastica_phase_figure(nonlinear, base)
+    for stem, fig in figures.items():
+        path = save_figure(Path(directory) / f"{stem}.{args.format}", fig)
+        out.write(f"wrote {path}\n")
+    return 0
+
+
+def add_commands(commands) -> None:
+    theory = commands.add_parser("theory", help="linear-response stiffnesses, slip ratios and mode at one point",
+                                 description="Linear-response theory at one (Φ, Ψ): stiffnesses, slip ratios, mode.")
+    a.add_opening(theory)
+    a.add_friction(theory)
+    theory.add_argument("--json", action="store_true", help="print one JSON object")
+    a.add_quiet(theory, "print the table without its heading")
+    theory.set_defaults(handler=cmd_theory)
+
+    elastica = commands.add_parser("elastica", help="nonlinear elastica path from eps = 0 and its slip onset",
+                                   description="Follow the pinned nonlinear elastica from eps = 0 to eps_max.")
+    a.add_opening(elastica)
+    a.add_friction(elastica)
+    elastica.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
+    elastica.add_argument("--points", type=a.integer, default=31, help="equally spaced eps values (default 31)")
+    elastica.add_argument("--json", action="store_true", help="print one JSON object")
+    elastica.set_defaults(handler=cmd_elastica)
+
+    canonical = commands.add_parser("canonical", help="table of the theory at the three canonical points",
+                                    description="Linear theory and elastica slip onset at the paper's three canonical points.")
+    a.add_friction(canonical)
+    canonical.set_defaults(handler=cmd_canonical)
+
+    figures = commands.add_parser("figures", help="theory figures: Fig. 3a background, Fig. 4a-e, elastica phase map",
+                                  description="Write the theory figures into a folder.")
+    figures.add_argument("--out", "-o", required=True, help="output folder")
+    figures.add_argument("--format", choices=("png", "svg", "pdf"), default="png", help="file format (default png)")
+    figures.add_argument("--resolution", type=a.integer, default=36,
+                         help="grid points per axis for the elastica phase map (default 36)")
+    figures.add_argument("--eps-max", type=a.number, default=0.3, help="elastica phase map up to this eps (default 0.3)")
+    figures.add_argument("--no-elastica", action="store_true", help="skip the (slower) elastica phase map")
+    a.add_quiet(figures)
+    figures.set_defaults(handler=cmd_figures)

@@ -1,0 +1,1 @@
+"""The MuJoCo engine: numerics, the MJCF builder, contact measurement and the loading loop."""

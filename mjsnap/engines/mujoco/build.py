@@ -1,0 +1,139 @@
+"""The MJCF generator: pure and deterministic (fixed float formatting), no mujoco import.
+
+Units: length R, force B/R², linear mass density 1.  World frame = the theory's
+frame: x from the symmetry axis, y up from the height of the mouth corners, z out
+of the plane.  The unloaded arc's centre is at (0, cos Ψ).
+
+The shell is a chain of ``segments`` capsules, each the chord of an arc of angle
+about dθ = 2Φ/N (so every vertex lies on the arc), with hinge stiffness B/(R ΔS),
+ΔS the arc a hinge stands for (B/(R dθ) for equal links).  The corner sits at the
+middle of a link (see ``corner_centred_partition``).  Each child body is rotated
+from its parent by the mean of the two links' arcs in the XML, with
+ref = springref = 0, so the reset pose is exactly the stress-free arc.  The chain is rooted at its
+middle vertex (s = 0) with planar rigid motion; the root body carries the first
+right link and the first left link is its child.
+"""
+
+from __future__ import annotations
+
+import math
+
+from ...params import RunParams
+from ...scenario import Circle, Primitive, Slab
+from ...scenario.obstacles import DEPTH
+from .layout import ModelLayout
+
+#: The mocap body that carries the moving primitives (the indenter).
+MOVING_BODY = "indenter"
+
+
+def _f(x: float) -> str:
+    """Fixed-precision float text, so the same parameters always give the same bytes."""
+    text = f"{x:.12g}"
+    return "0" if text == "-0" else text
+
+
+def _v(*xs: float) -> str:
+    return " ".join(_f(x) for x in xs)
+
+
+def _link_geom(layout: ModelLayout, name: str, k: int, indent: str) -> str:
+    chord = float(layout.chords[k])
+    return (f'{indent}<geom name="{name}" class="shell" fromto="{_v(0, 0, 0, chord, 0, 0)}" '
+            f'mass="{_f(chord)}"/>\n')
+
+
+def _hinge(layout: ModelLayout, side: str, k: int, indent: str) -> str:
+    return f'{indent}<joint name="hinge_{side}{k}" class="bend" stiffness="{_f(layout.hinge_stiffness(k))}"/>\n'
+
+
+def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) -> str:
+    """Links start .. N/2−1 of one side, each a child of the last, turned by the mean of the two arcs."""
+    if start >= layout.segments // 2:
+        return ""
+    indent = "  " * depth
+    name = layout.link_name(side, start)
+    a = layout.link_angles
+    turn = sign * 0.5 * (a[start - 1] + a[start])
+    return (
+        f'{indent}<body name="{name}" pos="{_v(layout.chords[start - 1], 0, 0)}" euler="{_v(0, 0, turn)}">\n'
+        + _hinge(layout, side, start, indent + "  ")
+        + _link_geom(layout, name, start, indent + "  ")
+        + _chain(layout, side, start + 1, sign, depth + 1)
+        + f"{indent}</body>\n"
+    )
+
+
+def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float = 0.0) -> str:
+    """One primitive as an MJCF geom; a moving one is placed relative to its body at height ``origin_y``."""
+    colour = f'rgba="{_v(*primitive.colour)}"'
+    friction = f'friction="{_v(mu, 0, 0)}"'
+    if isinstance(primitive, Circle):
+        x, y = primitive.centre
+        return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
+                f'{indent}      fromto="{_v(x, y, -DEPTH, x, y, DEPTH)}" {friction} {colour}/>\n')
+    if isinstance(primitive, Slab):
+        x, y = primitive.centre
+        hx, hy = primitive.half_size
+        return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="box" pos="{_v(x, y - origin_y, 0)}"\n'
+                f'{indent}      size="{_v(hx, hy, DEPTH)}" {friction} {colour}/>\n')
+    raise TypeError(f"no MJCF for obstacle primitive {type(primitive).__name__}")
+
+
+def _obstacles(layout: ModelLayout, params: RunParams) -> str:
+    """The fixed primitives in the world body, then one mocap body with the moving ones."""
+    static = params.friction.static
+    fixed = [p for p in layout.primitives if not p.moving]
+    moving = [p for p in layout.primitives if p.moving]
+    text = "".join(_obstacle_geom(p, static(p.role), "    ") for p in fixed)
+    if moving:
+        origin_y = moving[0].centre[1]
+        text += (f'    <body name="{MOVING_BODY}" mocap="true" pos="{_v(0, origin_y, 0)}">\n'
+                 + "".join(_obstacle_geom(p, static(p.role), "      ", origin_y) for p in moving)
+                 + "    </body>\n")
+    return text
+
+
+def build_mjcf(params: RunParams) -> str:
+    """The MJCF text of one run.  The same ``params`` always give the same string."""
+    lay = ModelLayout.of(params)
+    num = params.numerics
+    op = params.opening
+    bottom_y = math.cos(op.psi) - 1.0
+    contact_timeconst = 2.0 * num.timestep
+    middle = lay.link_angles[0]
+    left_start = (
+        f'      <body name="{lay.link_name("l", 0)}" pos="0 0 0" euler="{_v(0, 0, math.pi - middle)}">\n'
+        + _hinge(lay, "l", 0, "        ")
+        + _link_geom(lay, lay.link_name("l", 0), 0, "        ")
+        + _chain(lay, "l", 1, -1.0, 5)
+        + "      </body>\n"
+    )
+    return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
+          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10"/>
+  <size memory="4M"/>
+  <default>
+    <default class="shell">
+      <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="1" conaffinity="0" condim="3"
+            friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
+    </default>
+    <default class="bend">
+      <joint type="hinge" axis="0 0 1" springref="0" ref="0"
+             armature="{_f(num.armature)}" damping="{_f(num.damping)}"/>
+    </default>
+    <default class="obstacle">
+      <geom contype="0" conaffinity="1" condim="3" priority="1" solref="{_f(contact_timeconst)} 1"
+            solimp="0.99 0.99 0.0001"/>
+    </default>
+  </default>
+  <worldbody>
+{_obstacles(lay, params)}    <body name="{lay.link_name("r", 0)}" pos="{_v(0, bottom_y, 0)}" euler="{_v(0, 0, 0.5 * middle)}">
+      <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
+      <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
+      <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
+{_link_geom(lay, lay.link_name("r", 0), 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
+  </worldbody>
+</mujoco>
+"""

@@ -1,0 +1,185 @@
+"""Contact measurement: forces, ratios and slip velocities at the scenario's contact roles.
+
+Every quantity is for the *shell's* side of the contact, in units of R and B/R².
+The tangent at each contact is the in-plane direction perpendicular to the normal
+that the role's ``Tangent`` convention picks (``scenario.roles``), so the signed
+ratio F_t/F_n is directly the theory's η, and a positive tangential velocity means
+the shell's material moves along that tangent relative to the obstacle.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from ...scenario import ContactRole, Tangent
+from .layout import ModelLayout
+
+
+@dataclass(frozen=True)
+class ContactIndex:
+    """Lookups from geom ids to contact roles and links, built once per model.
+
+    Slots index the roles in order; each role is made by exactly one primitive.
+    """
+
+    roles: tuple[ContactRole, ...]
+    obstacle_slot: dict[int, int]      # obstacle geom id -> slot (index into roles)
+    # shell geom id -> (body id, side sign, s of inner vertex, arc, chord)
+    link_of_geom: dict[int, tuple[int, float, float, float, float]]
+    obstacle_geoms: np.ndarray         # geom ids in slot order
+    static_mu: np.ndarray              # (k,) static friction of each obstacle primitive
+    toward_tip: tuple[bool, ...]       # per slot: the tangent runs along the shell (else away from the axis)
+    moving: tuple[bool, ...]           # per slot: the obstacle moves with the loading
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, layout: ModelLayout, roles: tuple[ContactRole, ...]) -> "ContactIndex":
+        primitive_of = {p.role: p for p in layout.primitives}
+        slots = {}
+        geoms = []
+        for slot, role in enumerate(roles):
+            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, primitive_of[role].name)
+            slots[gid] = slot
+            geoms.append(gid)
+        links = {}
+        starts, chords = layout.link_starts, layout.chords
+        for side, sign in (("r", 1.0), ("l", -1.0)):
+            for k, arc in enumerate(layout.link_angles):
+                name = layout.link_name(side, k)
+                gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
+                links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
+        geoms = np.array(geoms)
+        return cls(roles, slots, links, geoms, model.geom_friction[geoms, 0].copy(),
+                   tuple(r.tangent is Tangent.TOWARD_TIP for r in roles), tuple(primitive_of[r].moving for r in roles))
+
+
+@dataclass(frozen=True)
+class ContactSnapshot:
+    """The contacts at one instant: arrays of shape (k,) or (k, 2), one row per contact role.
+
+    Where a contact is not active its entries are 0 (forces) or NaN (geometry).
+    Several MuJoCo contacts with the same obstacle are summed (forces) and
+    force-weighted (positions).
+    """
+
+    active: np.ndarray
+    position: np.ndarray
+    arclength: np.ndarray
+    normal_force: np.ndarray
+    tangential_force: np.ndarray
+    tangential_velocity: np.ndarray
+    normal: np.ndarray      # (k, 2) unit in-plane normal, from the obstacle into the shell
+    tangent: np.ndarray     # (k, 2) unit in-plane tangent of the role's convention
+    indenter_force: float   # F_y on the moving obstacles (the indenter): the rescaled measurement
+
+
+_FORCE = np.zeros(6)
+_VEL = np.zeros(6)
+
+
+@dataclass(frozen=True)
+class _ContactReading:
+    slot: int
+    fn: float          # normal force on the shell
+    ft: float          # in-plane tangential force on the shell along the signed tangent
+    nx: float
+    ny: float
+    tx: float
+    ty: float
+    vt: float          # material tangential velocity relative to the obstacle
+    fy: float          # y force on the shell (for the indenter's reaction)
+    x: float
+    y: float
+    s: float           # signed arclength of the contact point
+
+
+def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: int,
+          indenter_speed: float) -> _ContactReading | None:
+    """One MuJoCo contact, in the shell's terms; None if it is not a shell-obstacle contact.
+
+    Plain float arithmetic: this runs for every contact at every control step.
+    """
+    contact = data.contact[i]
+    g1, g2 = int(contact.geom1), int(contact.geom2)
+    if g1 in index.obstacle_slot:
+        slot, shell_geom, sign = index.obstacle_slot[g1], g2, 1.0
+    elif g2 in index.obstacle_slot:
+        slot, shell_geom, sign = index.obstacle_slot[g2], g1, -1.0
+    else:
+        return None
+    link = index.link_of_geom.get(shell_geom)
+    if link is None:
+        return None
+    body, side_sign, s_vertex, arc, chord = link
+    mujoco.mj_contactForce(model, data, i, _FORCE)
+    frame = contact.frame
+    # force on geom2 in world = frame.T @ f; the shell gets ``sign`` times it
+    fx = sign * (frame[0] * _FORCE[0] + frame[3] * _FORCE[1] + frame[6] * _FORCE[2])
+    fy = sign * (frame[1] * _FORCE[0] + frame[4] * _FORCE[1] + frame[7] * _FORCE[2])
+    # in-plane normal, from the obstacle into the shell
+    nx, ny = sign * frame[0], sign * frame[1]
+    norm = math.hypot(nx, ny)
+    nx, ny = nx / norm, ny / norm
+    xmat = data.xmat[body]
+    ax, ay = xmat[0], xmat[3]  # the link's axis, pointing along the shell toward its tip
+    tx, ty = -ny, nx
+    if (tx * ax + ty * ay if index.toward_tip[slot] else tx * side_sign) < 0:
+        tx, ty = -tx, -ty
+    px, py = contact.pos[0], contact.pos[1]
+    ox, oy = data.xpos[body][0], data.xpos[body][1]
+    lx, ly = px - ox, py - oy
+    along = min(max((lx * ax + ly * ay) / chord, 0.0), 1.0)
+    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, _VEL, 0)
+    wz = _VEL[2]
+    vx, vy = _VEL[3] - wz * ly, _VEL[4] + wz * lx
+    if index.moving[slot]:
+        vy += indenter_speed  # relative to the moving obstacle, which goes down at indenter_speed
+    return _ContactReading(slot, fx * nx + fy * ny, fx * tx + fy * ty, nx, ny, tx, ty, vx * tx + vy * ty, fy, px, py,
+                           side_sign * (s_vertex + along * arc))
+
+
+def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, indenter_speed: float) -> ContactSnapshot:
+    """Every contact role now.  ``indenter_speed`` is the moving obstacles' downward speed."""
+    k = len(index.roles)
+    normal = np.zeros(k)
+    tangential = np.zeros(k)
+    velocity = np.zeros(k)
+    weighted_pos = np.zeros((k, 2))
+    weighted_s = np.zeros(k)
+    directions = np.zeros((k, 4))   # force-weighted (nx, ny, tx, ty)
+    indenter_force = 0.0
+    for i in range(data.ncon):
+        c = _read(model, data, index, i, indenter_speed)
+        if c is None:
+            continue
+        normal[c.slot] += c.fn
+        tangential[c.slot] += c.ft
+        velocity[c.slot] += c.fn * c.vt
+        weighted_pos[c.slot, 0] += c.fn * c.x
+        weighted_pos[c.slot, 1] += c.fn * c.y
+        weighted_s[c.slot] += c.fn * c.s
+        directions[c.slot] += c.fn * np.array((c.nx, c.ny, c.tx, c.ty))
+        if index.moving[c.slot]:
+            indenter_force -= c.fy
+    active = normal > 0
+    safe = np.where(active, normal, 1.0)
+    nan = np.where(active, 1.0, np.nan)
+    return ContactSnapshot(
+        active=active,
+        position=weighted_pos / safe[:, None] * nan[:, None],
+        arclength=weighted_s / safe * nan,
+        normal_force=normal,
+        tangential_force=tangential,
+        tangential_velocity=np.where(active, velocity / safe, 0.0),
+        normal=_unit(directions[:, :2]) * nan[:, None],
+        tangent=_unit(directions[:, 2:]) * nan[:, None],
+        indenter_force=indenter_force,
+    )
+
+
+def _unit(vectors: np.ndarray) -> np.ndarray:
+    norm = np.linalg.norm(vectors, axis=1, keepdims=True)
+    return vectors / np.where(norm > 0, norm, 1.0)

@@ -1,0 +1,111 @@
+"""Where things are in the generated model (units of R): the discretised shell and the placed obstacles."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ...params import RunParams
+from ...scenario import Primitive, Scene, Wall
+from .partition import corner_centred_partition
+
+
+@dataclass(frozen=True)
+class ModelLayout:
+    """The chain of capsules and the obstacles' primitives placed to touch it.
+
+    ``link_angles`` are the arc angles of one side's links from the middle outward
+    (both sides are mirror images); ``corner_link`` is the index of the link whose
+    chord midpoint touches the corner in the reset pose.  A ModelLayout is the
+    ``ShellSurface`` the obstacles are placed against.
+    """
+
+    segments: int
+    link_angles: tuple[float, ...]
+    corner_link: int
+    capsule_radius: float
+    tip_height: float           # centreline tip above the corners, Y/R
+    tip_x: float                # |x| of the unloaded tips, sin Φ
+    psi: float
+    primitives: tuple[Primitive, ...] = ()
+    scenery: tuple[Wall, ...] = ()
+
+    @classmethod
+    def of(cls, params: RunParams) -> "ModelLayout":
+        op, n = params.opening, params.numerics.segments
+        angles = corner_centred_partition(op.phi, op.psi, n // 2)
+        shell = cls(segments=n, link_angles=angles, corner_link=int(np.searchsorted(np.cumsum(angles), op.psi)),
+                    capsule_radius=params.material.half_thickness, tip_height=op.tip_height,
+                    tip_x=math.sin(op.phi), psi=op.psi)
+        obstacles = params.scenario.obstacles
+        extent = shell.tip_x + 3.0   # scenery reaches past anything a figure shows; figures clip it
+        return replace(shell, primitives=tuple(p for o in obstacles for p in o.primitives(shell)),
+                       scenery=tuple(w for o in obstacles for w in o.scenery(shell, extent)))
+
+    @property
+    def scene(self) -> Scene:
+        return Scene(self.primitives, self.scenery, self.capsule_radius)
+
+    # ------------------------------------------------------------------ ShellSurface
+
+    @property
+    def tip_top(self) -> float:
+        return self.tip_height + self.capsule_radius
+
+    @property
+    def arc_centre(self) -> tuple[float, float]:
+        return 0.0, math.cos(self.psi)
+
+    def outer_reach(self, s: float) -> float:
+        """The chain's outer surface at material point s (radially from the arc's centre).
+
+        A link of arc h is a chord: at its middle it lies cos(h/2) from the centre (the
+        corner is put there by the partition, so the corner is exact), at angle δ from
+        its middle cos(h/2)/cos δ; the surface is a capsule radius beyond (exact at the
+        vertices, which lie on the arc and are capped by round ends).
+        """
+        s = abs(s)
+        if s >= self.tip_angle:
+            raise ValueError(f"s = {s:g} is beyond the tip (Φ = {self.tip_angle:g})")
+        if math.isclose(s, self.psi):
+            return math.cos(0.5 * self.link_angles[self.corner_link]) + self.capsule_radius
+        k = int(np.searchsorted(np.cumsum(self.link_angles), s, side="right"))
+        half = 0.5 * self.link_angles[k]
+        offset = s - float(self.link_starts[k]) - half
+        return math.cos(half) / math.cos(offset) + self.capsule_radius
+
+    @property
+    def tip_angle(self) -> float:
+        return float(sum(self.link_angles))
+
+    # ------------------------------------------------------------------ the chain
+
+    @property
+    def chords(self) -> np.ndarray:
+        """Link lengths 2 sin(a/2), middle outward."""
+        return 2.0 * np.sin(0.5 * np.asarray(self.link_angles))
+
+    @property
+    def link_starts(self) -> np.ndarray:
+        """Arc angle (= arclength over R) of each link's inner vertex."""
+        return np.concatenate([[0.0], np.cumsum(self.link_angles)[:-1]])
+
+    def hinge_stiffness(self, k: int) -> float:
+        """B over the arclength the hinge at link k's inner vertex stands for.
+
+        The discrete bending energy B(Δθ − Δθ₀)²/(2ΔS), with ΔS the mean of the two
+        links' arcs; the middle hinge joins the two mirror-image middle links.
+        """
+        a = self.link_angles
+        return 2.0 / (a[k] + a[k - 1]) if k > 0 else 1.0 / a[0]
+
+    def link_name(self, side: str, k: int) -> str:
+        """Link k (0 at the middle) on side 'r' or 'l'."""
+        return f"link_{side}{k}"
+
+    @property
+    def indenter_face_start(self) -> float:
+        """y of the moving obstacles' lowest face at ε = 0."""
+        return min(p.face for p in self.primitives if p.moving)

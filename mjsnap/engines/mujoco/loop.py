@@ -1,0 +1,160 @@
+"""The quasi-static indentation loop in MuJoCo.
+
+The moving obstacles (a mocap body) follow the scenario's loading; every
+``CONTROL_INTERVAL`` steps the contacts are measured, the friction of each
+obstacle is switched between static and kinetic by whether its contact slides,
+and at every ``record_spacing`` in ε a sample is recorded.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from ...params import RunParams
+from ...scenario import ContactKind
+from ..recording import CurveRecorder, EngineRun, Frame, RunStatus
+from .build import MOVING_BODY, build_mjcf
+from .contacts import ContactIndex, ContactSnapshot, measure
+from .layout import ModelLayout
+
+#: Steps between contact checks (friction switching and slip detection).
+CONTROL_INTERVAL = 10
+#: A contact slides when its tangential speed exceeds a fraction of the indenter speed, by contact kind.
+#: Each sits above MuJoCo's creep well inside the cone (measured with mu = 5: tips 3-4 % of the indenter
+#: speed, p95 6.5 %; corners exactly 0) and below the slowest real slide: a corner on its cone at small Psi
+#: slides out of the hole at only 0.6-1 % of the indenter speed, which a 5 % threshold missed
+#: (tests/test_simulate.py::test_slow_corner_slide_is_slip).
+SLIP_SPEED_FRACTION = {ContactKind.TIP: 0.05, ContactKind.EDGE: 0.002}
+#: ... and its |F_t| is at least this fraction of μ F_n with the coefficient in force.
+CONE_FRACTION = 0.99
+#: No slip is detected before this ε: while the contacts form, the shell's inertia
+#: (the indenter accelerates through its ramp) is several per cent of the elastic
+#: force, and a tip can skid for an instant (tests/test_simulate.py measures it).
+SETTLE_EPS = 0.01
+#: Divergence: a contact deeper than this fraction of the capsule radius (t/2).
+PENETRATION_FRACTION = 0.5
+
+
+def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], tip_chord: float) -> np.ndarray:
+    """Centreline vertices from the left tip to the right tip, (N+1, 2).
+
+    Each link's body origin is its inner vertex; both middle links start at s = 0,
+    so the left middle link's origin is skipped.  The tips are the outer ends of the last links.
+    """
+    left, right = chain_bodies
+    inner = [data.xpos[b][:2] for b in reversed(left[1:])] + [data.xpos[b][:2] for b in right]
+    tips = [data.xpos[b][:2] + tip_chord * data.xmat[b].reshape(3, 3)[:2, 0] for b in (left[-1], right[-1])]
+    return np.array([tips[0], *inner, tips[1]])
+
+
+def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
+    if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
+        return "non-finite state"
+    if data.ncon and (deepest := -float(np.min(data.contact.dist[:data.ncon]))) > penetration_limit:
+        return f"a contact penetrates {deepest:.3g} R, beyond {penetration_limit:.3g} R (half the strip's thickness)"
+    for warning in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL):
+        if data.warning[warning].number > 0:
+            return f"MuJoCo warning {warning.name}"
+    return None
+
+
+def _sliding(snapshot: ContactSnapshot, current_mu: np.ndarray, slip_speed: np.ndarray) -> np.ndarray:
+    """A contact slides when it is on its current friction cone and moves tangentially.
+
+    MuJoCo's soft contacts creep slightly inside the cone, so velocity alone is not
+    enough; and a contact can touch the cone for an instant without moving, so the
+    ratio alone is not either.
+    """
+    on_cone = np.abs(snapshot.tangential_force) >= CONE_FRACTION * current_mu * snapshot.normal_force
+    return snapshot.active & on_cone & (np.abs(snapshot.tangential_velocity) > slip_speed)
+
+
+class _Model:
+    """The compiled model and the handles the loop keeps (looked up once, never by name in the loop)."""
+
+    def __init__(self, params: RunParams) -> None:
+        self.xml = build_mjcf(params)
+        self.model = mujoco.MjModel.from_xml_string(self.xml)
+        self.data = mujoco.MjData(self.model)
+        self.layout = ModelLayout.of(params)
+        self.roles = params.scenario.roles
+        self.index = ContactIndex.of(self.model, self.layout, self.roles)
+        half = self.layout.segments // 2
+        self.chain = [[self.model.body(self.layout.link_name(side, k)).id for k in range(half)] for side in ("l", "r")]
+        self.mocap = int(self.model.body(MOVING_BODY).mocapid[0])
+        self.start_y = float(self.data.mocap_pos[self.mocap][1])
+        self.tip_chord = float(self.layout.chords[-1])
+
+
+def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
+             on_frame: Callable[[Frame], None] | None = None, frame_interval: float = 0.1) -> EngineRun:
+    """Follow the scenario's loading from ε = 0 to eps_max and record the response.
+
+    ``progress`` is called with the current ε at each record; ``on_frame`` with a
+    Frame every ``frame_interval`` of simulated time (at the first control step
+    after it).  Divergence and snapping in end the run early with a status; they never raise.
+    """
+    started = time.perf_counter()
+    num, load = params.numerics, params.loading
+    m = _Model(params)
+    model, data, index, layout = m.model, m.data, m.index, m.layout
+    obstacles = params.scenario.obstacles
+    kinetic = params.friction.kinetic_ratio or 1.0
+    slip_speed = np.array([SLIP_SPEED_FRACTION[r.kind] for r in m.roles]) * load.nominal_speed
+    total_steps = int(math.ceil(load.time_to(load.eps_max) / num.timestep))
+    recorder = CurveRecorder(m.roles)
+    status, message = RunStatus.COMPLETED, f"reached eps_max = {load.eps_max:g}"
+    mujoco.mj_forward(model, data)
+    snapshot: ContactSnapshot | None = None
+    slipping = np.zeros(len(m.roles), dtype=bool)
+    next_record = 0.0
+    next_frame = 0.0
+    # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
+    # halfway through the strip means the contact solver has lost the shell.
+    penetration_limit = PENETRATION_FRACTION * layout.capsule_radius
+
+    step = 0
+    while True:
+        eps = min(load.travel(data.time), load.eps_max)
+        due = eps >= next_record - 1e-12 or step >= total_steps
+        if step % CONTROL_INTERVAL == 0 or due:
+            reason = _diverged(data, penetration_limit)  # NaN and MuJoCo's warnings persist: a check per interval suffices
+            if reason is not None:
+                status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
+                break
+            snapshot = measure(model, data, index, load.speed_at(data.time))
+            slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
+            model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
+            vertices = _vertices(data, m.chain, m.tip_chord)
+            if on_frame is not None and data.time >= next_frame - 1e-12:
+                next_frame += frame_interval
+                on_frame(Frame(data.time, eps, snapshot.indenter_force, vertices, m.start_y - data.mocap_pos[m.mocap][1],
+                               snapshot.active, snapshot.position, snapshot.normal_force, snapshot.tangential_force,
+                               snapshot.normal, snapshot.tangent, slipping.copy()))
+        if due:
+            next_record += num.record_spacing
+            safe_normal = np.where(snapshot.active, snapshot.normal_force, np.nan)
+            recorder.add(
+                eps=eps, time=data.time, force=snapshot.indenter_force,
+                tip_left=vertices[0], tip_right=vertices[-1], vertices=vertices,
+                active=snapshot.active, position=snapshot.position, arclength=snapshot.arclength,
+                normal_force=snapshot.normal_force, tangential_force=snapshot.tangential_force,
+                ratio=snapshot.tangential_force / (index.static_mu * safe_normal),
+                tangential_velocity=snapshot.tangential_velocity, slipping=slipping,
+            )
+            if progress is not None:
+                progress(eps)
+            if any(o.snapped_in(vertices, layout) for o in obstacles):
+                status, message = RunStatus.SNAPPED_IN, f"both tips passed the mouth at eps = {eps:.4g}"
+                break
+        if step >= total_steps:
+            break
+        data.mocap_pos[m.mocap][1] = m.start_y - load.travel(data.time + num.timestep)
+        mujoco.mj_step(model, data)
+        step += 1
+    return EngineRun(recorder.freeze(), status, message, step, time.perf_counter() - started, m.xml)

@@ -1,0 +1,40 @@
+"""How the shell's arc is cut into links: pure geometry, shared by the parameters and the MJCF generator."""
+
+from __future__ import annotations
+
+import math
+
+from ...errors import InputError
+
+
+def _partition(phi: float, psi: float, links_per_side: int) -> tuple[float, ...] | None:
+    nominal = phi / links_per_side
+    inner_arc = psi - 0.5 * nominal
+    if inner_arc < 0.5 * nominal:
+        inner_links, corner = 0, 2.0 * psi
+    else:
+        inner_links, corner = max(1, int(round(inner_arc / nominal))), nominal
+    outer_links = links_per_side - 1 - inner_links
+    outer_arc = phi - psi - 0.5 * corner
+    if outer_links < 1 or outer_arc <= 0:
+        return None
+    inner = [(psi - 0.5 * corner) / inner_links] * inner_links if inner_links else []
+    return tuple(inner + [corner] + [outer_arc / outer_links] * outer_links)
+
+
+def corner_centred_partition(phi: float, psi: float, links_per_side: int) -> tuple[float, ...]:
+    """Arc angles of one side's links, middle outward, with the corner at a link's middle.
+
+    A pin on a polygon vertex touches two capsules at one point, and MuJoCo then
+    splits the corner force between two contacts arbitrarily; at a link's middle
+    there is one contact on a straight chord.  The corner link has the nominal
+    angle h = Φ/n (or spans the middle when Ψ < h); the links inside and outside
+    it share their arcs equally.  InputError if there are too few links for a
+    link outside the corner one.
+    """
+    angles = _partition(phi, psi, links_per_side)
+    if angles is None:
+        fewest = next(n for n in range(links_per_side + 1, 10_000) if _partition(phi, psi, n) is not None)
+        raise InputError("segments", 2 * links_per_side, f"an even number >= {2 * fewest} at phi = "
+                         f"{phi / math.pi:.4g}, psi = {psi / math.pi:.4g} (links on both sides of the corner)")
+    return angles

@@ -1,0 +1,140 @@
+"""What an engine returns: the recorded curve, frames for playback, and the run's status.
+
+Engine-neutral data (no mujoco import): the MuJoCo engine fills it, and so could
+any other.  Lengths are in units of R, forces in B/R², time in √(ρA R⁴/B).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from ..scenario import ContactRole
+
+
+class RunStatus(enum.StrEnum):
+    COMPLETED = "completed"
+    SNAPPED_IN = "snapped_in"
+    DIVERGED = "diverged"
+
+
+#: Arrays of a Curve that hold one column per contact role.
+PER_CONTACT = ("active", "position", "arclength", "normal_force", "tangential_force", "ratio",
+               "tangential_velocity", "slipping")
+
+
+@dataclass(frozen=True, repr=False)
+class Curve:
+    """Samples at a fixed ε spacing: n samples; per-contact arrays are (n, k), one column per role.
+
+    ``force`` is F_y R²/B on the indenter (both tips); ``ratio`` is the signed
+    F_t / (μ_static F_n) (so ±1 is the static cone); ``vertices`` (n, N+1, 2) is the
+    shell's centreline polygon, left tip to right tip.  A curve read back from a
+    sweep database has ``eps`` and ``force`` only (the other fields are None).
+    """
+
+    eps: np.ndarray
+    force: np.ndarray
+    roles: tuple[ContactRole, ...] = ()
+    time: np.ndarray | None = None
+    tip_left: np.ndarray | None = None
+    tip_right: np.ndarray | None = None
+    vertices: np.ndarray | None = None
+    active: np.ndarray | None = None
+    position: np.ndarray | None = None
+    arclength: np.ndarray | None = None
+    normal_force: np.ndarray | None = None
+    tangential_force: np.ndarray | None = None
+    ratio: np.ndarray | None = None
+    tangential_velocity: np.ndarray | None = None
+    slipping: np.ndarray | None = None
+
+    def __len__(self) -> int:
+        return len(self.eps)
+
+    def __repr__(self) -> str:
+        span = f"eps {self.eps[0]:.3g}..{self.eps[-1]:.3g}" if len(self.eps) else "empty"
+        return f"Curve({len(self.eps)} samples, {span}, contacts {[r.name for r in self.roles]})"
+
+    @property
+    def complete(self) -> bool:
+        """Whether the per-contact records are there (not only ε and F)."""
+        return self.slipping is not None
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """The samples as named columns (units of R and B/R²); per contact keyed by its role."""
+        columns = {"eps": self.eps, "force": self.force}
+        if not self.complete:
+            return columns
+        columns |= {"tip_left_x": self.tip_left[:, 0], "tip_left_y": self.tip_left[:, 1],
+                    "tip_right_x": self.tip_right[:, 0], "tip_right_y": self.tip_right[:, 1]}
+        for k, role in enumerate(self.roles):
+            columns[f"ratio_{role.key}"] = self.ratio[:, k]
+            columns[f"normal_{role.key}"] = self.normal_force[:, k]
+            columns[f"tangential_{role.key}"] = self.tangential_force[:, k]
+            columns[f"velocity_{role.key}"] = self.tangential_velocity[:, k]
+            columns[f"arclength_{role.key}"] = self.arclength[:, k]
+            columns[f"slip_{role.key}"] = self.slipping[:, k].astype(int)
+        return columns
+
+    def to_pandas(self):
+        """The columns as a pandas DataFrame (pandas is the optional extra ``mjsnap[pandas]``)."""
+        return dataframe(self.columns())
+
+
+@dataclass(frozen=True)
+class Frame:
+    """The state at one instant, for playback; per-contact arrays (k,) or (k, 2) in role order."""
+
+    time: float
+    eps: float
+    force: float
+    vertices: np.ndarray      # (N+1, 2) centreline, left tip to right tip
+    indenter_travel: float    # how far the moving obstacles have gone down since ε = 0
+    active: np.ndarray
+    position: np.ndarray
+    normal_force: np.ndarray
+    tangential_force: np.ndarray
+    normal: np.ndarray        # unit in-plane normal, obstacle into shell
+    tangent: np.ndarray       # unit in-plane tangent of the role's convention
+    slipping: np.ndarray
+
+
+@dataclass(frozen=True)
+class EngineRun:
+    """One engine run: its recorded curve and status.  ``model_text`` is the engine's model (MJCF)."""
+
+    curve: Curve
+    status: RunStatus
+    message: str
+    steps: int
+    wall_time: float = field(compare=False)
+    model_text: str = field(repr=False, compare=False)
+
+
+class CurveRecorder:
+    """Collects samples and freezes them into a Curve."""
+
+    def __init__(self, roles: tuple[ContactRole, ...]) -> None:
+        self.roles = roles
+        self.rows: dict[str, list] = {f.name: [] for f in fields(Curve) if f.name != "roles"}
+
+    def add(self, **values) -> None:
+        for key, value in values.items():
+            self.rows[key].append(value)
+
+    def freeze(self) -> Curve:
+        arrays = {k: np.array(v, dtype=bool if k in ("active", "slipping") else float) for k, v in self.rows.items()}
+        return Curve(roles=self.roles, **arrays)
+
+
+def dataframe(columns: dict):
+    """A pandas DataFrame of ``columns``; ImportError saying how to get pandas if it is missing."""
+    try:
+        import pandas
+    except ImportError:
+        raise ImportError("to_pandas() needs pandas, an optional extra: pip install 'mjsnap[pandas]' "
+                          "(without it, .columns() gives the same table as a dict of numpy arrays)") from None
+    return pandas.DataFrame(columns)

@@ -1,0 +1,80 @@
+"""The one path from parameters to a result: engine, analysis, and sinks for the outputs.
+
+``run(params, sinks=...)`` is what the CLI, sweeps, ``paper`` and the public API all
+call.  A sink (``Sink``) is told the scene before the run, receives frames during
+it if it wants them, and the finished ``RunResult`` at the end; files are sinks,
+so stepping never knows about files.
+"""
+
+from __future__ import annotations
+
+import contextlib
+from pathlib import Path
+from typing import Callable, Protocol, Sequence
+
+from .analysis.classify import classify
+from .analysis.result import RunResult
+from .analysis.theory import TheoryAtPoint
+from .engines.recording import EngineRun, Frame
+from .params import RunParams
+from .scenario import Scene
+
+
+class Sink(Protocol):
+    """An output of a run.  Used as a context manager around it, so a failed run leaves nothing half-written.
+
+    ``frame_interval`` is the simulated time between the frames it wants (None: none).
+    ``written`` lists the files it wrote, after ``finish``.
+    """
+
+    frame_interval: float | None
+    written: list[Path]
+
+    def __enter__(self) -> "Sink": ...
+    def __exit__(self, *exc) -> bool | None: ...
+    def begin(self, params: RunParams, scene: Scene) -> None: ...
+    def frame(self, frame: Frame) -> None: ...
+    def finish(self, result: RunResult) -> None: ...
+
+
+def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
+    """Classify an engine's run and put the theory at its parameters beside it."""
+    classification = classify(engine_run.curve, engine_run.status, engine_run.message)
+    theory = TheoryAtPoint.of(params.opening, params.friction, params.loading.eps_max)
+    return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
+                     engine_run.steps, engine_run.wall_time, engine_run.model_text)
+
+
+def scene(params: RunParams) -> Scene:
+    """The obstacles as the MuJoCo engine places them against its shell."""
+    from .engines.mujoco.layout import ModelLayout
+
+    return ModelLayout.of(params).scene
+
+
+def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[float], None] | None = None) -> RunResult:
+    """Simulate ``params`` with MuJoCo, analyse it, and hand the result to every sink.
+
+    ``progress`` is called with ε at each recorded sample.  Physical failure is a
+    result (``status``); an exception means misuse or a bug.
+    """
+    from .engines.mujoco.loop import simulate
+
+    intervals = [s.frame_interval for s in sinks if s.frame_interval is not None]
+    wanting = [s for s in sinks if s.frame_interval is not None]
+
+    def on_frame(frame: Frame) -> None:
+        for sink in wanting:
+            sink.frame(frame)
+
+    with contextlib.ExitStack() as stack:
+        placed = scene(params) if sinks else None
+        for sink in sinks:
+            stack.enter_context(sink)
+            sink.begin(params, placed)
+        engine_run = simulate(params, progress=progress, on_frame=on_frame if wanting else None,
+                              frame_interval=min(intervals) if intervals else 0.1)
+        result = analyse(params, engine_run)
+        for sink in sinks:
+            sink.finish(result)
+    return result

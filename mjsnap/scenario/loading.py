@@ -1,0 +1,78 @@
+"""Loading protocols: how the indenter moves.  A protocol is pure kinematics, no engine.
+
+A ``Loading`` gives the indenter's downward travel (units of R) against time (the
+simulator's time unit, √(ρA R⁴/B)), its speed, the time at which a travel is
+reached, and the largest indentation ``eps_max``.  ``DisplacementRamp`` is the
+paper's protocol: a constant speed, reached smoothly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+from typing import Protocol
+
+from ..errors import InputError
+
+
+class Loading(Protocol):
+    eps_max: float
+
+    @property
+    def nominal_speed(self) -> float:
+        """The speed that sets slip-speed thresholds (R per time unit)."""
+        ...
+
+    def travel(self, time: float) -> float: ...
+    def speed_at(self, time: float) -> float: ...
+    def time_to(self, travel: float) -> float: ...
+    def to_dict(self) -> dict: ...
+
+
+@dataclass(frozen=True)
+class DisplacementRamp:
+    """Lower the indenter to ``eps_max`` at ``speed``, the speed rising as (1 − cos)/2 over ``ramp_time``.
+
+    A sudden start rings the shell's lowest mode for the whole run; the ramp's
+    length is justified in benchmarks/convergence.py.
+    """
+
+    speed: float = 0.02
+    ramp_time: float = 10.0
+    eps_max: float = 0.3    # checked against the shell's tip height by the Scenario
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.speed) and self.speed > 0):
+            raise InputError("speed", self.speed, "speed > 0")
+        if not (math.isfinite(self.ramp_time) and self.ramp_time >= 0):
+            raise InputError("ramp_time", self.ramp_time, "ramp_time >= 0")
+
+    @property
+    def nominal_speed(self) -> float:
+        return self.speed
+
+    def travel(self, time: float) -> float:
+        """Indenter displacement at ``time``."""
+        v, ramp = self.speed, self.ramp_time
+        if time >= ramp:
+            return v * (time - 0.5 * ramp)
+        return 0.5 * v * (time - ramp / math.pi * math.sin(math.pi * time / ramp))
+
+    def speed_at(self, time: float) -> float:
+        """d(travel)/dt."""
+        if time >= self.ramp_time:
+            return self.speed
+        return 0.5 * self.speed * (1.0 - math.cos(math.pi * time / self.ramp_time))
+
+    def time_to(self, travel: float) -> float:
+        """The time at which ``travel`` is reached (by bisection within the ramp)."""
+        if travel >= 0.5 * self.speed * self.ramp_time:
+            return travel / self.speed + 0.5 * self.ramp_time
+        lo, hi = 0.0, self.ramp_time
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if self.travel(mid) < travel else (lo, mid)
+        return hi
+
+    def to_dict(self) -> dict:
+        return {"protocol": "displacement-ramp", **asdict(self)}

@@ -1,0 +1,212 @@
+"""Obstacles: the rigid bodies the shell touches, described without any engine.
+
+Lengths are in units of R, in the theory's frame (x from the symmetry axis, y up
+from the height of the mouth corners), at ε = 0.  Engines, plots and the MCAP
+writer read only what this module describes: the primitives, their contact roles
+and the obstacle's snap-through test.  They never look at a concrete subclass.
+"""
+
+from __future__ import annotations
+
+import abc
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+
+from .roles import EDGE_LEFT, EDGE_RIGHT, TIP_LEFT, TIP_RIGHT, ContactRole
+
+#: Colours (r, g, b, a) of the obstacles, shared by the MJCF, the plots and the MCAP scene.
+STEEL = (0.3, 0.3, 0.35, 1.0)
+GLASS = (0.5, 0.7, 0.9, 0.6)
+WALL = (0.85, 0.85, 0.85, 1.0)
+#: Out-of-plane half extent of every obstacle: the problem is planar, the bodies are prisms.
+DEPTH = 0.3
+
+
+@dataclass(frozen=True)
+class Circle:
+    """A round prism (a pin) of ``radius`` at ``centre``; the shell touches its side."""
+
+    name: str
+    role: ContactRole
+    centre: tuple[float, float]
+    radius: float
+    moving: bool = False
+    colour: tuple[float, float, float, float] = STEEL
+
+
+@dataclass(frozen=True)
+class Slab:
+    """A box of half sizes ``half_size`` at ``centre``; ``moving`` slabs travel down with the loading."""
+
+    name: str
+    role: ContactRole
+    centre: tuple[float, float]
+    half_size: tuple[float, float]
+    moving: bool = False
+    colour: tuple[float, float, float, float] = GLASS
+
+    @property
+    def face(self) -> float:
+        """y of its lower face at ε = 0."""
+        return self.centre[1] - self.half_size[1]
+
+
+@dataclass(frozen=True)
+class Wall:
+    """Scenery only (never touched in the model): a filled polygon (k, 2), e.g. the plate around the hole."""
+
+    outline: tuple[tuple[float, float], ...]
+    colour: tuple[float, float, float, float] = WALL
+
+
+Primitive = Circle | Slab
+
+
+@dataclass(frozen=True)
+class Scene:
+    """The obstacles as placed against one engine's shell at ε = 0: what plots and MCAP draw.
+
+    ``capsule_radius`` is the shell's half thickness (units of R), to draw it at its thickness.
+    """
+
+    primitives: tuple[Primitive, ...]
+    scenery: tuple[Wall, ...]
+    capsule_radius: float
+
+    @property
+    def moving(self) -> tuple[Primitive, ...]:
+        return tuple(p for p in self.primitives if p.moving)
+
+    @property
+    def fixed(self) -> tuple[Primitive, ...]:
+        return tuple(p for p in self.primitives if not p.moving)
+
+
+class ShellSurface(Protocol):
+    """Where an engine's discretised shell is, so an obstacle can be placed to touch it exactly."""
+
+    @property
+    def capsule_radius(self) -> float:
+        """Half the strip's thickness t/(2R)."""
+        ...
+
+    @property
+    def tip_x(self) -> float:
+        """|x| of the unloaded tips (sin Φ)."""
+        ...
+
+    @property
+    def tip_top(self) -> float:
+        """y of the tips' upper surface at ε = 0."""
+        ...
+
+    @property
+    def arc_centre(self) -> tuple[float, float]:
+        """The unloaded arc's centre of curvature (0, cos Ψ)."""
+        ...
+
+    def outer_reach(self, s: float) -> float:
+        """Distance from the unloaded arc's centre to the shell's outer surface at material point s = τ."""
+        ...
+
+
+class Obstacle(abc.ABC):
+    """A rigid obstacle.  A new obstacle is one subclass that provides, in this order:
+
+    1. ``primitives(surface)``: its geometry, as Circle and Slab primitives at ε = 0,
+       each with a unique name and the contact role it makes with the shell.  ``surface`` says where
+       the engine's shell is, so the obstacle can touch it exactly.
+    2. ``roles``: the contact roles it provides, each with its tangent convention
+       (``roles.Tangent``); the order is the order of every per-contact array.
+    3. ``scenery(surface, extent)``: what plots and MCAP draw of it beyond its
+       primitives (for example the plate the hole is cut in); default nothing.
+    4. ``snapped_in(vertices, surface)``: its snap-through test on the shell's
+       centreline polygon (k, 2); default never.
+
+    Obstacles are frozen dataclasses (so they hash and print as parameters) and
+    ``to_dict()`` records them in results.
+    """
+
+    @property
+    @abc.abstractmethod
+    def roles(self) -> tuple[ContactRole, ...]: ...
+
+    @abc.abstractmethod
+    def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]: ...
+
+    def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
+        return ()
+
+    def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        return False
+
+    @abc.abstractmethod
+    def to_dict(self) -> dict: ...
+
+
+@dataclass(frozen=True)
+class FlatIndenter(Obstacle):
+    """The flat rigid plate that presses both tips, moving with the loading.
+
+    Two slabs (one a side, so each tip is its own contact) spanning |x| ≤ half_width
+    with their face on the tips at ε = 0.  ``reach`` is how far past the unloaded tips
+    it extends (units of R): far enough for any indentation the loading allows.
+    """
+
+    reach: float = 0.6
+    half_height: float = 0.05
+
+    @property
+    def roles(self) -> tuple[ContactRole, ...]:
+        return TIP_LEFT, TIP_RIGHT
+
+    def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]:
+        half = surface.tip_x + self.reach
+        y = surface.tip_top + self.half_height
+        return tuple(Slab(f"indenter_{role.side.name.lower()}", role, (role.side * 0.5 * half, y),
+                          (0.5 * half, self.half_height), moving=True) for role in self.roles)
+
+    def to_dict(self) -> dict:
+        return {"kind": "flat-indenter", "reach": self.reach, "half_height": self.half_height}
+
+
+@dataclass(frozen=True)
+class HoleCorners(Obstacle):
+    """The two corners of the hole's mouth, as pins of ``radius`` (units of R).
+
+    Each pin touches the shell's outer surface at the material points s = ±Ψ of the
+    unloaded shell; the centre of the unloaded arc is cos Ψ above the corners.  The
+    shell has snapped in when both tips are below the corners.
+    """
+
+    psi: float
+    radius: float = 0.005
+
+    @property
+    def roles(self) -> tuple[ContactRole, ...]:
+        return EDGE_LEFT, EDGE_RIGHT
+
+    def corner(self, surface: ShellSurface) -> tuple[float, float]:
+        """The right pin's centre: one pin radius beyond the shell's outer surface at s = Ψ."""
+        reach = surface.outer_reach(self.psi) + self.radius
+        return reach * math.sin(self.psi), math.cos(self.psi) - reach * math.cos(self.psi)
+
+    def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]:
+        x, y = self.corner(surface)
+        return tuple(Circle(f"pin_{role.side.name.lower()}", role, (role.side * x, y), self.radius)
+                     for role in self.roles)
+
+    def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
+        x, y = self.corner(surface)
+        return tuple(Wall(((side * x, y), (side * extent, y), (side * extent, y - 0.4), (side * x, y - 0.4)))
+                     for side in (-1, 1))
+
+    def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        y = self.corner(surface)[1]
+        return bool(vertices[0][1] < y and vertices[-1][1] < y)
+
+    def to_dict(self) -> dict:
+        return {"kind": "hole-corners", "radius": self.radius}
