@@ -99,10 +99,6 @@ class ElasticaState:
         """F_y R²/B, both tips together."""
         return 2.0 * self.f_ly
 
-    @property
-    def corner_angle(self) -> float:
-        return float(self.theta_above[0])
-
     def shape(self, grid: Discretisation, samples: int = 101) -> Shape:
         """The centreline at ``samples`` points, uniform in τ on each side of the corner (a sample).
 
