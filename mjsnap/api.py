@@ -73,6 +73,27 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
     return ElasticaPrediction(path, find_slip_onset(path, friction.mu_i, friction.mu_e), friction.mu_i, friction.mu_e)
 
 
+def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
+                eps_max: float = 0.3, points: int = 61):
+    """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
+
+    Returns
+    -------
+    QuasiStaticPath
+        ``eps``, ``force`` (F_y R²/B, both tips; arrays of shape (points,) or fewer where the path
+        stopped, see ``status``), ``states`` (η_i, η_e, the tip's x and the corner's s_c, each
+        contact's state) and ``events`` (slip, stick, snap with their ε); ``to_dict()`` for JSON.
+    """
+    from .scenario.shell import validate_eps_max
+    from .theory.quasistatic import follow_quasistatic
+
+    opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio)
+    validate_eps_max(eps_max, opening)
+    if not (isinstance(points, int) and points >= 2):
+        raise InputError("points", points, "points >= 2")
+    return follow_quasistatic(opening, friction, eps_max, points=points)
+
+
 def run_params(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
                eps_max: float = 0.3, speed: float | None = None, segments: int | None = None,
                timestep: float | None = None, material: Material | None = None):

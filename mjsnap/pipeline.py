@@ -39,7 +39,8 @@ class Sink(Protocol):
 
 def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
     """Classify an engine's run and put the theory at its parameters beside it."""
-    classification = classify(engine_run.curve, engine_run.status, engine_run.message)
+    classification = classify(engine_run.curve, engine_run.status, engine_run.message,
+                              engine_run.slip_detected_from)
     theory = TheoryAtPoint.of(params.opening, params.friction, params.loading.eps_max)
     return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
                      engine_run.steps, engine_run.wall_time, engine_run.model_text)

@@ -14,7 +14,7 @@
     </default>
     <default class="obstacle">
       <geom contype="0" conaffinity="1" condim="3" priority="1" solref="0.004 1"
-            solimp="0.99 0.99 0.0001"/>
+            solimp="0.9 0.9 0.0001"/>
     </default>
   </default>
   <worldbody>

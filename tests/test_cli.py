@@ -21,7 +21,7 @@ def run_json(capsys, *args):
     return json.loads(capsys.readouterr().out)
 
 
-COMMANDS = ("theory", "elastica", "canonical", "figures", "model", "run", "inspect", "sweep", "export", "compare",
+COMMANDS = ("theory", "elastica", "quasistatic", "canonical", "figures", "model", "run", "inspect", "sweep", "export", "compare",
             "paper")
 
 

@@ -41,7 +41,7 @@ def test_run_writes_the_contracted_files(run_folder):
     for key in ("mode", "status", "slip_events", "eps_first_slip", "peak_force", "params"):
         assert key in summary
     assert summary["mode"] == "unfolding" and summary["status"] == "completed"  # the linear theory's η_i = −0.24
-    assert all(set(e) == {"eps", "contact", "direction"} for e in summary["slip_events"])
+    assert all(set(e) == {"eps", "contact", "direction", "censored"} for e in summary["slip_events"])
     assert {e["contact"] for e in summary["slip_events"]} <= {"tip-left", "tip-right", "edge-left", "edge-right"}
     assert "mode: unfolding" in stdout
     with (folder / "curve.csv").open() as handle:

@@ -30,18 +30,27 @@ MIN_SLIP_SAMPLES = 2
 
 @dataclass(frozen=True)
 class SlipEvent:
-    """A contact going from sticking to sliding at ``eps``; ``contact`` is its role's name."""
+    """A contact going from sticking to sliding at ``eps``; ``contact`` is its role's name.
+
+    ``censored``: the contact was already sliding when slip detection began, so it started at
+    some ε ≤ ``eps`` the run cannot tell (``eps`` is then the first record detection could see).
+    """
 
     eps: float
     contact: str
     slip: Slip
+    censored: bool = False
 
     @property
     def direction(self) -> str:
         return self.slip.direction.value
 
+    @property
+    def eps_text(self) -> str:
+        return f"≤ {self.eps:.2g}" if self.censored else f"= {self.eps:.4g}"
+
     def to_dict(self) -> dict:
-        return {"eps": self.eps, "contact": self.contact, "direction": self.direction}
+        return {"eps": self.eps, "contact": self.contact, "direction": self.direction, "censored": self.censored}
 
 
 @dataclass(frozen=True)
@@ -57,15 +66,23 @@ class Classification:
 
     @property
     def eps_first_slip(self) -> float | None:
-        return None if self.first_event is None else self.first_event.eps
+        """ε of the first slip; None if nothing slipped, or if the first slip is censored."""
+        first = self.first_event
+        return None if first is None or first.censored else first.eps
+
+    @property
+    def first_slip_censored(self) -> bool:
+        return self.first_event is not None and self.first_event.censored
 
     @property
     def reverse_corner_slip(self) -> bool:
         return any(e.slip is Slip.EDGE_OUTWARD for e in self.events)
 
 
-def slip_events(curve: Curve) -> tuple[SlipEvent, ...]:
-    """Every stick-to-slide transition of every contact, in order of ε."""
+def slip_events(curve: Curve, detected_from: float = 0.0) -> tuple[SlipEvent, ...]:
+    """Every stick-to-slide transition of every contact, in order of ε (censored where detection begins)."""
+    detectable = curve.eps[curve.eps >= detected_from - 1e-12]
+    first_detectable = float(detectable[0]) if len(detectable) else float("inf")
     events = []
     for slot, role in enumerate(curve.roles):
         sliding = curve.slipping[:, slot]
@@ -80,15 +97,20 @@ def slip_events(curve: Curve) -> tuple[SlipEvent, ...]:
             if end - k >= MIN_SLIP_SAMPLES:
                 velocity = float(np.mean(curve.tangential_velocity[k:end, slot]))
                 direction = Direction.OUTWARD if velocity > 0 else Direction.INWARD
-                events.append(SlipEvent(float(curve.eps[k]), role.name, Slip.of(role.kind, direction)))
+                eps = float(curve.eps[k])
+                events.append(SlipEvent(eps, role.name, Slip.of(role.kind, direction),
+                                        censored=detected_from > 0 and eps <= first_detectable + 1e-12))
             k = end
     order = {role.name: slot for slot, role in enumerate(curve.roles)}
     return tuple(sorted(events, key=lambda e: (e.eps, order[e.contact])))
 
 
-def classify(curve: Curve, status: RunStatus, message: str) -> Classification:
-    """The mode of a run from its first slip event (``MODE_OF_SLIP``); a diverged run has none."""
-    events = slip_events(curve)
+def classify(curve: Curve, status: RunStatus, message: str, detected_from: float = 0.0) -> Classification:
+    """The mode of a run from its first slip event (``MODE_OF_SLIP``); a diverged run has none.
+
+    ``detected_from`` is the ε from which the engine detects slip (``EngineRun.slip_detected_from``).
+    """
+    events = slip_events(curve, detected_from)
     first = events[0] if events else None
     if len(curve.eps):
         left = -(curve.tip_left[-1, 0] - curve.tip_left[0, 0])
@@ -99,7 +121,9 @@ def classify(curve: Curve, status: RunStatus, message: str) -> Classification:
         mode, reason = None, f"no mode: {message}"
     elif first is not None:
         mode = MODE_OF_SLIP[first.slip]
-        reason = f"first slip: {first.contact} {first.direction} at eps = {first.eps:.4g}"
+        reason = f"first slip: {first.contact} {first.direction} at eps {first.eps_text}"
+        if first.censored:
+            reason += " (already sliding when slip detection began)"
     elif status is RunStatus.SNAPPED_IN:
         mode, reason = Mode.FOLDING, "no slip event recorded, but the shell snapped into the hole"
     else:

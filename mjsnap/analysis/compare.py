@@ -7,7 +7,12 @@ Three references for each simulated point:
   |η_e| > μ_e against sliding *out* of the hole is ``edge-outward`` (the paper's model
   assumes that slip away; the simulator has it);
 - ``elastica``: the first slip along the nonlinear elastica up to the run's ε_max, from the
-  run's theory (``unresolved`` where the elastica could not be followed).
+  run's theory (``unresolved`` where the elastica could not be followed);
+- ``quasistatic``: the first event of the quasi-static path with sliding contacts.
+
+Beside them, ``observable``: the simulated mode as the paper's experiments could see it, by
+the tips (a corner sliding out of the hole while the tips hold looks like pinning), against
+the paper's rule; the corner's slide is reported beside it (``evidence``).
 
 ``compare`` takes RunResults: fresh ones, or the ones ``io.sweepdb.results`` reads back.
 
@@ -23,7 +28,7 @@ from typing import Iterable
 
 import numpy as np
 
-from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Mode, Slip
+from ..scenario import MODE_OF_SLIP, PAPER_PHI_RANGE, PAPER_PSI_RANGE, Mode, Slip
 from ..theory.linear import predict
 from ..theory.phase import LinearPhaseMap, linear_phase_map, phase_boundaries
 from .result import RunResult
@@ -48,6 +53,8 @@ class PointComparison:
     linear: str
     linear_extended: str
     elastica: str
+    quasistatic: str
+    observable: str
     boundary_distance: float
     nearest_boundary: str
     evidence: dict = field(compare=False)
@@ -92,9 +99,9 @@ class Agreement:
         return "n/a" if self.fraction is None else f"{100 * self.fraction:.0f} % ({self.agree}/{self.compared})"
 
 
-def _agreement(points: list[PointComparison], theory: str, exclude: tuple[str, ...]) -> Agreement:
+def _agreement(points: list[PointComparison], theory: str, exclude: tuple[str, ...], sim: str = "sim") -> Agreement:
     usable = [p for p in points if p.sim != DIVERGED and getattr(p, theory) not in exclude]
-    return Agreement(sum(p.sim == getattr(p, theory) for p in usable), len(usable))
+    return Agreement(sum(getattr(p, sim) == getattr(p, theory) for p in usable), len(usable))
 
 
 @dataclass(frozen=True)
@@ -104,6 +111,8 @@ class Comparison:
     linear: Confusion
     linear_extended: Confusion
     elastica: Confusion
+    quasistatic: Confusion
+    observable: Confusion
     agreement: dict          # theory name -> {"all": Agreement, "away from boundaries": Agreement}
 
     @property
@@ -117,7 +126,8 @@ class Comparison:
             "near_boundary_points": sum(p.boundary_distance < self.near for p in self.points),
             "diverged": sum(p.sim == DIVERGED for p in self.points),
             "confusion": {"linear": self.linear.to_dict(), "linear_extended": self.linear_extended.to_dict(),
-                          "elastica": self.elastica.to_dict()},
+                          "elastica": self.elastica.to_dict(), "quasistatic": self.quasistatic.to_dict(),
+                          "observable": self.observable.to_dict()},
             "agreement": {name: {k: a.to_dict() for k, a in v.items()} for name, v in self.agreement.items()},
             "disagreements": [p.to_dict() for p in self.disagreements],
         }
@@ -130,6 +140,19 @@ def sim_mode(result: RunResult) -> str:
 def elastica_mode(result: RunResult) -> str:
     mode = result.theory.elastica_mode
     return UNRESOLVED if mode is None else mode.value
+
+
+def quasistatic_mode(result: RunResult) -> str:
+    mode = result.theory.quasistatic_mode
+    return UNRESOLVED if mode is None else mode.value
+
+
+def observable_mode(result: RunResult) -> str:
+    """The mode by the tips, as the paper's experiments classified: corner slides out of the hole are set aside."""
+    if result.mode is None:
+        return DIVERGED
+    seen = [e for e in result.events if e.slip is not Slip.EDGE_OUTWARD]
+    return MODE_OF_SLIP[seen[0].slip].value if seen else Mode.PINNING.value
 
 
 def linear_modes(phi: float, psi: float, mu_i: float, mu_e: float) -> tuple[str, str]:
@@ -167,7 +190,7 @@ def nearest_boundary(psi: float, phi: float, phase_map: LinearPhaseMap) -> tuple
 def _evidence(result: RunResult) -> dict:
     first = result.first_event
     return {"reason": result.classification.reason, "status": result.status.value, "message": result.message,
-            "first_slip": None if first is None else f"{first.contact} {first.direction} at eps = {first.eps:.4g}",
+            "first_slip": None if first is None else f"{first.contact} {first.direction} at eps {first.eps_text}",
             "slip_events": [e.to_dict() for e in result.events],
             "reverse_corner_slip": result.classification.reverse_corner_slip,
             "eta_i": result.theory.eta_i, "eta_e": result.theory.eta_e}
@@ -186,17 +209,23 @@ def compare(results: Iterable[RunResult], near: float = 0.02) -> Comparison:
         linear, extended = linear_modes(phi, psi, *friction)
         distance, name = nearest_boundary(psi, phi, maps[friction])
         points.append(PointComparison(phi, psi, *friction, sim_mode(result), linear, extended,
-                                      elastica_mode(result), distance, name, _evidence(result)))
+                                      elastica_mode(result), quasistatic_mode(result), observable_mode(result),
+                                      distance, name, _evidence(result)))
     far = [p for p in points if p.boundary_distance >= near]
     agreement = {}
-    for theory, exclude in (("linear", ()), ("linear_extended", ()), ("elastica", (UNRESOLVED,))):
+    for theory, exclude in (("linear", ()), ("linear_extended", ()), ("elastica", (UNRESOLVED,)),
+                            ("quasistatic", (UNRESOLVED,))):
         agreement[theory] = {"all": _agreement(points, theory, exclude),
                              "away from boundaries": _agreement(far, theory, exclude)}
+    agreement["observable"] = {"all": _agreement(points, "linear", (), sim="observable"),
+                               "away from boundaries": _agreement(far, "linear", (), sim="observable")}
     return Comparison(
         tuple(points), near,
         Confusion.of([(p.sim, p.linear) for p in points], SIM_MODES, LINEAR_MODES),
         Confusion.of([(p.sim, p.linear_extended) for p in points], SIM_MODES, EXTENDED_MODES),
         Confusion.of([(p.sim, p.elastica) for p in points], SIM_MODES, ELASTICA_MODES),
+        Confusion.of([(p.sim, p.quasistatic) for p in points], SIM_MODES, ELASTICA_MODES),
+        Confusion.of([(p.observable, p.linear) for p in points], SIM_MODES, LINEAR_MODES),
         agreement,
     )
 

@@ -73,7 +73,7 @@ class RunResult:
     def __repr__(self) -> str:
         op, fr = self.params.opening, self.params.friction
         first = self.first_event
-        slip = f", first slip {first.contact} {first.direction} at eps={first.eps:.4g}" if first else ""
+        slip = f", first slip {first.contact} {first.direction} at eps {first.eps_text}" if first else ""
         return (f"RunResult(phi={op.phi_over_pi:g}, psi={op.psi_over_pi:g}, mu_i={fr.mu_i:g}, mu_e={fr.mu_e:g}: "
                 f"{self.status.value}, mode={self.mode.value if self.mode else None}{slip}, "
                 f"{len(self.events)} slip events, {len(self.curve)} samples)")
@@ -93,6 +93,7 @@ class RunResult:
             "reason": c.reason,
             "slip_events": [e.to_dict() for e in c.events],
             "eps_first_slip": c.eps_first_slip,
+            "first_slip_censored": c.first_slip_censored,
             "first_slip": c.first_event.to_dict() if c.first_event else None,
             "reverse_corner_slip": c.reverse_corner_slip,
             "peak_force": peak,
@@ -117,8 +118,8 @@ class RunResult:
         """A result from its ``to_dict`` record (as a sweep database stores it) and its curve."""
         params = RunParams.from_dict(record["params"])
         roles = {role.name: role for role in params.scenario.roles}
-        events = tuple(SlipEvent(e["eps"], e["contact"], Slip.of(roles[e["contact"]].kind, Direction(e["direction"])))
-                       for e in record["slip_events"])
+        events = tuple(SlipEvent(e["eps"], e["contact"], Slip.of(roles[e["contact"]].kind, Direction(e["direction"])),
+                                 e.get("censored", False)) for e in record["slip_events"])
         tips = record["tip_displacement"]
         classification = Classification(None if record["mode"] is None else Mode(record["mode"]), events,
                                         (tips["left"], tips["right"]), record["reason"])
@@ -133,4 +134,6 @@ class RunResult:
         si = {"displacement_mm": self.curve.eps * m.radius * 1e3, "force_N": self.curve.force * m.force_unit}
         ordered = {"eps": columns.pop("eps"), "displacement_mm": si["displacement_mm"],
                    "force": columns.pop("force"), "force_N": si["force_N"]}
+        if "force_min" in columns:
+            ordered |= {"force_min": columns.pop("force_min"), "force_max": columns.pop("force_max")}
         return ordered | columns

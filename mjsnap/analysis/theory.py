@@ -5,22 +5,34 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from ..scenario import MODE_OF_SLIP, Friction, Mode, Opening, Slip
+from ..scenario import MODE_OF_SLIP, ContactKind, Direction, Friction, Mode, Opening, Slip
 from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
 from ..theory.onset import find_slip_onset
+from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
+
+#: Points of the quasi-static path stored with every run (Δε = eps_max / 60).
+QUASISTATIC_POINTS = 61
 
 
 def _finite(x: float | None) -> float | None:
     return float(x) if x is not None and math.isfinite(x) else None
 
 
+def quasistatic_record(path: QuasiStaticPath) -> dict:
+    """What a run keeps of the quasi-static path: its curve, its events and how it ended."""
+    return {"eps": path.eps.tolist(), "force": path.force.tolist(), "events": [e.to_dict() for e in path.events],
+            "status": path.status.value, "message": path.message}
+
+
 @dataclass(frozen=True)
 class TheoryAtPoint:
-    """What the linear theory and the pinned elastica say at one point.
+    """What the linear theory, the pinned elastica and the quasi-static path say at one point.
 
     ``elastica_mode`` is the mode the elastica's first slip up to ``eps_max`` starts
     (``MODE_OF_SLIP``): pinning if nothing slips, None where the path could not be followed.
+    ``quasistatic`` is the quasi-static path with sliding contacts (``quasistatic_record``);
+    ``quasistatic_mode`` the mode of its first event.
     """
 
     linear_mode: str
@@ -31,22 +43,25 @@ class TheoryAtPoint:
     elastica_eps_first_slip: float | None
     elastica_slip: str | None
     elastica_status: str
+    quasistatic: dict | None = None
     path: ElasticaPath | None = field(default=None, repr=False, compare=False)
 
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float) -> "TheoryAtPoint":
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
-        return cls.from_parts(linear, path, friction)
+        sliding = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS)
+        return cls.from_parts(linear, path, friction, sliding)
 
     @classmethod
-    def from_parts(cls, linear: LinearPrediction, path: ElasticaPath, friction: Friction) -> "TheoryAtPoint":
+    def from_parts(cls, linear: LinearPrediction, path: ElasticaPath, friction: Friction,
+                   sliding: QuasiStaticPath | None = None) -> "TheoryAtPoint":
         onset = find_slip_onset(path, friction.mu_i, friction.mu_e)
         return cls(
             linear.mode.value, linear.slip.value if linear.slip else None,
             float(linear.eta_i), float(linear.eta_e), float(linear.force_slope),
             None if onset is None else _finite(onset.eps), None if onset is None else onset.slip.value,
-            path.status.value, path,
+            path.status.value, None if sliding is None else quasistatic_record(sliding), path,
         )
 
     @property
@@ -54,6 +69,18 @@ class TheoryAtPoint:
         if self.elastica_slip is not None:
             return MODE_OF_SLIP[Slip(self.elastica_slip)]
         return Mode.PINNING if self.elastica_status == PathStatus.COMPLETE.value else None
+
+    @property
+    def quasistatic_mode(self) -> Mode | None:
+        """The mode of the quasi-static path's first slip; pinning if nothing slips; None if unresolved (or a snap)."""
+        if self.quasistatic is None:
+            return None
+        slips = [e for e in self.quasistatic["events"] if e["kind"] == "slip"]
+        if self.quasistatic["events"] and self.quasistatic["events"][0]["kind"] != "slip":
+            return None
+        if slips:
+            return MODE_OF_SLIP[Slip.of(ContactKind(slips[0]["contact"]), Direction(slips[0]["direction"]))]
+        return Mode.PINNING if self.quasistatic["status"] == QuasiStaticStatus.COMPLETE.value else None
 
     def to_dict(self) -> dict:
         return {k: v for k, v in self.__dict__.items() if k != "path"}

@@ -40,6 +40,12 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
         warnings.simplefilter("always")
         try:
             return args.handler(args, out)
+        except BrokenPipeError:
+            # the reader closed the pipe (| head): end quietly, as a Unix filter does
+            import os
+
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+            return 0
         except InputError as error:
             print(f"mjsnap {args.command}: error: {error}", file=sys.stderr)
             return 2

@@ -63,6 +63,12 @@ def _print_run(record: dict, out: TextIO) -> None:
               f"elastica first slip {theory['elastica_slip'] or 'none'}"
               + (f" at ε = {theory['elastica_eps_first_slip']:.4g}" if theory["elastica_eps_first_slip"] is not None else "")
               + "\n")
+    sliding = theory.get("quasistatic")
+    if sliding is not None:
+        first = sliding["events"][0] if sliding["events"] else None
+        out.write("  quasi-static path with sliding contacts: "
+                  + (f"first {first['kind']} of the {first['contact']} {first['direction'] or ''} at ε = {first['eps']:.4g}"
+                     if first else "nothing slips") + f"; F at ε_max {sliding['force'][-1]:.4g} B/R²\n")
     if record["first_slip"] is None and record["mode"] == "pinning":
         out.write("  nothing slipped up to ε_max\n")
 

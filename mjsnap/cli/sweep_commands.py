@@ -182,6 +182,14 @@ def comparison_figure(comparison, title: str = ""):
     return plots.sim_phase_figure(phase_panels(comparison.points), title=title)
 
 
+#: The comparison's references, as the text output names them.
+REFERENCES = (("linear", "paper's rule (linear theory)"),
+              ("linear_extended", "linear theory with corner slip out of the hole"),
+              ("elastica", "nonlinear elastica, first slip up to eps_max"),
+              ("quasistatic", "quasi-static path with sliding contacts, first event"),
+              ("observable", "paper's rule, the simulation seen by its tips as the experiments were"))
+
+
 def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
     from ..analysis.compare import format_confusion_rows
     from ..api import compare, load_sweep
@@ -201,9 +209,7 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     out.write(f"{args.db}: {len(comparison.points)} points (option set {stored.option_set}), "
               f"{record['near_boundary_points']} within {args.near:g} of a linear boundary\n")
-    for name, heading in (("linear", "paper's rule (linear theory)"),
-                          ("linear_extended", "linear theory with corner slip out of the hole"),
-                          ("elastica", "nonlinear elastica, first slip up to eps_max")):
+    for name, heading in REFERENCES:
         agreement = comparison.agreement[name]
         out.write(f"\nsimulation vs {heading}: agree {agreement['all'].text()}; "
                   f"away from boundaries {agreement['away from boundaries'].text()}\n")

@@ -70,6 +70,30 @@ def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
+    from ..api import quasistatic
+
+    path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
+                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=args.eps_max,
+                       points=args.points)
+    op = path.opening
+    record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
+              "kinetic_ratio": path.friction.kinetic_ratio, **path.to_dict()}
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    out.write(f"quasi-static path, Φ/π = {op.phi_over_pi:.4f}, Ψ/π = {op.psi_over_pi:.4f}, μ_i = {path.friction.mu_i:g}, "
+              f"μ_e = {path.friction.mu_e:g}: {path.status.value} ({path.message})\n")
+    out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'eta_i':>8} {'eta_e':>8} {'tip x':>8} {'s_c':>8}  tip / corner\n")
+    step = max(1, len(path.states) // 10)
+    for s in path.states[1::step]:
+        out.write(f"  {s.eps:7.4f} {s.force:10.4f} {s.eta_i:+8.4f} {s.eta_e:+8.4f} {s.tip_x:8.4f} {s.s_c:8.4f}  "
+                  f"{s.tip.name} / {s.edge.name}\n")
+    for e in path.events:
+        out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {e.contact or 'the shell'} {e.direction or ''}\n")
+    return 0
+
+
 def cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import elastica, theory
     from ..scenario import CANONICAL_POINTS
@@ -142,6 +166,18 @@ def add_commands(commands) -> None:
     elastica.add_argument("--points", type=a.integer, default=31, help="equally spaced eps values (default 31)")
     elastica.add_argument("--json", action="store_true", help="print one JSON object")
     elastica.set_defaults(handler=cmd_elastica)
+
+    quasistatic = commands.add_parser(
+        "quasistatic", help="the quasi-static path past the first slip (contacts that hold or slide)",
+        description=("Follow the equilibrium of the shell from eps = 0 with each contact held or sliding by "
+                     "Coulomb's law (static to slip, kinetic while sliding), with its slip, stick and snap events."))
+    a.add_opening(quasistatic)
+    a.add_friction(quasistatic)
+    a.add_kinetic(quasistatic)
+    quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
+    quasistatic.add_argument("--points", type=a.integer, default=61, help="equally spaced eps values (default 61)")
+    quasistatic.add_argument("--json", action="store_true", help="print one JSON object")
+    quasistatic.set_defaults(handler=cmd_quasistatic)
 
     canonical = commands.add_parser("canonical", help="table of the theory at the three canonical points",
                                     description="Linear theory and elastica slip onset at the paper's three canonical points.")

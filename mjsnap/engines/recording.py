@@ -29,7 +29,8 @@ PER_CONTACT = ("active", "position", "arclength", "normal_force", "tangential_fo
 class Curve:
     """Samples at a fixed ε spacing: n samples; per-contact arrays are (n, k), one column per role.
 
-    ``force`` is F_y R²/B on the indenter (both tips); ``ratio`` is the signed
+    ``force`` is F_y R²/B on the indenter (both tips), as a load cell records it: the mean over
+    the record interval, whose extremes are ``force_min`` and ``force_max``; ``ratio`` is the signed
     F_t / (μ_static F_n) (so ±1 is the static cone); ``vertices`` (n, N+1, 2) is the
     shell's centreline polygon, left tip to right tip.  A curve read back from a
     sweep database has ``eps`` and ``force`` only (the other fields are None).
@@ -39,6 +40,8 @@ class Curve:
     force: np.ndarray
     roles: tuple[ContactRole, ...] = ()
     time: np.ndarray | None = None
+    force_min: np.ndarray | None = None
+    force_max: np.ndarray | None = None
     tip_left: np.ndarray | None = None
     tip_right: np.ndarray | None = None
     vertices: np.ndarray | None = None
@@ -68,7 +71,8 @@ class Curve:
         columns = {"eps": self.eps, "force": self.force}
         if not self.complete:
             return columns
-        columns |= {"tip_left_x": self.tip_left[:, 0], "tip_left_y": self.tip_left[:, 1],
+        columns |= {"force_min": self.force_min, "force_max": self.force_max,
+                    "tip_left_x": self.tip_left[:, 0], "tip_left_y": self.tip_left[:, 1],
                     "tip_right_x": self.tip_right[:, 0], "tip_right_y": self.tip_right[:, 1]}
         for k, role in enumerate(self.roles):
             columns[f"ratio_{role.key}"] = self.ratio[:, k]
@@ -112,6 +116,46 @@ class EngineRun:
     steps: int
     wall_time: float = field(compare=False)
     model_text: str = field(repr=False, compare=False)
+    #: No slip is detected before this ε (the contacts are forming): a slip in the first record after
+    #: it began earlier, at an ε the run cannot tell (censored).
+    slip_detected_from: float = 0.0
+
+
+class LoadCell:
+    """The indenter force as a load cell records it: each record's mean, min and max over a window of ε.
+
+    The window is centred on the record's ε (half the record spacing either side), so the mean
+    has no lag: a trailing window would put F(ε − Δ/2) at ε, 5 % low at ε = 0.02 with Δ = 0.002.
+    A record is complete once the indenter has passed its window's far end (or the run has ended).
+    """
+
+    def __init__(self, half_width: float) -> None:
+        self.half_width = half_width
+        self.samples: list[tuple[float, float]] = []
+        self.pending: list[tuple[int, float]] = []
+
+    def expect(self, index: int, eps: float) -> None:
+        self.pending.append((index, eps))
+
+    def sample(self, eps: float, force: float) -> list[tuple[int, float, float, float]]:
+        """Add a sample; returns the records it completes: (index, mean, min, max)."""
+        self.samples.append((eps, force))
+        done = [(i, c) for i, c in self.pending if eps >= c + self.half_width - 1e-12]
+        return self._complete(done)
+
+    def flush(self) -> list[tuple[int, float, float, float]]:
+        return self._complete(list(self.pending))
+
+    def _complete(self, done: list[tuple[int, float]]) -> list[tuple[int, float, float, float]]:
+        out = []
+        for index, centre in done:
+            window = [f for e, f in self.samples if abs(e - centre) <= self.half_width + 1e-12] or [self.samples[-1][1]]
+            out.append((index, sum(window) / len(window), min(window), max(window)))
+            self.pending.remove((index, centre))
+        if self.pending:
+            start = self.pending[0][1] - self.half_width - 1e-12
+            self.samples = [(e, f) for e, f in self.samples if e >= start]
+        return out
 
 
 class CurveRecorder:
@@ -121,9 +165,17 @@ class CurveRecorder:
         self.roles = roles
         self.rows: dict[str, list] = {f.name: [] for f in fields(Curve) if f.name != "roles"}
 
+    def __len__(self) -> int:
+        return len(self.rows["eps"])
+
     def add(self, **values) -> None:
         for key, value in values.items():
             self.rows[key].append(value)
+
+    def set_force(self, records: list[tuple[int, float, float, float]]) -> None:
+        """Fill in the load cell's completed records."""
+        for index, mean, low, high in records:
+            self.rows["force"][index], self.rows["force_min"][index], self.rows["force_max"][index] = mean, low, high
 
     def freeze(self) -> Curve:
         arrays = {k: np.array(v, dtype=bool if k in ("active", "slipping") else float) for k, v in self.rows.items()}

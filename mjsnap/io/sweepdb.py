@@ -279,6 +279,8 @@ def export_table(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[
     """One row per point of the option sets, as columns (angles over π), with each point's run options."""
     rows = [row for s in sets for row in points(connection, s.id)]
     columns = {name: [row[name] for row in rows] for name in EXPORT_COLUMNS}
+    # 1 where the first slip began before slip detection did (eps_first_slip is then empty: ≤ 0.01)
+    columns["first_slip_censored"] = [int(json.loads(row["summary"]).get("first_slip_censored", False)) for row in rows]
     for name, section in EXPORT_OPTIONS:
         by_set = {s.id: s.options[section][name] for s in sets}
         columns[name] = [by_set[row["options_id"]] for row in rows]

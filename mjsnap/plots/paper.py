@@ -9,8 +9,8 @@ from matplotlib.figure import Figure
 def friction_force_figure(panels: list[dict]) -> Figure:
     """Fig. 2: F_y(ε) at each canonical point for several μ_i, with × at the first slip of each contact.
 
-    Each panel: {"title", "slope", "elastica": (eps, F) or None, "curves": [(mu_i, eps, F, events)]},
-    events being (eps, contact, direction) tuples.
+    Each panel: {"title", "slope", "elastica": (eps, F) or None, "curves": [(mu_i, eps, F, events, quasistatic)]},
+    events being (eps, contact, direction) tuples and quasistatic the quasi-static path's (eps, F) or None.
     """
     from matplotlib import colormaps
 
@@ -20,8 +20,11 @@ def friction_force_figure(panels: list[dict]) -> Figure:
         curves = panel["curves"]
         shades = colormaps["viridis"](np.linspace(0.15, 0.8, len(curves)))
         top = 1e-9
-        for colour, (mu_i, eps, force, events) in zip(shades, curves):
-            ax.plot(eps, force, color=colour, linewidth=1.5, label=rf"MuJoCo, $\mu_i={mu_i:g}$ (× first slip of each contact)")
+        for colour, (mu_i, eps, force, events, quasistatic) in zip(shades, curves):
+            ax.plot(eps, force, color=colour, linewidth=1.5, label=rf"MuJoCo, $\mu_i={mu_i:g}$")
+            if quasistatic is not None:
+                ax.plot(*quasistatic, color=colour, linewidth=1.0, linestyle="-.",
+                        label=rf"quasi-static, sliding contacts, $\mu_i={mu_i:g}$")
             seen = set()
             for e, contact, _direction in events:
                 if contact not in seen:
@@ -37,6 +40,7 @@ def friction_force_figure(panels: list[dict]) -> Figure:
         ax.set_xlim(0, float(span[-1]))
         ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
         ax.set_ylabel(r"$F_y R^2/B$")
-        ax.set_title(f"({'abcdefgh'[k]}) {panel['title']}", fontsize=9)
+        ax.set_title(f"({'abcdefgh'[k]}) {panel['title']}" + ("\n× first slip of each contact" if k == 0 else ""),
+                     fontsize=9)
         ax.legend(fontsize=7, loc="upper left")
     return fig

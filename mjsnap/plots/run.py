@@ -13,29 +13,40 @@ _OTHER_COLOURS = ("#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd2
 
 
 def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
-                       elastica: tuple[np.ndarray, np.ndarray] | None = None, force_unit_N: float | None = None,
+                       elastica: tuple[np.ndarray, np.ndarray] | None = None,
+                       quasistatic: tuple[np.ndarray, np.ndarray] | None = None,
+                       band: tuple[np.ndarray, np.ndarray] | None = None, force_unit_N: float | None = None,
                        title: str = "") -> Figure:
     """F_y(ε) with × at each contact's first slip and the linear slope dashed (the paper's Fig. 2).
 
     ``events`` are (eps, contact name, direction) tuples; ``elastica`` is the
-    pinned elastica's (ε, F) for reference.
+    pinned elastica's (ε, F), ``quasistatic`` the quasi-static path with sliding contacts;
+    ``band`` the (min, max) of F within each record interval, drawn where it is wider than the line.
     """
     fig = Figure(figsize=(6.0, 4.2), layout="constrained")
     ax = fig.add_subplot()
-    ax.plot(eps, force, color="k", linewidth=1.6, label="MuJoCo")
+    if band is not None and len(eps):
+        low, high = band
+        wide = (high - low) > 0.004 * max(float(np.nanmax(force)), 1e-9)   # wider than the line (≈ 0.4 % of the axis)
+        if wide.any():
+            ax.fill_between(eps, low, high, where=wide, color="0.75", linewidth=0, label="min–max in each record")
+    ax.plot(eps, force, color="k", linewidth=1.6, label="MuJoCo (mean over each record)" if band is not None else "MuJoCo")
+    if quasistatic is not None:
+        ax.plot(*quasistatic, color="tab:red", linestyle="-.", linewidth=1.3, label="quasi-static, sliding contacts")
     if elastica is not None:
         ax.plot(*elastica, color="0.5", linestyle=":", linewidth=1.4, label="elastica, pinned contacts")
     if linear_slope is not None:
         ax.plot(eps, linear_slope * np.asarray(eps), color="k", linestyle="--", linewidth=1.0,
                 label=f"linear theory, slope {linear_slope:.3g}")
     seen = set()
-    for e, contact, direction in events:
+    for e, contact, direction, *censored in events:
         if contact in seen:
             continue
         seen.add(contact)
         colour = _CONTACT_COLOURS.get(contact) or _OTHER_COLOURS[(len(seen) - 1) % len(_OTHER_COLOURS)]
+        at = f"ε ≤ {e:.2f}" if censored and censored[0] else f"ε = {e:.3f}"
         ax.plot(e, np.interp(e, eps, force), "x", color=colour, markersize=10, mew=2,
-                label=f"{contact} slips {direction} (ε = {e:.3f})")
+                label=f"{contact} slips {direction} ({at})")
     ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
     ax.set_ylabel(r"$F_y R^2/B$")
     top = max(float(np.nanmax(force)) if len(force) else 1.0, 1e-9) * 1.15
@@ -93,13 +104,17 @@ def run_force_figure(result) -> Figure:
     """One run's force curve beside the linear slope and the pinned elastica."""
     p = result.params
     path = result.theory.path
-    events = [(e.eps, e.contact, e.direction) for e in result.events]
+    events = [(e.eps, e.contact, e.direction, e.censored) for e in result.events]
     mode = result.mode.value if result.mode else None
     title = (f"Φ/π = {p.opening.phi_over_pi:.3g}, Ψ/π = {p.opening.psi_over_pi:.3g}, "
              f"μ_i = {p.friction.mu_i:g}, μ_e = {p.friction.mu_e:g}: {mode}")
-    return force_curve_figure(result.curve.eps, result.curve.force, events, linear_slope=result.theory.force_slope,
+    sliding = result.theory.quasistatic
+    curve = result.curve
+    band = (curve.force_min, curve.force_max) if curve.force_min is not None else None
+    return force_curve_figure(curve.eps, curve.force, events, linear_slope=result.theory.force_slope,
                               elastica=None if path is None else (path.eps, path.force),
-                              force_unit_N=p.material.force_unit, title=title)
+                              quasistatic=None if sliding is None else (sliding["eps"], sliding["force"]),
+                              band=band, force_unit_N=p.material.force_unit, title=title)
 
 
 def run_shapes_figure(result, scene: Scene) -> Figure:

@@ -37,7 +37,7 @@ class DisplacementRamp:
     length is justified in benchmarks/convergence.py.
     """
 
-    speed: float = 0.02
+    speed: float = 0.015
     ramp_time: float = 10.0
     eps_max: float = 0.3    # checked against the shell's tip height by the Scenario
 

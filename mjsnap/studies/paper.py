@@ -107,15 +107,20 @@ def fig2_panels(runs: list[RunResult], points=tuple(zip(CANONICAL, ("folding", "
                 continue
             eps, force = run.curve.eps, run.curve.force
             events = [(e.eps, e.contact, e.direction) for e in run.events]
-            curves.append((mu_i, eps, force, events))
+            sliding = run.theory.quasistatic
+            quasistatic = None if sliding is None else (np.array(sliding["eps"]), np.array(sliding["force"]))
+            curves.append((mu_i, eps, force, events, quasistatic))
             slope = run.theory.force_slope
             first = run.first_event
             table.append({"psi": psi, "phi": phi, "paper_mode": name, "mu_i": mu_i, "mu_e": mu_e, "slope": slope,
                           "sim_mode": run.mode.value if run.mode else "diverged",
                           "eps_first_slip": run.eps_first_slip, "first_slip": first.contact if first else None,
+                          "first_slip_censored": run.classification.first_slip_censored,
+                          "censored": {(e.eps, e.contact) for e in run.events if e.censored},
                           "direction": first.direction if first else None, "peak_force": run.peak_force,
                           "linear_mode": run.theory.linear_mode, "elastica_onset": run.theory.elastica_eps_first_slip,
-                          "elastica_slip": run.theory.elastica_slip, "events": events, "eps": eps, "force": force})
+                          "elastica_slip": run.theory.elastica_slip, "events": events, "eps": eps, "force": force,
+                          "quasistatic": quasistatic, "quasistatic_mode": _mode_text(run.theory.quasistatic_mode)})
         if curves:
             panels.append({"title": f"paper: {name}, Ψ/π = {psi:g}, Φ/π = {phi:g}, μ_e = {mu_e:g}",
                            "slope": slope, "elastica": (path.eps, path.force), "curves": curves})
@@ -139,9 +144,32 @@ def _first(entry: dict, slip: str) -> float | None:
     return min(found) if found else None
 
 
+def _censored(entry: dict, slip: str) -> bool:
+    """Whether the entry's first event of kind ``slip`` began before slip detection did (its ε is an upper bound)."""
+    where, direction = slip.split("-")
+    found = sorted((e, contact) for e, contact, d in entry["events"] if contact.startswith(where) and d == direction)
+    return bool(found) and found[0] in entry["censored"]
+
+
+def _onset_text(entry: dict, slip: str, onset: float) -> str:
+    return f"≤ {onset:.2f}" if _censored(entry, slip) else f"{onset:.3f}"
+
+
+def _mode_text(mode) -> str:
+    return "unresolved" if mode is None else mode.value
+
+
+def _quasistatic(entry: dict) -> dict:
+    """The entry's quasi-static path as an entry of its own (its eps and force), for the same measures."""
+    eps, force = entry["quasistatic"] if entry["quasistatic"] is not None else (np.zeros(0), np.zeros(0))
+    return {"eps": eps, "force": force}
+
+
 def _late_slope(entry: dict, slope: float) -> float | None:
     """dF/dε fitted over the last third of the run, relative to the pinned linear slope."""
     eps, force = entry["eps"], entry["force"]
+    if not len(eps):
+        return None
     late = eps >= eps[-1] * 2 / 3
     if late.sum() < 3 or not slope:
         return None
@@ -167,25 +195,39 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
         onsets = [_first(e, kind) for e in entries]
         if len(onsets) >= 2 and all(o is not None for o in onsets):
             where = f"(Ψ̃, Φ̃) = ({entries[0]['psi']:g}, {entries[0]['phi']:g}), μ_e = {entries[0]['mu_e']:g}"
+            censored = any(_censored(e, kind) for e in entries)
             found.append((f"Fig. 2a: a larger μ_i needs a larger ε to fold; at {where}.",
-                          f"{what} at ε = " + ", ".join(f"{o:.3f} (μ_i {e['mu_i']:g})" for o, e in zip(onsets, entries)),
-                          _verdict(all(b > a for a, b in zip(onsets, onsets[1:])))))
+                          f"{what} at ε " + ", ".join(f"{_onset_text(e, kind, o)} (μ_i {e['mu_i']:g})"
+                                                      for o, e in zip(onsets, entries))
+                          + ("; a slip that began before detection (≤ 0.01) cannot be ordered" if censored else ""),
+                          _verdict(None if censored else all(b > a for a, b in zip(onsets, onsets[1:])))))
     pin = [e for e in table if e["paper_mode"] == "pinning"]
     if pin:
         modes = ", ".join(f"{e['sim_mode']} (μ_i {e['mu_i']:g})" for e in pin)
         drops = max(_largest_drop(e) for e in pin)
+        path_drops = max(_largest_drop(_quasistatic(e)) for e in pin)
+        path_modes = ", ".join(e["quasistatic_mode"] for e in pin)
         found.append(("Fig. 2b: at (0.15, 0.75) nothing slips; F rises without abrupt drops.",
-                      f"modes {modes}; largest drop between records {100 * drops:.1f} % of the peak",
+                      f"modes {modes}; largest drop between records {100 * drops:.1f} % of the peak; the quasi-static "
+                      f"path with sliding contacts: {path_modes}, largest drop {100 * path_drops:.1f} %",
                       _verdict(all(e["sim_mode"] == "pinning" for e in pin))))
+        found.append(("Fig. 2b: F rises without drops at (0.15, 0.75) (the force curve, whatever slides).",
+                      f"simulation: largest drop {100 * drops:.1f} % of the peak; quasi-static path "
+                      f"{100 * path_drops:.1f} %",
+                      _verdict(drops < 0.02 and path_drops < 0.02)))
     unfold = [e for e in table if e["paper_mode"] == "unfolding"]
     if unfold:
         both = [max(_first(e, "tip-outward") or math.nan, 0.0) for e in unfold]
+        both_text = ", ".join(_onset_text(e, "tip-outward", b) for e, b in zip(unfold, both))
         late = [_late_slope(e, e["slope"]) for e in unfold]
+        path_late = [_late_slope(_quasistatic(e), e["slope"]) for e in unfold]
         text = ", ".join("–" if v is None else f"{100 * v:.1f} %" for v in late)
+        path_text = ", ".join("–" if v is None else f"{100 * v:.1f} %" for v in path_late)
         found.append(("Fig. 2c: once both tips slip (unfolding), F stays almost constant.",
-                      f"modes {', '.join(e['sim_mode'] for e in unfold)}; tips slip outward from ε = "
-                      f"{', '.join(f'{b:.3f}' for b in both)}, yet F keeps rising to ε ≈ 0.15; over the last third "
-                      f"dF/dε is {text} of the pinned linear slope",
+                      f"modes {', '.join(e['sim_mode'] for e in unfold)}; tips slip outward from ε "
+                      f"{both_text}, yet F keeps rising to ε ≈ 0.15; over the last third "
+                      f"dF/dε is {text} of the pinned linear slope (quasi-static path with sliding contacts: "
+                      f"{path_text})",
                       _verdict(all(e["sim_mode"] == "unfolding" for e in unfold)
                                and all(v is not None and abs(v) < 0.05 for v in late))))
     base = comparisons.get((BASE_MU, BASE_MU))
@@ -195,7 +237,10 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
         found.append(("Fig. 3a: simulations agree with the linear theory except near the phase boundaries.",
                       f"agreement {every.text()} overall, {far.text()} farther than {base.near:g} from a boundary; "
                       f"extended rule (corner slip out of the hole as its own outcome): "
-                      f"{base.agreement['linear_extended']['away from boundaries'].text()} away from boundaries",
+                      f"{base.agreement['linear_extended']['away from boundaries'].text()} away from boundaries; "
+                      f"under the paper's observable (the simulation classified by its tips, corner slides out of "
+                      f"the hole set aside): {base.agreement['observable']['all'].text()} overall, "
+                      f"{base.agreement['observable']['away from boundaries'].text()} away from boundaries",
                       _verdict(far.fraction is not None and far.fraction >= 0.9)))
         large_psi = [p for p in base.points if p.psi >= 0.3]
         if large_psi:
@@ -255,13 +300,15 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
     lines += _table(["Ψ/π", "Φ/π", "paper", "μ_i", "μ_e", "simulated mode", "first slip ε", "first slip",
                      "peak F R²/B", "linear rule", "elastica onset ε"],
                     [[f"{e['psi']:g}", f"{e['phi']:g}", e["paper_mode"], f"{e['mu_i']:g}", f"{e['mu_e']:g}", e["sim_mode"],
-                      _fmt(e["eps_first_slip"]), f"{e['first_slip'] or '–'} {e['direction'] or ''}".strip(),
+                      "≤ 0.01" if e["first_slip_censored"] else _fmt(e["eps_first_slip"]),
+                      f"{e['first_slip'] or '–'} {e['direction'] or ''}".strip(),
                       _fmt(e["peak_force"]), e["linear_mode"],
                       _fmt(e["elastica_onset"]) + (f" ({e['elastica_slip']})" if e["elastica_slip"] else "")]
                      for e in table])
     for (mu_i, mu_e), comparison in sorted(comparisons.items()):
         lines += ["", f"## Phase diagram, μ_i = {mu_i:g}, μ_e = {mu_e:g} ({len(comparison.points)} points)", ""]
         for name, heading in (("linear", "paper's rule"), ("linear_extended", "extended rule"),
+                              ("quasistatic", "quasi-static path"), ("observable", "paper's rule, seen by the tips"),
                               ("elastica", "elastica")):
             a = comparison.agreement[name]
             lines.append(f"- simulation vs {heading}: {a['all'].text()} agree; {a['away from boundaries'].text()} "

@@ -125,7 +125,7 @@ def build_mjcf(params: RunParams) -> str:
     </default>
     <default class="obstacle">
       <geom contype="0" conaffinity="1" condim="3" priority="1" solref="{_f(contact_timeconst)} 1"
-            solimp="0.99 0.99 0.0001"/>
+            solimp="{_v(num.contact_impedance, num.contact_impedance, 0.0001)}"/>
     </default>
   </default>
   <worldbody>

@@ -17,7 +17,7 @@ import numpy as np
 
 from ...params import RunParams
 from ...scenario import ContactKind
-from ..recording import CurveRecorder, EngineRun, Frame, RunStatus
+from ..recording import CurveRecorder, EngineRun, Frame, LoadCell, RunStatus
 from .build import MOVING_BODY, build_mjcf
 from .contacts import ContactIndex, ContactSnapshot, measure
 from .layout import ModelLayout
@@ -114,6 +114,7 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     slipping = np.zeros(len(m.roles), dtype=bool)
     next_record = 0.0
     next_frame = 0.0
+    load_cell = LoadCell(0.5 * num.record_spacing)
     # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
     # halfway through the strip means the contact solver has lost the shell.
     penetration_limit = PENETRATION_FRACTION * layout.capsule_radius
@@ -128,6 +129,9 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
                 status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
                 break
             snapshot = measure(model, data, index, load.speed_at(data.time))
+            if due:
+                load_cell.expect(len(recorder), eps)
+            recorder.set_force(load_cell.sample(eps, snapshot.indenter_force))
             slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
             model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
             vertices = _vertices(data, m.chain, m.tip_chord)
@@ -140,7 +144,7 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
             next_record += num.record_spacing
             safe_normal = np.where(snapshot.active, snapshot.normal_force, np.nan)
             recorder.add(
-                eps=eps, time=data.time, force=snapshot.indenter_force,
+                eps=eps, time=data.time, force=np.nan, force_min=np.nan, force_max=np.nan,   # the load cell fills these
                 tip_left=vertices[0], tip_right=vertices[-1], vertices=vertices,
                 active=snapshot.active, position=snapshot.position, arclength=snapshot.arclength,
                 normal_force=snapshot.normal_force, tangential_force=snapshot.tangential_force,
@@ -157,4 +161,5 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
         data.mocap_pos[m.mocap][1] = m.start_y - load.travel(data.time + num.timestep)
         mujoco.mj_step(model, data)
         step += 1
-    return EngineRun(recorder.freeze(), status, message, step, time.perf_counter() - started, m.xml)
+    recorder.set_force(load_cell.flush())
+    return EngineRun(recorder.freeze(), status, message, step, time.perf_counter() - started, m.xml, SETTLE_EPS)

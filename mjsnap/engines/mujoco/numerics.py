@@ -18,6 +18,11 @@ class Numerics:
     ``segments`` capsules in the chain (even); ``timestep`` in the time unit
     √(ρA R⁴/B); rotational ``armature`` and joint ``damping`` in units of R = B = 1;
     ``record_spacing`` is the ε interval between recorded samples.
+    ``contact_impedance`` is the obstacles' constant solimp d (dmin = dmax): at 0.99 the
+    steady penetration of a loaded contact is ~0, and a contact whose surfaces slide
+    crosses dist = 0 every ~15 steps, drops out for a step and comes back with a double
+    impulse: a chatter of ±5-8 % in F once contacts slide (benchmarks/post_slip.py).
+    At 0.9 the penetration stays ~2e-6 R and the chatter is gone.
     """
 
     segments: int = 60
@@ -25,6 +30,7 @@ class Numerics:
     armature: float = 1e-4
     damping: float = 0.02
     record_spacing: float = 0.002
+    contact_impedance: float = 0.9
 
     def __post_init__(self) -> None:
         if not (isinstance(self.segments, int) and self.segments >= 8 and self.segments % 2 == 0):
@@ -37,5 +43,7 @@ class Numerics:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise InputError(name, value, f"{name} >= 0")
+        if not (math.isfinite(self.contact_impedance) and 0.0 < self.contact_impedance < 1.0):
+            raise InputError("contact_impedance", self.contact_impedance, "0 < contact_impedance < 1 (MuJoCo's solimp d)")
         if self.timestep > MAX_TIMESTEP:
             raise InputError("timestep", self.timestep, f"timestep <= {MAX_TIMESTEP:g} (explicit joint springs go unstable)")

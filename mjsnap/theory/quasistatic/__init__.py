@@ -1,0 +1,7 @@
+"""The quasi-static path past the first slip: contacts that hold or slide by Coulomb's law."""
+
+from .path import EventKind, QuasiStaticEvent, QuasiStaticPath, QuasiStaticState, QuasiStaticStatus, follow_quasistatic
+from .system import ContactState, HalfShell
+
+__all__ = ["ContactState", "EventKind", "HalfShell", "QuasiStaticEvent", "QuasiStaticPath", "QuasiStaticState",
+           "QuasiStaticStatus", "follow_quasistatic"]

@@ -1,0 +1,280 @@
+"""The quasi-static path in ε with contacts that hold or slide, and its events.
+
+From the unloaded shell, ε grows in steps.  At each step the contacts' states are
+made consistent (an active set): a held contact whose force ratio reaches its
+static cone slides (a **slip**: its ε is refined by Brent's method between steps);
+a sliding contact whose slide would reverse holds where it is (a **stick**; with
+kinetic < static friction it must reach the static cone again to slide on: stick-slip).
+Where no equilibrium follows the last one even with much smaller steps, the path
+has reached a limit point: the shell **snaps**, and the path stops there (the jump
+is dynamic; the quasi-static theory says where it starts, not where it lands).
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...scenario import Friction, Opening
+from ..linear import linear_response
+from .system import ContactState, HalfShell
+
+#: ε accuracy of a refined slip event.
+EVENT_EPS_TOLERANCE = 2e-5
+#: Step halvings tried before a failure to continue is called a snap.
+MAX_HALVINGS = 8
+#: Contacts are "tip" (the indenter) and "edge" (the hole's corner), as in the simulator's slip events.
+CONTACTS = ("tip", "edge")
+
+
+class QuasiStaticStatus(enum.StrEnum):
+    COMPLETE = "complete"
+    SNAPPED = "snapped"
+    CONTACT_LOST = "contact_lost"
+    NOT_CONVERGED = "not_converged"
+
+
+class EventKind(enum.StrEnum):
+    SLIP = "slip"
+    STICK = "stick"
+    SNAP = "snap"
+
+
+@dataclass(frozen=True)
+class QuasiStaticEvent:
+    eps: float
+    contact: str | None     # "tip" or "edge" (None for a snap)
+    kind: EventKind
+    direction: str | None   # the slide's: "inward" (tip toward the axis, shell into the hole) or "outward"
+
+    def to_dict(self) -> dict:
+        return {"eps": self.eps, "contact": self.contact, "kind": self.kind.value, "direction": self.direction}
+
+
+@dataclass(frozen=True)
+class QuasiStaticState:
+    """One equilibrium: forces per half shell (B/R²), the contacts' states and positions (units of R)."""
+
+    eps: float
+    z: np.ndarray
+    f0x: float
+    f_lx: float
+    f_ly: float
+    eta_i: float
+    eta_e: float
+    edge_normal: float
+    tip_x: float
+    s_c: float
+    tip: ContactState
+    edge: ContactState
+    energy: float            # bending energy of the half shell (B/R)
+    residual: float
+
+    @property
+    def force(self) -> float:
+        """F_y R²/B, both tips."""
+        return 2.0 * self.f_ly
+
+
+def _direction(sign: int) -> str:
+    return "inward" if sign > 0 else "outward"
+
+
+class _Follower:
+    """Solves the states along the path for one opening and friction."""
+
+    def __init__(self, opening: Opening, friction: Friction, nodes: int) -> None:
+        self.system = HalfShell(opening, nodes)
+        self.friction = friction
+        ratio = friction.kinetic_ratio or 1.0
+        self.kinetic = (ratio * friction.mu_i, ratio * friction.mu_e)
+
+    def solve(self, eps: float, guess: np.ndarray, tip: ContactState, edge: ContactState) -> QuasiStaticState | None:
+        z, residual, ok = self.system.solve(guess, eps, tip, edge, *self.kinetic)
+        if not ok:
+            return None
+        eta_i, eta_e, normal = self.system.ratios(z)
+        s = self.system.split(z)
+        return QuasiStaticState(eps, z, float(s[2]), float(s[3]), float(s[4]), eta_i, eta_e, normal, float(s[6]),
+                                float(s[5]), tip, edge, self.system.bending_energy(z), residual)
+
+    def slips(self, state: QuasiStaticState) -> list[tuple[str, int, float]]:
+        """Held contacts past their static cone: (contact, slide sign, margin ≥ 0)."""
+        found = []
+        for contact, held, ratio, mu in (("tip", state.tip, state.eta_i, self.friction.mu_i),
+                                         ("edge", state.edge, state.eta_e, self.friction.mu_e)):
+            if not held.sliding and abs(ratio) > mu:
+                found.append((contact, 1 if ratio > 0 else -1, abs(ratio) - mu))
+        return found
+
+    @staticmethod
+    def sticks(before: QuasiStaticState, after: QuasiStaticState) -> list[str]:
+        """Sliding contacts whose slide reversed between two states (the tip's x; the corner's s_c)."""
+        found = []
+        # inward: the tip's x decreases, the corner's contact point moves toward the tip (s_c increases)
+        if after.tip.sliding and after.tip.sign * (before.tip_x - after.tip_x) < 0:
+            found.append("tip")
+        if after.edge.sliding and after.edge.sign * (after.s_c - before.s_c) < 0:
+            found.append("edge")
+        return found
+
+
+def _held(state: QuasiStaticState, contact: str) -> ContactState:
+    return ContactState(0, state.tip_x if contact == "tip" else state.s_c)
+
+
+def _with(state_tip: ContactState, state_edge: ContactState, contact: str, new: ContactState):
+    return (new, state_edge) if contact == "tip" else (state_tip, new)
+
+
+@dataclass(frozen=True)
+class QuasiStaticPath:
+    """Equilibria from ε = 0 to ``eps_max`` (or to where the path stopped), and the events on the way."""
+
+    opening: Opening
+    friction: Friction
+    states: tuple[QuasiStaticState, ...]
+    events: tuple[QuasiStaticEvent, ...]
+    status: QuasiStaticStatus
+    message: str
+
+    @property
+    def eps(self) -> np.ndarray:
+        return np.array([s.eps for s in self.states])
+
+    @property
+    def force(self) -> np.ndarray:
+        return np.array([s.force for s in self.states])
+
+    @property
+    def first_event(self) -> QuasiStaticEvent | None:
+        return self.events[0] if self.events else None
+
+    def to_dict(self) -> dict:
+        s = self.states
+        return {
+            "eps": [x.eps for x in s], "force": [x.force for x in s],
+            "eta_i": [x.eta_i for x in s], "eta_e": [x.eta_e for x in s],
+            "tip_x": [x.tip_x for x in s], "s_c": [x.s_c for x in s],
+            "tip_state": [x.tip.name for x in s], "edge_state": [x.edge.name for x in s],
+            "residual": [x.residual for x in s], "energy": [x.energy for x in s],
+            "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message,
+        }
+
+
+def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
+                       nodes: int = 20) -> QuasiStaticPath:
+    """Follow the quasi-static path on ``points`` equally spaced ε in [0, eps_max]."""
+    follower = _Follower(opening, friction, nodes)
+    tip, edge = ContactState(0, float(np.sin(opening.phi))), ContactState(0, opening.psi)
+    z0 = follower.system.unloaded()
+    linear = linear_response(opening.psi, opening.phi)   # at ε → 0 the pinned ratios take their linear limits
+    start = QuasiStaticState(0.0, z0, 0.0, 0.0, 0.0, float(linear.eta_i), float(linear.eta_e), 0.0, float(z0[-1]),
+                             opening.psi, tip, edge, 0.0, 0.0)
+    states, events = [start], []
+    targets = np.linspace(0.0, eps_max, points)[1:]
+    for eps in targets:
+        outcome = _advance(follower, states, float(eps), events)
+        if isinstance(outcome, tuple):
+            status, message = outcome
+            return QuasiStaticPath(opening, friction, tuple(states), tuple(events), status, message)
+    return QuasiStaticPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.COMPLETE,
+                           f"followed to eps_max = {eps_max:g}")
+
+
+def _advance(follower: _Follower, states: list, eps: float, events: list):
+    """Append the states up to ``eps`` (sub-stepping where needed); a (status, message) if the path stops."""
+    target = eps
+    while states[-1].eps < target - 1e-15:
+        before = states[-1]
+        step = target - before.eps
+        for _ in range(MAX_HALVINGS + 1):
+            after = _consistent(follower, states, before.eps + step, events)
+            if after is not None:
+                break
+            step /= 2
+        else:
+            events.append(QuasiStaticEvent(before.eps, None, EventKind.SNAP, None))
+            return (QuasiStaticStatus.SNAPPED, f"no quasi-static equilibrium beyond eps = {before.eps:.4g} "
+                                               "(a limit point: the shell snaps; the path stops here)")
+        states.append(after)
+        if after.f_ly <= 0 or after.edge_normal <= 0:
+            return (QuasiStaticStatus.CONTACT_LOST, f"a contact force turned tensile at eps = {after.eps:.4g}")
+    return None
+
+
+def _guess(states: list, eps: float) -> np.ndarray:
+    if len(states) < 2:
+        return states[-1].z
+    s0, s1 = states[-2], states[-1]
+    return s1.z + (eps - s1.eps) / (s1.eps - s0.eps) * (s1.z - s0.z)
+
+
+def _consistent(follower: _Follower, states: list, eps: float, events: list) -> QuasiStaticState | None:
+    """The state at ε whose contact states agree with its forces and motion; records the events found."""
+    before = states[-1]
+    tip, edge = before.tip, before.edge
+    for _ in range(6):
+        after = _solve_from(follower, states, eps, tip, edge)
+        if after is None:
+            return None
+        slips = follower.slips(after)
+        sticks = follower.sticks(before, after)
+        if not slips and not sticks:
+            return after
+        for contact in sticks:
+            sign = (tip if contact == "tip" else edge).sign
+            events.append(QuasiStaticEvent(_stick_eps(states, after, contact), contact, EventKind.STICK, _direction(sign)))
+            tip, edge = _with(tip, edge, contact, _held(before, contact))
+        for contact, sign, _ in slips:
+            events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
+                                           EventKind.SLIP, _direction(sign)))
+            tip, edge = _with(tip, edge, contact, ContactState(sign, 0.0))
+    return None
+
+
+def _solve_from(follower, states, eps, tip, edge) -> QuasiStaticState | None:
+    state = follower.solve(eps, _guess(states, eps), tip, edge)
+    if state is None and len(states) > 1:
+        state = follower.solve(eps, states[-1].z, tip, edge)
+    return state
+
+
+def _slip_eps(follower: _Follower, states: list, eps: float, contact: str, tip, edge) -> float:
+    """Where the held contact reaches its static cone, by Brent's method on the held state's margin."""
+    from scipy.optimize import brentq
+
+    before = states[-1]
+    if before.eps == 0.0:
+        return 0.0
+
+    def margin(e: float) -> float:
+        state = follower.solve(e, before.z, tip if contact != "tip" else before.tip, edge if contact != "edge" else before.edge)
+        if state is None:
+            return np.nan
+        ratio, mu = (state.eta_i, follower.friction.mu_i) if contact == "tip" else (state.eta_e, follower.friction.mu_e)
+        return abs(ratio) - mu
+
+    low, high = margin(before.eps), margin(eps)
+    if not (np.isfinite(low) and np.isfinite(high)) or low >= 0 or high <= 0:
+        return before.eps
+    return float(brentq(margin, before.eps, eps, xtol=EVENT_EPS_TOLERANCE))
+
+
+def _stick_eps(states: list, after: QuasiStaticState, contact: str) -> float:
+    """Where the slide rate crossed zero, from the last rates (linear interpolation)."""
+    if len(states) < 2:
+        return states[-1].eps
+    s0, s1 = states[-2], states[-1]
+    pick = (lambda s: s.tip_x) if contact == "tip" else (lambda s: s.s_c)
+    r1 = (pick(s1) - pick(s0)) / (s1.eps - s0.eps)
+    r2 = (pick(after) - pick(s1)) / (after.eps - s1.eps)
+    if r1 == r2:
+        return s1.eps
+    mid1, mid2 = 0.5 * (s0.eps + s1.eps), 0.5 * (s1.eps + after.eps)
+    return float(np.clip(mid1 + (mid2 - mid1) * r1 / (r1 - r2), s0.eps, after.eps))
+
+
+__all__ = ["QuasiStaticEvent", "QuasiStaticPath", "QuasiStaticState", "QuasiStaticStatus", "follow_quasistatic"]

@@ -1,0 +1,162 @@
+"""The half shell with contacts that hold or slide: the discretised equations of one equilibrium.
+
+Unknowns (forces in B/R², lengths in R): the tangent angles at the Chebyshev nodes
+of [0, s_c] and [s_c, Φ], the forces f₀ₓ, f_Lx, f_Ly, the corner's contact point
+s_c (a material coordinate) and the tip's x.  The grids follow s_c, so a corner that
+slides moves the split of the ODE's right-hand side with it.  Conditions:
+
+- ϑ'' = −f₀ₓ sin ϑ below s_c, ϑ'' = f_Lx sin ϑ + f_Ly cos ϑ above (interior nodes);
+- ϑ(0) = 0, ϑ and ϑ' continuous at s_c, ϑ'(Φ) = 1 (the tip is moment-free);
+- the contact point is the corner, fixed in space at (sin Ψ, 0):
+  ∫₀^{s_c} cos ϑ = sin Ψ; the tip is at x_tip: ∫_{s_c}^Φ cos ϑ = x_tip − sin Ψ;
+  the tip is on the indenter: ∫_{s_c}^Φ sin ϑ = cos Ψ − cos Φ − ε;
+- a held tip keeps its x (x_tip = x_held), a sliding tip obeys f_Lx = σ μ f_Ly;
+- a held corner keeps its material point (s_c = s_held), a sliding one
+  f_c·t̂ = σ μ f_c·n̂ at s_c (f_c = −(f_L + f₀), t̂ along the shell toward the tip).
+
+σ = +1 for a slide inward (the tip toward the axis, the shell into the hole),
+−1 outward; μ is the kinetic coefficient while sliding.  The Jacobian is exact,
+by complex-step differentiation of the residual (every operation is analytic).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...scenario import Opening
+from ..chebyshev import _reference
+
+NEWTON_TOLERANCE = 1e-11
+NEWTON_MAX_ITERATIONS = 30
+RESIDUAL_TOLERANCE = 1e-8
+_STEP = 1e-30  # complex step: exact to round-off, no subtraction
+
+
+@dataclass(frozen=True)
+class ContactState:
+    """A contact holding (``sign`` 0, at ``held_at``: the tip's x, or the corner's material point s_c)
+    or sliding (``sign`` +1 inward, −1 outward)."""
+
+    sign: int = 0
+    held_at: float = 0.0
+
+    @property
+    def sliding(self) -> bool:
+        return self.sign != 0
+
+    @property
+    def name(self) -> str:
+        return {0: "held", 1: "sliding inward", -1: "sliding outward"}[self.sign]
+
+
+class HalfShell:
+    """The equations of one opening with ``nodes`` + 1 Chebyshev nodes a side; z packs the unknowns."""
+
+    def __init__(self, opening: Opening, nodes: int = 20) -> None:
+        self.opening = opening
+        x, d, w = _reference(nodes)
+        self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
+        self.n1 = nodes + 1
+        self.size = 2 * self.n1 + 5
+
+    # ------------------------------------------------------------------ packing
+
+    def split(self, z: np.ndarray):
+        n1 = self.n1
+        a, b = z[..., :n1], z[..., n1:2 * n1]
+        f0x, f_lx, f_ly, s_c, x_tip = (z[..., 2 * n1 + k] for k in range(5))
+        return a, b, f0x, f_lx, f_ly, s_c, x_tip
+
+    def nodes(self, s_c: float) -> tuple[np.ndarray, np.ndarray]:
+        """τ at the nodes of [0, s_c] and [s_c, Φ]."""
+        phi = self.opening.phi
+        return 0.5 * s_c * (self.xi + 1.0), s_c + 0.5 * (phi - s_c) * (self.xi + 1.0)
+
+    def unloaded(self) -> np.ndarray:
+        """The stress-free arc at ε = 0: ϑ = τ, no forces, the corner at s = Ψ, the tip at sin Φ."""
+        op = self.opening
+        below, above = self.nodes(op.psi)
+        return np.concatenate([below, above, [0.0, 0.0, 0.0, op.psi, np.sin(op.phi)]])
+
+    # ------------------------------------------------------------------ the equations
+
+    def residual(self, z: np.ndarray, eps: float, tip: ContactState, edge: ContactState,
+                 mu_tip: float, mu_edge: float) -> np.ndarray:
+        """All conditions at ε; ``z`` may carry leading batch axes and be complex (for the Jacobian)."""
+        op = self.opening
+        a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
+        h_below, h_above = 0.5 * s_c, 0.5 * (op.phi - s_c)
+        da, db = a @ self.d1.T, b @ self.d1.T
+        d2a = (a @ self.d2.T) / h_below[..., None] ** 2
+        d2b = (b @ self.d2.T) / h_above[..., None] ** 2
+        interior = slice(1, self.n1 - 1)
+        ode_below = d2a[..., interior] + f0x[..., None] * np.sin(a[..., interior])
+        ode_above = (d2b[..., interior] - f_lx[..., None] * np.sin(b[..., interior])
+                     - f_ly[..., None] * np.cos(b[..., interior]))
+        corner = b[..., 0]
+        boundary = [
+            a[..., 0],
+            a[..., -1] - corner,
+            da[..., -1] / h_below - db[..., 0] / h_above,
+            db[..., -1] / h_above - 1.0,
+            h_below * (np.cos(a) @ self.w) - np.sin(op.psi),
+            h_above * (np.cos(b) @ self.w) - (x_tip - np.sin(op.psi)),
+            h_above * (np.sin(b) @ self.w) - (op.tip_height - eps),
+        ]
+        if tip.sliding:
+            boundary.append(f_lx - tip.sign * mu_tip * f_ly)
+        else:
+            boundary.append(x_tip - tip.held_at)
+        if edge.sliding:
+            fcx, fcy = -(f_lx + f0x), f_ly
+            tangential = fcx * np.cos(corner) + fcy * np.sin(corner)
+            normal = -fcx * np.sin(corner) + fcy * np.cos(corner)
+            boundary.append(tangential - edge.sign * mu_edge * normal)
+        else:
+            boundary.append(s_c - edge.held_at)
+        return np.concatenate([ode_below, ode_above, np.stack(boundary, axis=-1)], axis=-1)
+
+    def jacobian(self, z: np.ndarray, *args) -> tuple[np.ndarray, np.ndarray]:
+        """The residual and its exact Jacobian (one batched complex-step evaluation)."""
+        probes = z[None, :] + 1j * _STEP * np.eye(z.size)
+        values = self.residual(probes, *args)
+        return self.residual(z, *args), values.imag.T / _STEP
+
+    def solve(self, z0: np.ndarray, *args) -> tuple[np.ndarray, float, bool]:
+        """Newton's method from ``z0``; returns (z, max |residual|, converged)."""
+        z = z0.copy()
+        for _ in range(NEWTON_MAX_ITERATIONS):
+            res, jac = self.jacobian(z, *args)
+            try:
+                step = np.linalg.solve(jac, -res)
+            except np.linalg.LinAlgError:
+                return z, float(np.abs(res).max()), False
+            z = z + step
+            if not np.all(np.isfinite(z)) or not 0.0 < z[2 * self.n1 + 3] < self.opening.phi:
+                return z, np.inf, False
+            if np.abs(step).max() < NEWTON_TOLERANCE * (1.0 + np.abs(z).max()):
+                residual = float(np.abs(self.residual(z, *args)).max())
+                return z, residual, residual < RESIDUAL_TOLERANCE
+        residual = float(np.abs(self.residual(z, *args)).max())
+        return z, residual, False
+
+    # ------------------------------------------------------------------ what a solution says
+
+    def ratios(self, z: np.ndarray) -> tuple[float, float, float]:
+        """η_i = f_Lx/f_Ly, η_e = f_c·t̂ / f_c·n̂ and the corner's normal force f_c·n̂."""
+        a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
+        corner = b[0]
+        fcx, fcy = -(f_lx + f0x), f_ly
+        tangential = fcx * np.cos(corner) + fcy * np.sin(corner)
+        normal = -fcx * np.sin(corner) + fcy * np.cos(corner)
+        return float(f_lx / f_ly), float(tangential / normal), float(normal)
+
+    def bending_energy(self, z: np.ndarray) -> float:
+        """½ ∫ (ϑ' − 1)² dτ over the half shell (units B/R)."""
+        a, b, *_, s_c, _ = self.split(z)
+        h_below, h_above = 0.5 * s_c, 0.5 * (self.opening.phi - s_c)
+        below = (a @ self.d1.T) / h_below - 1.0
+        above = (b @ self.d1.T) / h_above - 1.0
+        return float(0.5 * (h_below * (below**2 @ self.w) + h_above * (above**2 @ self.w)))

@@ -1,0 +1,49 @@
+"""Past the first slip, the simulation follows the quasi-static path with sliding contacts (the reference).
+
+The CI variant of benchmarks/post_slip.py: the issue's two cases at the shipped numerics.
+"""
+
+import numpy as np
+import pytest
+
+from mjsnap.analysis.postslip import post_slip_figures
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Material, Opening
+
+THIN = Material(thickness=0.05e-3)
+
+
+@pytest.mark.parametrize("phi, psi, kinetic, material, bound", [
+    (0.6, 0.15, None, THIN, 0.02),          # tips and corners all slide from the start
+    (0.6, 0.15, None, Material(), 0.03),    # the same at the paper's thickness (friction t/2 off the centreline)
+    (0.75, 0.15, 0.8, Material(), 0.03),    # the corners slide out of the hole, the tips hold
+])
+def test_post_slip_force_follows_the_quasistatic_path_smoothly(phi, psi, kinetic, material, bound):
+    result = run(RunParams.of(Opening.from_over_pi(phi, psi), material=material, friction=Friction(0.2, 0.2, kinetic)))
+    path = result.theory.quasistatic
+    assert path["status"] == "complete" and path["events"], "the reference slides"
+    figures = post_slip_figures(result.curve.eps, result.curve.force, path["eps"], path["force"])
+    assert figures.deviation < bound
+    assert figures.worst_roughness < 0.01
+    assert len(figures.roughness) == 5
+
+
+def test_the_load_cell_records_the_mean_and_the_extremes_of_each_interval():
+    result = run(RunParams.of(Opening.from_over_pi(0.6, 0.15), friction=Friction(0.2, 0.2, None)))
+    c = result.curve
+    assert np.all(c.force_min <= c.force + 1e-12) and np.all(c.force <= c.force_max + 1e-12)
+    assert np.any(c.force_max > c.force_min)   # several contact checks a record, which differ
+
+
+def test_a_slip_within_the_settle_window_is_censored_not_measured():
+    """(0.75, 0.15): the linear η_e = −1.16 is far past −μ_e, so the corners slide before detection starts."""
+    result = run(RunParams.of(Opening.from_over_pi(0.75, 0.15)))
+    first = result.first_event
+    assert first.contact.startswith("edge") and first.censored
+    record = result.to_dict()
+    assert record["eps_first_slip"] is None and record["first_slip_censored"] is True
+    assert "≤" in result.classification.reason
+    held = run(RunParams.of(Opening.from_over_pi(0.80, 0.15), material=THIN, friction=Friction(0.2, 5.0)))
+    assert held.first_event is not None and not held.first_event.censored   # a slip at finite ε is measured
+    assert held.eps_first_slip > 0.05
