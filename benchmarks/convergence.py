@@ -40,6 +40,7 @@ def variants(base: RunParams) -> dict[str, RunParams]:
         f"pin radius {corner:g} -> {corner / 2:g}": base.with_changes(corner_radius=corner / 2),
         f"ramp {load.ramp_time:g} -> {2 * load.ramp_time:g}": base.with_changes(loading=r(load, ramp_time=2 * load.ramp_time)),
         f"armature {n.armature:g} -> {n.armature / 2:g}": base.with_changes(numerics=r(n, armature=n.armature / 2)),
+        f"impedance {n.contact_impedance:g} -> 0.95": base.with_changes(numerics=r(n, contact_impedance=0.95)),
     }
 
 
@@ -52,7 +53,8 @@ def main() -> None:
     shipped = RunParams.of(Opening.from_over_pi(*POINTS[0]), friction=HELD)
     n, load = shipped.numerics, shipped.loading
     print(f"shipped: N = {n.segments}, dt = {n.timestep:g}, speed = {load.speed:g}, ramp = {load.ramp_time:g}, "
-          f"pin radius = {shipped.scenario.corner_radius:g}, armature = {n.armature:g}")
+          f"pin radius = {shipped.scenario.corner_radius:g}, armature = {n.armature:g}, "
+          f"contact impedance = {n.contact_impedance:g} (past the first slip: benchmarks/post_slip.py)")
     print("max |ΔF/F| over eps in [0.05, 0.3] (in brackets: where both runs touch the indenter at the tips)")
     header = f"{'change':<28}" + "".join(f"{f'({phi}, {psi})':>22}" for phi, psi in POINTS)
     print(header)
