@@ -72,22 +72,23 @@ def speed_convergence() -> None:
 
 
 def stick_slip() -> None:
-    print("\nstick-slip with kinetic 0.8: where F lies between the quasi-static paths with kinetic and with static "
-          "friction, thin strip")
-    for label, phi, psi in (("(0.15, 0.6)", 0.6, 0.15), ("(0.15, 0.75)", 0.75, 0.15)):
-        opening = Opening.from_over_pi(phi, psi)
-        result = run(RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, 0.8)))
-        kinetic = follow_quasistatic(opening, Friction(0.2, 0.2, 0.8), 0.3)
-        static = follow_quasistatic(opening, Friction(0.2, 0.2, None), 0.3)
+    print("\nstick-slip (kinetic < static), thin strip, (0.15, 0.6): F about the quasi-static path with kinetic friction, "
+          "against that path's gap to the static one (eps in [0.05, 0.3])")
+    opening = Opening.from_over_pi(0.6, 0.15)
+    static = follow_quasistatic(opening, Friction(0.2, 0.2, None), 0.3)
+    for ratio in (None, 0.95, 0.9, 0.8, 0.7):
+        friction = Friction(0.2, 0.2, ratio)
+        result = run(RunParams.of(opening, material=THIN, friction=friction))
+        kinetic = follow_quasistatic(opening, friction, 0.3)
         eps = result.curve.eps
         late = eps >= 0.05
-        f_k, f_s = np.interp(eps[late], kinetic.eps, kinetic.force), np.interp(eps[late], static.eps, static.force)
-        gap = np.abs(f_s - f_k)
-        band = (result.curve.force_max - result.curve.force_min)[late]
-        where = (result.curve.force[late] - f_k) / np.where(gap > 0, f_s - f_k, np.nan)
-        print(f"  {label}: static-kinetic gap {100 * np.median(gap / f_k):.2f} % of F; the record's min-max band "
-              f"{100 * np.median(band / f_k):.2f} %; F sits at {np.nanmedian(where):+.2f} of the way from the kinetic "
-              f"to the static path (0 = kinetic)")
+        f_k = np.interp(eps[late], kinetic.eps, kinetic.force)
+        gap = float(np.median(np.interp(eps[late], static.eps, static.force) / f_k - 1))
+        swing = result.curve.force[late] / f_k - 1
+        low, high = np.percentile(swing, [5, 95])
+        print(f"  kinetic ratio {ratio or 1:<5g} gap {100 * gap:5.2f} %: F from {100 * low:+6.2f} % to {100 * high:+6.2f} % "
+              f"(5th-95th percentile), peak to peak {(high - low) / gap if gap else float('nan'):.2f} x the gap, "
+              f"{len(result.events)} slip events")
 
 
 def speed(repeats: int) -> None:

@@ -47,3 +47,24 @@ def test_a_slip_within_the_settle_window_is_censored_not_measured():
     held = run(RunParams.of(Opening.from_over_pi(0.80, 0.15), material=THIN, friction=Friction(0.2, 5.0)))
     assert held.first_event is not None and not held.first_event.censored   # a slip at finite ε is measured
     assert held.eps_first_slip > 0.05
+
+
+def test_stick_slip_swings_by_the_static_kinetic_gap_of_the_quasistatic_path():
+    """Kinetic < static: the contacts stick and slip, and F swings about the kinetic path by about ± the gap
+    between the quasi-static paths with kinetic and with static friction (a spring-block stick-slip)."""
+    from mjsnap.theory.quasistatic import follow_quasistatic
+
+    opening = Opening.from_over_pi(0.6, 0.15)
+    static = follow_quasistatic(opening, Friction(0.2, 0.2, None), 0.3)
+    swings = {}
+    for ratio in (0.9, 0.8):
+        friction = Friction(0.2, 0.2, ratio)
+        result = run(RunParams.of(opening, material=THIN, friction=friction))
+        kinetic = follow_quasistatic(opening, friction, 0.3)
+        late = result.curve.eps >= 0.05
+        f_k = np.interp(result.curve.eps[late], kinetic.eps, kinetic.force)
+        gap = np.median(np.interp(result.curve.eps[late], static.eps, static.force) / f_k - 1)
+        low, high = np.percentile(result.curve.force[late] / f_k - 1, [5, 95])
+        assert low < -0.5 * gap and high > 0.5 * gap   # it swings both ways about the kinetic path
+        swings[ratio] = (high - low) / gap
+    assert 1.5 < swings[0.9] < 3.5 and 1.5 < swings[0.8] < 3.5   # peak to peak: about twice the gap
