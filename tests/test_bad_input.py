@@ -75,6 +75,12 @@ BAD = [
     # unwritable outputs
     (["run", *GEOMETRY, "--out", "{tmp}/blocker/sub"], "out", "blocker/sub"),
     (["model", *GEOMETRY, "-o", "{tmp}/blocker/m.xml"], "output", "blocker"),
+    (["layout", "-o", "{tmp}/blocker/l.json"], "output", "blocker"),
+    (["quasistatic", "--phi", "0.3", "--psi", "0.5"], "psi", "0.5"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--kinetic-ratio", "2"], "kinetic_ratio", "2"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--mu-e", "-1"], "mu_e", "-1"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--eps-max", "5"], "eps_max", "5"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "1"], "points", "1"),
     (["figures", "--out", "{tmp}/blocker/figs", "--no-elastica"], "out", "blocker/figs"),
     (["paper", "--out", "{tmp}/blocker/paper", "--quick"], "out", "blocker/paper"),
     (["sweep", *GRID, "--db", "{tmp}/blocker/s.db"], "db", "blocker/s.db"),
@@ -128,8 +134,8 @@ def _listing(folder: Path) -> dict[str, tuple[int, int]]:
 
 def test_the_table_is_broad():
     assert len(BAD) >= 25
-    assert {args[0] for args, _, _ in BAD} == {"theory", "elastica", "canonical", "figures", "model", "run", "sweep",
-                                               "export", "compare", "inspect", "paper"}
+    assert {args[0] for args, _, _ in BAD} == {"theory", "elastica", "quasistatic", "canonical", "figures", "model", "run",
+                                               "layout", "sweep", "export", "compare", "inspect", "paper"}
 
 
 def _main_in_process(argv: list[str], capsys) -> tuple[int, str, str]:

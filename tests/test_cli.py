@@ -21,8 +21,8 @@ def run_json(capsys, *args):
     return json.loads(capsys.readouterr().out)
 
 
-COMMANDS = ("theory", "elastica", "quasistatic", "canonical", "figures", "model", "run", "inspect", "sweep", "export", "compare",
-            "paper")
+COMMANDS = ("theory", "elastica", "quasistatic", "canonical", "figures", "model", "run", "layout", "inspect",
+            "sweep", "export", "compare", "paper")
 
 
 def test_help_lists_every_subcommand():
@@ -103,3 +103,16 @@ def test_figures_in_svg(tmp_path):
     assert main(["figures", "--out", str(tmp_path), "--format", "svg", "--no-elastica", "--quiet"]) == 0
     text = (tmp_path / "fig3a_linear_phase.svg").read_text()
     assert text.lstrip().startswith("<?xml") and "<svg" in text
+
+
+@pytest.mark.parametrize("command", [["elastica", "--phi", "0.75", "--psi", "0.15", "--json"], ["canonical"]])
+def test_a_closed_pipe_ends_quietly(command):
+    """`mjsnap ... | head -c 20`: the reader has closed the pipe; mjsnap ends with status 0 and says nothing."""
+    import os
+
+    read_end, write_end = os.pipe()
+    os.close(read_end)   # as after head has read its 20 bytes and gone: every write now fails with EPIPE
+    writer = subprocess.run([sys.executable, "-m", "mjsnap", *command], stdout=write_end, stderr=subprocess.PIPE,
+                            text=True, timeout=120)
+    os.close(write_end)
+    assert writer.returncode == 0 and writer.stderr == "", writer.stderr

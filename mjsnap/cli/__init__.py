@@ -39,7 +39,9 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
         warnings.showwarning = _one_line_warning
         warnings.simplefilter("always")
         try:
-            return args.handler(args, out)
+            code = args.handler(args, out)
+            out.flush()   # a closed pipe must show here, not in the interpreter's exit flush
+            return code
         except BrokenPipeError:
             # the reader closed the pipe (| head): end quietly, as a Unix filter does
             import os

@@ -103,6 +103,18 @@ def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
+def cmd_layout(args: argparse.Namespace, out: TextIO) -> int:
+    from importlib.resources import files
+
+    from ..io.files import write_text
+
+    target = Path(args.output)
+    a.check_parent(target, "output")
+    write_text(target, (files("mjsnap.io") / "foxglove_layout.json").read_text(encoding="utf-8"))
+    out.write(f"wrote {target}\n")
+    return 0
+
+
 def add_commands(commands) -> None:
     model = commands.add_parser("model", help="write the MJCF model of one run",
                                 description="Write the MuJoCo MJCF of one run (units R = B = 1).")
@@ -122,6 +134,12 @@ def add_commands(commands) -> None:
     run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     a.add_quiet(run)
     run.set_defaults(handler=cmd_run)
+
+    layout = commands.add_parser("layout", help="write the Foxglove layout for a run's MCAP",
+                                 description="Write the Foxglove layout (3D scene, force curve, contact ratios, events) "
+                                             "that ships with mjsnap; import it in Foxglove beside a run.mcap.")
+    layout.add_argument("--output", "-o", required=True, metavar="FILE.json", help="where to write the layout")
+    layout.set_defaults(handler=cmd_layout)
 
     inspect = commands.add_parser("inspect", help="summarise a run's MCAP file (read with the mcap package)",
                                   description="Check a run.mcap (CRCs, statistics) and print its topics, parameters and mode.")

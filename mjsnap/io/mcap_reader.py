@@ -66,7 +66,7 @@ def read_run(path: str | Path) -> McapRun:
     meta = metadata["mjsnap"]
     end = next((e for e in events if e.get("kind") == "end"), {})
     keys = ("time", "eps", "displacement_mm", "force", "force_N")
-    curve = {k: np.array([row[k] for row in curve_rows], dtype=float) for k in keys}
+    curve = {k: np.array([row.get(k, np.nan) for row in curve_rows], dtype=float) for k in keys}  # absent: no value
     return McapRun(
         topics=topics, message_count=stats.message_count,
         duration_s=(stats.message_end_time - stats.message_start_time) * 1e-9,

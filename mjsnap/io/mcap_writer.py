@@ -23,6 +23,7 @@ import json
 import math
 from pathlib import Path
 
+import foxglove
 import numpy as np
 from foxglove.channels import SceneUpdateChannel
 from foxglove.messages import (
@@ -42,8 +43,6 @@ from foxglove.messages import (
     Vector3,
 )
 
-import foxglove
-
 from ..engines.recording import Frame
 from ..scenario import Circle, Scene, Slab
 from ..scenario.obstacles import DEPTH
@@ -57,10 +56,13 @@ _IDENTITY = Quaternion(x=0.0, y=0.0, z=0.0, w=1.0)
 #: Arrow length per unit force (B/R²), in R.
 ARROW_SCALE = 0.05
 
-_NUMBER = {"type": ["number", "null"]}
+# One type per field: Foxglove's JSON-schema parser (and Lichtblick's) accepts no type lists and drops a
+# topic whose schema has one.  A missing value is an absent field (``_present``), never null.
+_NUMBER = {"type": "number"}
+_STRING = {"type": "string"}
 INDENTER_SCHEMA = {
     "title": "mjsnap.Indenter", "type": "object",
-    "properties": {"time": _NUMBER, "eps": _NUMBER, "displacement_mm": _NUMBER, "force": _NUMBER, "force_N": _NUMBER},
+    "properties": {k: _NUMBER for k in ("time", "eps", "displacement_mm", "force", "force_N", "force_min", "force_max")},
 }
 _CONTACT_SCHEMA = {
     "type": "object",
@@ -75,9 +77,8 @@ def contacts_schema(roles) -> dict:
             "properties": {"eps": _NUMBER} | {role.key: _CONTACT_SCHEMA for role in roles}}
 EVENT_SCHEMA = {
     "title": "mjsnap.Event", "type": "object",
-    "properties": {"kind": {"type": "string"}, "eps": _NUMBER, "contact": {"type": ["string", "null"]},
-                   "direction": {"type": ["string", "null"]}, "mode": {"type": ["string", "null"]},
-                   "status": {"type": ["string", "null"]}, "message": {"type": ["string", "null"]}},
+    "properties": {"kind": _STRING, "eps": _NUMBER, "contact": _STRING, "direction": _STRING,
+                   "censored": {"type": "boolean"}, "mode": _STRING, "status": _STRING, "message": _STRING},
 }
 
 
@@ -92,6 +93,11 @@ def _ns(time_: float) -> int:
 def _num(x) -> float | None:
     x = float(x)
     return x if math.isfinite(x) else None
+
+
+def _present(record: dict) -> dict:
+    """The record without its missing (None) values: an absent field is how a JSON message says 'no value'."""
+    return {k: _present(v) if isinstance(v, dict) else v for k, v in record.items() if v is not None}
 
 
 def _point(x: float, y: float, scale: float) -> Point3:
@@ -206,10 +212,10 @@ class McapSink:
         m = result.params.material
         for i in range(len(curve.eps)):
             t = _ns(curve.time[i])
-            self.channels["/indenter"].log({"time": float(curve.time[i]), "eps": float(curve.eps[i]),
-                                            "displacement_mm": float(curve.eps[i] * m.radius * 1e3),
-                                            "force": float(curve.force[i]),
-                                            "force_N": float(curve.force[i] * m.force_unit)}, log_time=t)
+            self.channels["/indenter"].log(_present({
+                "time": _num(curve.time[i]), "eps": _num(curve.eps[i]), "displacement_mm": _num(curve.eps[i] * m.radius * 1e3),
+                "force": _num(curve.force[i]), "force_N": _num(curve.force[i] * m.force_unit),
+                "force_min": _num(curve.force_min[i]), "force_max": _num(curve.force_max[i])}), log_time=t)
             contacts = {"eps": float(curve.eps[i])}
             for k, role in enumerate(curve.roles):
                 contacts[role.key] = {
@@ -219,16 +225,16 @@ class McapSink:
                     "x": _num(curve.position[i, k, 0]), "y": _num(curve.position[i, k, 1]),
                     "arclength": _num(curve.arclength[i, k]),
                 }
-            self.channels["/contacts"].log(contacts, log_time=t)
+            self.channels["/contacts"].log(_present(contacts), log_time=t)
         for event in result.events:
             i = int(np.searchsorted(curve.eps, event.eps))
-            self.channels["/events"].log({"kind": "slip", **event.to_dict(), "mode": None, "status": None,
-                                          "message": None}, log_time=_ns(curve.time[min(i, len(curve.time) - 1)]))
+            self.channels["/events"].log({"kind": "slip", **event.to_dict()},
+                                         log_time=_ns(curve.time[min(i, len(curve.time) - 1)]))
         end = _ns(curve.time[-1]) if len(curve.time) else 0
-        self.channels["/events"].log({"kind": "end", "eps": _num(curve.eps[-1]) if len(curve.eps) else None,
-                                      "contact": None, "direction": None,
-                                      "mode": result.mode.value if result.mode else None,
-                                      "status": result.status.value, "message": result.message}, log_time=end)
+        self.channels["/events"].log(_present({"kind": "end", "eps": _num(curve.eps[-1]) if len(curve.eps) else None,
+                                               "mode": result.mode.value if result.mode else None,
+                                               "status": result.status.value, "message": result.message}),
+                                     log_time=end)
         record = result.to_dict()
         self.writer.write_metadata("mjsnap", {
             "params": json.dumps(result.params.to_dict()),
