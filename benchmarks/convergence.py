@@ -72,13 +72,15 @@ def main() -> None:
     print("\nslip onset at (0.78, 0.20), mu_i = 0.2, mu_e = 5 (elastica, thin limit: 0.0771)")
     onset_point = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0))
     for label, params in {"shipped": onset_point, **variants(onset_point)}.items():
-        print(f"  {label:<28} eps_first_slip = {simulate(params).eps_first_slip:.4f}")
+        first = simulate(params).first_event
+        print(f"  {label:<28} first slip at eps {first.eps_text if first else 'none'}")
     print("\nslip onset at (0.80, 0.15), mu_i = 0.18, mu_e = 5, t/R = 0.0026 (elastica: 0.0595)")
     near = Opening.from_over_pi(0.80, 0.15)
     for ramp in (load.ramp_time / 2, load.ramp_time, 2 * load.ramp_time):
         params = RunParams.of(near, material=Material(thickness=0.05e-3), friction=Friction(0.18, 5.0),
                               loading=DisplacementRamp(ramp_time=ramp))
-        print(f"  ramp {ramp:<5g} eps_first_slip = {simulate(params).eps_first_slip:.4f}")
+        first = simulate(params).first_event   # a slip before detection starts is censored: "≤ 0.01"
+        print(f"  ramp {ramp:<5g} first slip at eps {first.eps_text if first else 'none'}")
 
 
 if __name__ == "__main__":
