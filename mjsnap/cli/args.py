@@ -39,6 +39,12 @@ def print_json(record: dict, out: TextIO) -> None:
     out.write("\n")
 
 
+def print_written(paths, out: TextIO) -> None:
+    """The files a command wrote, one ``wrote PATH`` line each."""
+    for path in paths:
+        out.write(f"wrote {path}\n")
+
+
 def add_opening(parser: argparse.ArgumentParser, *, required: bool = True) -> None:
     parser.add_argument("--phi", required=required, metavar="ANGLE",
                         help="shell half opening angle Φ/π (e.g. 0.75), or with a unit: 135deg, 2.356rad")

@@ -30,8 +30,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
             print(f"mjsnap paper: point failed ({failure.label}): {failure.error}", file=sys.stderr)
 
     written = write_paper(paper_plan, folder, run)
-    for path in written:
-        out.write(f"wrote {path}\n")
+    a.print_written(written, out)
     return 0
 
 

@@ -46,8 +46,7 @@ def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         return 0
     _print_run(record, out)
     for sink in sinks:
-        for path in sink.written:
-            out.write(f"wrote {path}\n")
+        a.print_written(sink.written, out)
     return 0
 
 

@@ -225,8 +225,7 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
                   f"{p.boundary_distance:.3f} from {p.nearest_boundary}\n")
     if len(wrong) > args.list:
         out.write(f"  ... {len(wrong) - args.list} more in {written[0]}\n")
-    for path in written:
-        out.write(f"wrote {path}\n")
+    a.print_written(written, out)
     return 0
 
 

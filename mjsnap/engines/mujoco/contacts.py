@@ -161,7 +161,11 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, ind
         weighted_pos[c.slot, 0] += c.fn * c.x
         weighted_pos[c.slot, 1] += c.fn * c.y
         weighted_s[c.slot] += c.fn * c.s
-        directions[c.slot] += c.fn * np.array((c.nx, c.ny, c.tx, c.ty))
+        row = directions[c.slot]   # in place: no temporary array per contact in the control loop
+        row[0] += c.fn * c.nx
+        row[1] += c.fn * c.ny
+        row[2] += c.fn * c.tx
+        row[3] += c.fn * c.ty
         if index.moving[c.slot]:
             indenter_force -= c.fy
     active = normal > 0
