@@ -30,8 +30,9 @@ def cli(*args, timeout=300):
 @pytest.fixture(scope="module")
 def run_folder(tmp_path_factory):
     folder = tmp_path_factory.mktemp("run")
-    result = cli("run", "--phi", "0.6", "--psi", "0.15", "--out", str(folder), "--quiet")
+    result = cli("run", "--phi", "0.6", "--psi", "0.15", "--out", str(folder))   # no bar: stderr is not a terminal
     assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
     return folder, result.stdout
 
 
@@ -159,5 +160,5 @@ def test_a_diverged_run_still_writes_a_valid_mcap_with_the_failure_as_an_event(t
     assert summary["status"] == "diverged" and summary["mode"] is None
     back = read_run(tmp_path / "run.mcap")
     assert back.status == "diverged" and back.mode is None
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["curve.csv", "force.png", "run.mcap", "shapes.png",
-                                                          "summary.json"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["curve.columns.json", "curve.csv", "force.png", "run.mcap",
+                                                          "shapes.png", "summary.json"]

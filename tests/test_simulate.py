@@ -112,12 +112,16 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
     assert np.all(end < start - 1e-3)
 
 
-def test_a_diverging_run_is_a_status_with_a_message_and_no_mode():
+def test_a_diverging_run_is_a_status_with_a_message_and_no_mode(capfd):
     """No armature at the largest allowed time step: the chain's explicit springs blow up."""
     from mjsnap.engines.mujoco.numerics import Numerics
 
     run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0)))
     assert run.status is RunStatus.DIVERGED and "diverged" in run.message
+    # MuJoCo's own "WARNING: Nan ..." is in the message, and not on the process's output
+    printed = capfd.readouterr()
+    assert "MuJoCo: Nan, Inf or huge value" in run.message
+    assert "WARNING" not in printed.out + printed.err
     assert np.all(np.isfinite(run.curve.force))  # what was recorded before the failure is clean
     assert run.classification.mode is None
 

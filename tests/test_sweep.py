@@ -1,5 +1,6 @@
 """Sweeps: the same answers as single runs, resumable, the same on Dask, and compare's counts by hand."""
 
+import contextlib
 import csv
 import json
 import sqlite3
@@ -28,6 +29,12 @@ MACHINE_COLUMNS = ("wall_s", "finished_at")
 def canonical_grid(template=SHORT) -> SweepGrid:
     # (Φ̃, Ψ̃) in {0.6, 0.75} x {0.15}, plus (0.9, 0.35) through a second Ψ̃ (Φ̃ 0.6/0.75 at 0.35 are valid too).
     return SweepGrid((0.6, 0.75), (0.15,), (0.2,), (0.2,), template)
+
+
+def _stored_force(db, key: str) -> list[float]:
+    """A point's force curve, read from the long-format curves table with plain sqlite3."""
+    with contextlib.closing(sqlite3.connect(db)) as connection:
+        return [f for (f,) in connection.execute("SELECT force FROM curves WHERE point_key = ? ORDER BY sample", (key,))]
 
 
 def table(db) -> dict[str, dict]:
@@ -72,7 +79,7 @@ def test_sweep_gives_the_single_runs_modes_bit_for_bit(local_db):
         single = simulate(SHORT.with_changes(opening=Opening.from_over_pi(phi, 0.15)))
         row = rows[(phi, 0.15)]
         assert row["mode"] == single.classification.mode.value
-        assert json.loads(row["curve_force"]) == single.curve.force.tolist()
+        assert _stored_force(local_db, row["key"]) == single.curve.force.tolist()
     assert rows[(0.6, 0.15)]["mode"] == "unfolding" and rows[(0.75, 0.15)]["mode"] == "edge-outward"
 
 
@@ -184,7 +191,7 @@ def test_compare_counts_hand_built_results():
     # eta_i = -mu_i and (0.9, 0.35) 0.003 from eta_e = +mu_e, so only the two (0.75, 0.15) points are "away".
     near = {(p.phi, round(p.psi, 3)): p.boundary_distance < 0.02 for p in result.points}
     assert near == {(0.6, 0.15): True, (0.75, 0.15): False, (0.9, 0.35): True}
-    away = result.agreement["linear"]["away from boundaries"]
+    away = result.agreement["linear"]["away_from_boundaries"]
     assert (away.agree, away.compared) == (1, 2)
 
 
@@ -212,5 +219,21 @@ def test_sweep_export_and_compare_from_the_command_line(tmp_path):
         assert line["mode"] == row["mode"] and line["status"] == row["status"]
     done = _cli("compare", str(db), "--json", "--out", str(tmp_path / "cmp"))
     assert done.returncode == 0, done.stderr
-    assert json.loads(done.stdout)["points"] == 2
+    record = json.loads(done.stdout)
+    assert record["point_count"] == 2 and len(record["points"]) == 2
+    assert {(p["phi"], p["psi"]) for p in record["points"]} == {(0.6, 0.15), (0.75, 0.15)}
+    assert not _keys_with_spaces(record)
     assert (tmp_path / "cmp" / "phase_sim_vs_theory.png").stat().st_size > 10_000
+    # without --out, compare writes nothing: it only prints
+    before = sorted(tmp_path.rglob("*"))
+    done = _cli("compare", str(db), "--json", cwd=tmp_path)
+    assert done.returncode == 0 and json.loads(done.stdout)["point_count"] == 2
+    assert sorted(tmp_path.rglob("*")) == before
+
+
+def _keys_with_spaces(value) -> list[str]:
+    if isinstance(value, dict):
+        return [k for k in value if " " in k] + [k for v in value.values() for k in _keys_with_spaces(v)]
+    if isinstance(value, list):
+        return [k for v in value for k in _keys_with_spaces(v)]
+    return []

@@ -79,7 +79,7 @@ class Confusion:
         return cls(rows, columns, tuple(tuple(int(v) for v in r) for r in table))
 
     def to_dict(self) -> dict:
-        return {"rows (simulation)": list(self.rows), "columns (theory)": list(self.columns),
+        return {"simulation_modes": list(self.rows), "theory_modes": list(self.columns),
                 "counts": [list(r) for r in self.counts]}
 
 
@@ -113,7 +113,7 @@ class Comparison:
     elastica: Confusion
     quasistatic: Confusion
     observable: Confusion
-    agreement: dict          # theory name -> {"all": Agreement, "away from boundaries": Agreement}
+    agreement: dict          # theory name -> {"all": Agreement, "away_from_boundaries": Agreement}
 
     @property
     def disagreements(self) -> tuple[PointComparison, ...]:
@@ -122,7 +122,7 @@ class Comparison:
 
     def to_dict(self) -> dict:
         return {
-            "points": len(self.points), "near_boundary_distance": self.near,
+            "point_count": len(self.points), "near_boundary_distance": self.near,
             "near_boundary_points": sum(p.boundary_distance < self.near for p in self.points),
             "diverged": sum(p.sim == DIVERGED for p in self.points),
             "confusion": {"linear": self.linear.to_dict(), "linear_extended": self.linear_extended.to_dict(),
@@ -130,6 +130,7 @@ class Comparison:
                           "observable": self.observable.to_dict()},
             "agreement": {name: {k: a.to_dict() for k, a in v.items()} for name, v in self.agreement.items()},
             "disagreements": [p.to_dict() for p in self.disagreements],
+            "points": [p.to_dict() for p in self.points],
         }
 
 
@@ -216,9 +217,9 @@ def compare(results: Iterable[RunResult], near: float = 0.02) -> Comparison:
     for theory, exclude in (("linear", ()), ("linear_extended", ()), ("elastica", (UNRESOLVED,)),
                             ("quasistatic", (UNRESOLVED,))):
         agreement[theory] = {"all": _agreement(points, theory, exclude),
-                             "away from boundaries": _agreement(far, theory, exclude)}
+                             "away_from_boundaries": _agreement(far, theory, exclude)}
     agreement["observable"] = {"all": _agreement(points, "linear", (), sim="observable"),
-                               "away from boundaries": _agreement(far, "linear", (), sim="observable")}
+                               "away_from_boundaries": _agreement(far, "linear", (), sim="observable")}
     return Comparison(
         tuple(points), near,
         Confusion.of([(p.sim, p.linear) for p in points], SIM_MODES, LINEAR_MODES),

@@ -6,6 +6,7 @@ command validates through the library's constructors, so a value is checked once
 
 from __future__ import annotations
 
+import io
 import sys
 import warnings
 from typing import Sequence, TextIO
@@ -35,9 +36,11 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
     out = out or sys.stdout
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.quiet and not args.json:
+        out = io.StringIO()   # --quiet: the report is computed (and its files written) but not printed
     with warnings.catch_warnings():
         warnings.showwarning = _one_line_warning
-        warnings.simplefilter("always")
+        warnings.simplefilter("ignore" if args.quiet else "always")
         try:
             code = args.handler(args, out)
             out.flush()   # a closed pipe must show here, not in the interpreter's exit flush

@@ -102,8 +102,38 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_numerics(parser)
 
 
-def add_quiet(parser: argparse.ArgumentParser, what: str = "no progress bar") -> None:
-    parser.add_argument("--quiet", "-q", action="store_true", help=what)
+def add_output(parser: argparse.ArgumentParser, *, json_help: str = "print one JSON object",
+               progress: bool = False) -> None:
+    """``--json`` and ``--quiet`` (every command has both), and ``--progress`` where a bar can show."""
+    output = parser.add_argument_group("output")
+    output.add_argument("--json", action="store_true", help=json_help)
+    output.add_argument("--quiet", "-q", action="store_true",
+                        help="print nothing but errors (with --json, only the JSON object)")
+    if progress:
+        output.add_argument("--progress", action="store_true",
+                            help="show the progress bar even when stderr is not a terminal (default: only on one)")
+
+
+def show_progress(args: argparse.Namespace) -> bool:
+    """A bar is for a person watching: on a terminal, or when asked for; never under --quiet."""
+    if args.quiet:
+        return False
+    return bool(getattr(args, "progress", False)) or sys.stderr.isatty()
+
+
+def note(args: argparse.Namespace, text: str) -> None:
+    """A remark on stderr that --quiet silences (errors are not notes)."""
+    if not args.quiet:
+        print(f"mjsnap {args.command}: note: {text}", file=sys.stderr)
+
+
+def report_written(args: argparse.Namespace, paths, out: TextIO, **summary) -> None:
+    """What a file-writing command prints: ``wrote PATH`` lines, or with --json one object."""
+    paths = [str(p) for p in paths]
+    if args.json:
+        print_json({**summary, "written": paths}, out)
+    else:
+        print_written(paths, out)
 
 
 # ----------------------------------------------------------------------------- from arguments to parameters
@@ -162,10 +192,11 @@ def run_params(args: argparse.Namespace):
                      "either --phi and --psi, or --length-mm and --mouth-mm")
 
 
-def progress_bar(total: float, label: str, quiet: bool, unit: str = "ε"):
+def progress_bar(total: float, label: str, show: bool, unit: str = "ε"):
     """A tqdm bar on stderr and its update function (ε-valued work, or counted with unit 'pt')."""
     from tqdm import tqdm
 
+    quiet = not show
     if unit == "ε":
         bar = tqdm(total=round(total, 6), desc=label, unit="ε", file=sys.stderr, disable=quiet,
                    bar_format="{l_bar}{bar}| ε {n:.3f}/{total:.3f} [{elapsed}<{remaining}]")

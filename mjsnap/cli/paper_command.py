@@ -22,7 +22,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
     paper_plan = PaperPlan.quick() if args.quick else PaperPlan.default()
 
     def run(grid, label: str):
-        outcome = run_with_bar(grid, folder / "paper.db", jobs=args.jobs, quiet=args.quiet, label=label).outcome
+        outcome = run_with_bar(grid, folder / "paper.db", jobs=args.jobs, show=a.show_progress(args), label=label).outcome
         if outcome.interrupted:
             raise Interrupted(f"interrupted: finished points are in {folder / 'paper.db'}; "
                                    "run the same command again to resume")
@@ -30,7 +30,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
             print(f"mjsnap paper: point failed ({failure.label}): {failure.error}", file=sys.stderr)
 
     written = write_paper(paper_plan, folder, run)
-    a.print_written(written, out)
+    a.report_written(args, written, out, out_folder=str(folder), grid="quick" if args.quick else "default")
     return 0
 
 
@@ -45,7 +45,7 @@ def add_commands(commands) -> None:
     paper.add_argument("--quick", action="store_true", help="coarse grids (CI runs this)")
     paper.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
                        help=f"worker processes (default {os.cpu_count()})")
-    a.add_quiet(paper, "no progress bars")
+    a.add_output(paper, json_help="print the files written as one JSON object", progress=True)
     paper.set_defaults(handler=cmd_paper)
 
 

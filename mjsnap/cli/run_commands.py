@@ -18,8 +18,9 @@ def cmd_model(args: argparse.Namespace, out: TextIO) -> int:
     params = a.run_params(args)
     target = Path(args.output)
     a.check_parent(target, "output")
-    write_text(target, build_mjcf(params))
-    out.write(f"wrote {target}\n")
+    xml = build_mjcf(params)
+    write_text(target, xml)
+    a.report_written(args, [target], out, segments=params.numerics.segments, bytes=len(xml.encode()))
     return 0
 
 
@@ -37,7 +38,7 @@ def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         from ..io.mcap_writer import McapSink
 
         sinks.append(McapSink(folder / "run.mcap", frame_interval=args.frame_interval))
-    bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", args.quiet)
+    bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", a.show_progress(args))
     with bar:
         result = run(params, sinks=sinks, progress=update)
     record = result.to_dict()
@@ -73,18 +74,21 @@ def _print_run(record: dict, out: TextIO) -> None:
 
 
 def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
+    from ..io.columns import write_dictionary
     from ..io.files import csv_text, format_value, write_text
     from ..io.mcap_reader import read_run
 
     run = read_run(args.file)
+    written = []
     if args.csv:
         target = Path(args.csv)
         a.check_parent(target, "csv")
-        write_text(target, csv_text({k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")},
-                                    format_value))
+        columns = {k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")}
+        written = [write_text(target, csv_text(columns, format_value)),
+                   write_dictionary(target, columns, title=f"the force curve logged in {Path(args.file).name}")]
     record = {"topics": run.topics, "message_count": run.message_count, "duration_s": run.duration_s,
               "mode": run.mode, "status": run.status, "slip_events": run.events, "params": run.params,
-              "versions": run.versions}
+              "versions": run.versions, "written": [str(p) for p in written]}
     if args.json:
         a.print_json(record, out)
         return 0
@@ -97,8 +101,7 @@ def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
     out.write(f"  mode: {run.mode}   status: {run.status}   slip events: {len(run.events)}\n")
     out.write(f"  mjsnap {run.versions.get('mjsnap')}, MuJoCo {run.versions.get('mujoco')}, "
               f"Python {run.versions.get('python')}\n")
-    if args.csv:
-        out.write(f"wrote {args.csv}\n")
+    a.print_written(written, out)
     return 0
 
 
@@ -110,7 +113,7 @@ def cmd_layout(args: argparse.Namespace, out: TextIO) -> int:
     target = Path(args.output)
     a.check_parent(target, "output")
     write_text(target, (files("mjsnap.io") / "foxglove_layout.json").read_text(encoding="utf-8"))
-    out.write(f"wrote {target}\n")
+    a.report_written(args, [target], out)
     return 0
 
 
@@ -119,6 +122,7 @@ def add_commands(commands) -> None:
                                 description="Write the MuJoCo MJCF of one run (units R = B = 1).")
     a.add_run_options(model)
     model.add_argument("--output", "-o", required=True, metavar="FILE.xml", help="where to write the MJCF")
+    a.add_output(model, json_help="print the file written as one JSON object")
     model.set_defaults(handler=cmd_model)
 
     run = commands.add_parser("run", help="simulate one indentation in MuJoCo and classify its mode",
@@ -130,19 +134,19 @@ def add_commands(commands) -> None:
     run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
     run.add_argument("--frame-interval", type=a.number, default=0.1, metavar="T",
                      help="simulated time between 3D frames in run.mcap (default 0.1)")
-    run.add_argument("--json", action="store_true", help="print the summary as one JSON object")
-    a.add_quiet(run)
+    a.add_output(run, json_help="print the summary as one JSON object", progress=True)
     run.set_defaults(handler=cmd_run)
 
     layout = commands.add_parser("layout", help="write the Foxglove layout for a run's MCAP",
                                  description="Write the Foxglove layout (3D scene, force curve, contact ratios, events) "
                                              "that ships with mjsnap; import it in Foxglove beside a run.mcap.")
     layout.add_argument("--output", "-o", required=True, metavar="FILE.json", help="where to write the layout")
+    a.add_output(layout, json_help="print the file written as one JSON object")
     layout.set_defaults(handler=cmd_layout)
 
     inspect = commands.add_parser("inspect", help="summarise a run's MCAP file (read with the mcap package)",
                                   description="Check a run.mcap (CRCs, statistics) and print its topics, parameters and mode.")
     inspect.add_argument("file", metavar="RUN.mcap")
-    inspect.add_argument("--json", action="store_true", help="print one JSON object")
+    a.add_output(inspect)
     inspect.add_argument("--csv", metavar="FILE", help="export the force curve (eps, mm, F) from the MCAP alone")
     inspect.set_defaults(handler=cmd_inspect)

@@ -36,8 +36,7 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     where.add_argument("--mcap", metavar="DIR", help="also write one MCAP per point into DIR")
     where.add_argument("--frame-interval", type=a.number, default=0.1, metavar="T",
                        help="simulated time between 3D frames in the MCAPs (default 0.1)")
-    where.add_argument("--json", action="store_true", help="print the outcome as one JSON object")
-    a.add_quiet(where)
+    a.add_output(parser, json_help="print the outcome as one JSON object", progress=True)
 
 
 def _grid(args: argparse.Namespace):
@@ -79,7 +78,7 @@ def _check_execution(args: argparse.Namespace) -> None:
         raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
 
 
-def run_with_bar(grid, db: Path, *, jobs: int, quiet: bool, label: str = "sweep", **options):
+def run_with_bar(grid, db: Path, *, jobs: int, show: bool, label: str = "sweep", **options):
     """``batch.sweep.execute_sweep`` with a progress bar counting points and modes (on stderr)."""
     from collections import Counter
 
@@ -89,7 +88,7 @@ def run_with_bar(grid, db: Path, *, jobs: int, quiet: bool, label: str = "sweep"
     modes: Counter = Counter()
 
     def on_plan(sweep) -> None:
-        state["bar"], _ = a.progress_bar(len(sweep.tasks), label, quiet, unit="pt")
+        state["bar"], _ = a.progress_bar(len(sweep.tasks), label, show, unit="pt")
 
     def on_point(result) -> None:
         bar = state["bar"]
@@ -111,7 +110,7 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
     started = time.perf_counter()
     report = run_with_bar(grid, Path(args.db), jobs=args.jobs, executor=args.executor, scheduler=args.scheduler,
                           mcap=Path(args.mcap) if args.mcap else None, frame_interval=args.frame_interval,
-                          quiet=args.quiet)
+                          show=a.show_progress(args))
     sweep, outcome, modes = report.plan, report.outcome, report.modes
     elapsed = time.perf_counter() - started
     stored = sweep.finished + outcome.ran
@@ -141,6 +140,7 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
 # ----------------------------------------------------------------------------- export
 
 def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
+    from ..io.columns import write_dictionary
     from ..io.files import csv_text, write_text
     from ..io.sweepdb import choose_option_set, export_curves, export_table, open_existing, option_sets
 
@@ -153,15 +153,22 @@ def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     a.check_parent(target, "csv")
     table = export_table(connection, sets)
     write_text(target, csv_text(table, _cell))
+    written = [target, write_dictionary(target, table, title=f"the points of {Path(args.db).name}, one row each")]
+    summary = {"db": args.db, "points": len(table["key"]), "option_sets": [s.id for s in sets]}
     if args.curves:
         curve_target = Path(args.curves)
         a.check_parent(curve_target, "curves")
-        write_text(curve_target, csv_text(export_curves(connection, sets), _cell))
-        out.write(f"wrote {curve_target}\n")
+        curves = export_curves(connection, sets)
+        write_text(curve_target, csv_text(curves, _cell))
+        written += [curve_target, write_dictionary(curve_target, curves,
+                                                   title=f"the force curves of {Path(args.db).name}, one row per sample")]
+        summary["curve_samples"] = len(curves["key"])
     if len(sets) > 1:
-        print(f"mjsnap export: note: {len(sets)} option sets exported; the options_id column tells them apart",
-              file=sys.stderr)
-    out.write(f"wrote {target} ({len(table['key'])} points)\n")
+        a.note(args, f"{len(sets)} option sets exported; the options_id column tells them apart")
+    if not args.json:
+        out.write(f"{args.db}: {summary['points']} points" + (f", {summary['curve_samples']} curve samples"
+                                                             if args.curves else "") + "\n")
+    a.report_written(args, written, out, **summary)
     return 0
 
 
@@ -199,11 +206,13 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
         raise InputError("list", args.list, "list >= 0")
     stored = load_sweep(args.db, options=args.options)
     comparison = compare(stored, near=args.near)
-    folder = writable_folder(args.out or Path(args.db).with_suffix("").as_posix() + "_compare", "out")
     record = {"db": args.db, "options_id": stored.option_set, "options": stored.options, **comparison.to_dict()}
-    written = [write_json(folder / "comparison.json", record),
-               save_figure(folder / f"phase_sim_vs_theory.{args.format}",
-                           comparison_figure(comparison, f"{args.db}: simulation over the linear theory"))]
+    written = []
+    if args.out is not None:   # without --out, compare only prints
+        folder = writable_folder(args.out, "out")
+        written = [write_json(folder / "comparison.json", record),
+                   save_figure(folder / f"phase_sim_vs_theory.{args.format}",
+                               comparison_figure(comparison, "simulated modes over the linear theory"))]
     if args.json:
         a.print_json(record, out)
         return 0
@@ -212,7 +221,7 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
     for name, heading in REFERENCES:
         agreement = comparison.agreement[name]
         out.write(f"\nsimulation vs {heading}: agree {agreement['all'].text()}; "
-                  f"away from boundaries {agreement['away from boundaries'].text()}\n")
+                  f"away from boundaries {agreement['away_from_boundaries'].text()}\n")
         for line in format_confusion_rows(getattr(comparison, name)):
             out.write("  " + line + "\n")
     wrong = comparison.disagreements
@@ -224,7 +233,8 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
                   f"{'; corner slid out of the hole' if e['reverse_corner_slip'] else ''}; "
                   f"{p.boundary_distance:.3f} from {p.nearest_boundary}\n")
     if len(wrong) > args.list:
-        out.write(f"  ... {len(wrong) - args.list} more in {written[0]}\n")
+        out.write(f"  ... {len(wrong) - args.list} more" + (f" in {written[0]}" if written else "; --json lists all")
+                  + "\n")
     a.print_written(written, out)
     return 0
 
@@ -244,6 +254,7 @@ def add_commands(commands) -> None:
     export.add_argument("--csv", required=True, metavar="FILE", help="the table, one row per point")
     export.add_argument("--curves", metavar="FILE", help="also the force curves, one row per sample")
     export.add_argument("--options", metavar="ID", help="only this option set (default: all, with an options_id column)")
+    a.add_output(export, json_help="print what was written as one JSON object")
     export.set_defaults(handler=cmd_export)
 
     compare = commands.add_parser(
@@ -255,9 +266,9 @@ def add_commands(commands) -> None:
     compare.add_argument("--options", metavar="ID", help="the option set to compare (needed if the database has several)")
     compare.add_argument("--near", type=a.number, default=0.02, metavar="D",
                          help="points closer than D (in Ψ/π, Φ/π) to a linear boundary are 'near' (default 0.02)")
-    compare.add_argument("--out", "-o", metavar="DIR", help="where to write comparison.json and the figure "
-                                                            "(default: DB's name + _compare)")
+    compare.add_argument("--out", "-o", metavar="DIR", help="write comparison.json and the phase figure here "
+                                                            "(without it, compare only prints)")
     compare.add_argument("--format", choices=("png", "svg", "pdf"), default="png")
     compare.add_argument("--list", type=a.integer, default=20, metavar="N", help="disagreements to print (default 20)")
-    compare.add_argument("--json", action="store_true", help="print the comparison as one JSON object")
+    a.add_output(compare, json_help="print the comparison, with every point, as one JSON object")
     compare.set_defaults(handler=cmd_compare)

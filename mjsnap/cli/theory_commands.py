@@ -36,8 +36,7 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
         rows.append(("note", "the corner would need more than μ_e against sliding OUT of the hole: "
                              "the paper's pinned-corner assumption fails here"))
     width = max(len(k) for k, _ in rows)
-    if not args.quiet:
-        out.write("linear-response theory\n")
+    out.write("linear-response theory\n")
     for key, value in rows:
         out.write(f"  {key:<{width}}  {value}\n")
     return 0
@@ -103,6 +102,12 @@ def cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
         p = theory(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e)
         onset = elastica(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e).onset
         rows.append((psi_t, phi_t, p, onset))
+    if args.json:
+        a.print_json({"mu_i": args.mu_i, "mu_e": args.mu_e, "eps_max": 0.3, "points": [
+            {**p.to_dict(), "elastica_first_slip": None if onset is None else
+             {"eps": onset.eps, "where": onset.where, "direction": onset.direction}}
+            for _, _, p, onset in rows]}, out)
+        return 0
     out.write(f"canonical points, mu_i = {args.mu_i:g}, mu_e = {args.mu_e:g}\n")
     out.write(f"  {'psi':>5} {'phi':>5} | {'dF/deps':>8} {'eta_i':>7} {'eta_e':>7} {'linear mode':>11} {'slip':>12} | "
               f"{'elastica first slip (to eps 0.3)':<34}\n")
@@ -141,11 +146,10 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
         nonlinear = elastica_phase_map(
             np.linspace(*PAPER_PSI_RANGE, n), np.linspace(*PAPER_PHI_RANGE, n), 0.2, 0.2, args.eps_max,
             progress=lambda cells: tqdm(cells, desc="elastica phase map", unit="pt", file=sys.stderr,
-                                        disable=args.quiet))
+                                        disable=not a.show_progress(args)))
         figures["phase_elastica_vs_linear"] = plots.elastica_phase_figure(nonlinear, base)
-    for stem, fig in figures.items():
-        path = save_figure(Path(directory) / f"{stem}.{args.format}", fig)
-        out.write(f"wrote {path}\n")
+    written = [save_figure(Path(directory) / f"{stem}.{args.format}", fig) for stem, fig in figures.items()]
+    a.report_written(args, written, out)
     return 0
 
 
@@ -154,8 +158,7 @@ def add_commands(commands) -> None:
                                  description="Linear-response theory at one (Φ, Ψ): stiffnesses, slip ratios, mode.")
     a.add_opening(theory)
     a.add_friction(theory)
-    theory.add_argument("--json", action="store_true", help="print one JSON object")
-    a.add_quiet(theory, "print the table without its heading")
+    a.add_output(theory)
     theory.set_defaults(handler=cmd_theory)
 
     elastica = commands.add_parser("elastica", help="nonlinear elastica path from eps = 0 and its slip onset",
@@ -164,7 +167,7 @@ def add_commands(commands) -> None:
     a.add_friction(elastica)
     elastica.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
     elastica.add_argument("--points", type=a.integer, default=31, help="equally spaced eps values (default 31)")
-    elastica.add_argument("--json", action="store_true", help="print one JSON object")
+    a.add_output(elastica)
     elastica.set_defaults(handler=cmd_elastica)
 
     quasistatic = commands.add_parser(
@@ -176,12 +179,13 @@ def add_commands(commands) -> None:
     a.add_kinetic(quasistatic)
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
     quasistatic.add_argument("--points", type=a.integer, default=61, help="equally spaced eps values (default 61)")
-    quasistatic.add_argument("--json", action="store_true", help="print one JSON object")
+    a.add_output(quasistatic)
     quasistatic.set_defaults(handler=cmd_quasistatic)
 
     canonical = commands.add_parser("canonical", help="table of the theory at the three canonical points",
                                     description="Linear theory and elastica slip onset at the paper's three canonical points.")
     a.add_friction(canonical)
+    a.add_output(canonical, json_help="print the rows as one JSON object")
     canonical.set_defaults(handler=cmd_canonical)
 
     figures = commands.add_parser("figures", help="theory figures: Fig. 3a background, Fig. 4a-e, elastica phase map",
@@ -192,5 +196,5 @@ def add_commands(commands) -> None:
                          help="grid points per axis for the elastica phase map (default 36)")
     figures.add_argument("--eps-max", type=a.number, default=0.3, help="elastica phase map up to this eps (default 0.3)")
     figures.add_argument("--no-elastica", action="store_true", help="skip the (slower) elastica phase map")
-    a.add_quiet(figures)
+    a.add_output(figures, json_help="print the files written as one JSON object", progress=True)
     figures.set_defaults(handler=cmd_figures)

@@ -2,7 +2,8 @@
 
 Files written (each atomically):
 - ``summary.json``: the reproducible record (``RunResult.to_dict``) plus ``timing``;
-- ``curve.csv``: the force curve and the per-contact records;
+- ``curve.csv``: the force curve and the per-contact records, with its column dictionary
+  ``curve.columns.json`` (name, unit, meaning);
 - ``force.png`` and ``shapes.png``.
 ``run.mcap`` is its own sink (``mcap_writer.McapSink``).
 """
@@ -11,6 +12,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from .columns import write_dictionary
 from .files import csv_text, format_value, save_figure, write_json, write_text
 
 
@@ -39,9 +41,11 @@ class RunFolder:
     def finish(self, result) -> None:
         from .. import plots
 
+        columns = result.curve_columns()
         self.written = [
             write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
-            write_text(self.folder / "curve.csv", csv_text(result.curve_columns(), format_value)),
+            write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
+            write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
             save_figure(self.folder / "force.png", plots.run_force_figure(result)),
             save_figure(self.folder / "shapes.png", plots.run_shapes_figure(result, self.scene)),
         ]

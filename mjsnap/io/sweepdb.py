@@ -18,18 +18,22 @@ import contextlib
 import datetime as _dt
 import fcntl
 import json
+import math
 import os
 import sqlite3
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
 
+import numpy as np
+
 from ..engines.recording import Curve
 from ..errors import InputError
+from .migrations import CURVES_TABLE, MIGRATIONS, migrate, transaction
 
 #: "mjsn" as a 32-bit integer, in the file header (sqlite.org/fileformat.html#application_id).
 APPLICATION_ID = 0x6D6A736E
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 _SCHEMA = """
 CREATE TABLE option_sets (
@@ -50,23 +54,23 @@ CREATE TABLE points (
     linear_mode TEXT NOT NULL, linear_slip TEXT, eta_i REAL, eta_e REAL, force_slope REAL,
     elastica_slip TEXT, elastica_eps_first_slip REAL, elastica_status TEXT NOT NULL,
     slip_events TEXT NOT NULL,      -- JSON list of {eps, contact, direction}
-    curve_eps TEXT NOT NULL,        -- JSON list, the recorded ε
-    curve_force TEXT NOT NULL,      -- JSON list, F_y R²/B at those ε
     summary TEXT NOT NULL,          -- JSON: the run's full reproducible summary
     wall_s REAL NOT NULL, steps INTEGER NOT NULL, finished_at TEXT NOT NULL
 );
 CREATE INDEX points_by_options ON points (options_id, mu_i, mu_e, psi, phi);
-"""
+""" + CURVES_TABLE
 
-#: The columns a caller provides for one point, in table order.
+#: The columns a caller provides for one point, in table order (its curve goes to ``curves``).
 POINT_COLUMNS = (
     "key", "options_id", "phi", "psi", "mu_i", "mu_e", "mode", "status", "message", "reason",
     "eps_first_slip", "first_slip_contact", "first_slip_direction", "reverse_corner_slip",
     "peak_force", "peak_force_N", "eps_reached", "tip_left", "tip_right",
     "linear_mode", "linear_slip", "eta_i", "eta_e", "force_slope",
     "elastica_slip", "elastica_eps_first_slip", "elastica_status",
-    "slip_events", "curve_eps", "curve_force", "summary", "wall_s", "steps", "finished_at",
+    "slip_events", "summary", "wall_s", "steps", "finished_at",
 )
+#: The columns of ``curves``, one row per recorded sample of a point.
+CURVE_COLUMNS = ("point_key", "sample", "eps", "force", "force_min", "force_max")
 
 
 @dataclass(frozen=True)
@@ -87,7 +91,7 @@ def _refuse(path: Path, allowed: str) -> InputError:
     return InputError("db", str(path), allowed)
 
 
-def _check(connection: sqlite3.Connection, path: Path) -> None:
+def _version(connection: sqlite3.Connection, path: Path) -> int:
     try:
         application_id = connection.execute("PRAGMA application_id").fetchone()[0]
         version = connection.execute("PRAGMA user_version").fetchone()[0]
@@ -95,9 +99,22 @@ def _check(connection: sqlite3.Connection, path: Path) -> None:
         raise _refuse(path, "an mjsnap sweep database (this file is not an SQLite database)") from None
     if application_id != APPLICATION_ID:
         raise _refuse(path, "an mjsnap sweep database (this SQLite file was not made by mjsnap sweep)")
-    if version != SCHEMA_VERSION:
-        raise _refuse(path, f"an mjsnap database of schema version {SCHEMA_VERSION} (this file has version "
+    if version not in MIGRATIONS and version != SCHEMA_VERSION:
+        raise _refuse(path, f"an mjsnap database of schema version {SCHEMA_VERSION} or older (this file has version "
                             f"{version}); use another --db, or the mjsnap version that made it")
+    return version
+
+
+def _check(connection: sqlite3.Connection, path: Path) -> None:
+    """Refuse what is not an mjsnap database; bring an older schema up to date (nothing is lost: tests)."""
+    version = _version(connection, path)
+    if version != SCHEMA_VERSION:
+        try:
+            migrate(connection, version)
+        except sqlite3.OperationalError as error:
+            raise _refuse(path, f"a database of schema version {SCHEMA_VERSION}; this one has version {version} and "
+                                f"could not be brought up to date here ({error}): make it writable, or use "
+                                "the mjsnap version that made it") from None
 
 
 def open_existing(path: str | Path) -> sqlite3.Connection:
@@ -136,7 +153,7 @@ def check_target(path: str | Path) -> None:
     if path.is_file() and path.stat().st_size > 0:
         connection = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
         try:
-            _check(connection, path)
+            _version(connection, path)
         finally:
             connection.close()
 
@@ -188,10 +205,15 @@ class SweepWriter:
                                 (option_id, json.dumps(options, sort_keys=True), created_at))
 
     def add_point(self, row: dict) -> None:
-        """Commit one point; a key already present is left as it is (a point is never run twice)."""
+        """Commit one point and its curve together; a key already present is left as it is (never run twice)."""
         placeholders = ", ".join("?" for _ in POINT_COLUMNS)
-        self.connection.execute(f"INSERT OR IGNORE INTO points ({', '.join(POINT_COLUMNS)}) VALUES ({placeholders})",
-                                tuple(row[c] for c in POINT_COLUMNS))
+        with transaction(self.connection):
+            added = self.connection.execute(
+                f"INSERT OR IGNORE INTO points ({', '.join(POINT_COLUMNS)}) VALUES ({placeholders})",
+                tuple(row[c] for c in POINT_COLUMNS)).rowcount
+            if added:
+                self.connection.executemany(f"INSERT INTO curves VALUES ({', '.join('?' for _ in CURVE_COLUMNS)})",
+                                            row["curve"])
 
 
 def option_sets(connection: sqlite3.Connection) -> tuple[OptionSet, ...]:
@@ -229,9 +251,16 @@ def results(connection: sqlite3.Connection, option_id: str) -> list:
     """The runs of one option set as RunResults (their curves hold ε and F only), in ``points`` order."""
     from ..analysis.result import RunResult
 
-    return [RunResult.from_dict(json.loads(row["summary"]),
-                                Curve(json.loads(row["curve_eps"]), json.loads(row["curve_force"])), row["wall_s"])
+    return [RunResult.from_dict(json.loads(row["summary"]), curve_of(connection, row["key"]), row["wall_s"])
             for row in points(connection, option_id)]
+
+
+def curve_of(connection: sqlite3.Connection, key: str) -> Curve:
+    """The stored force curve of one point (ε, F and the load cell's extremes)."""
+    samples = connection.execute("SELECT eps, force, force_min, force_max FROM curves WHERE point_key = ? "
+                                 "ORDER BY sample", (key,)).fetchall()
+    eps, force, low, high = (np.array([s[k] for s in samples], dtype=float).reshape(-1) for k in range(4))
+    return Curve(eps, force, force_min=low, force_max=high)
 
 
 def _now() -> str:
@@ -258,10 +287,22 @@ def row_of(result, key: str, options_id: str) -> dict:
         "elastica_slip": theory["elastica_slip"], "elastica_eps_first_slip": theory["elastica_eps_first_slip"],
         "elastica_status": theory["elastica_status"],
         "slip_events": json.dumps(record["slip_events"]),
-        "curve_eps": json.dumps(result.curve.eps.tolist()), "curve_force": json.dumps(result.curve.force.tolist()),
+        "curve": _curve_rows(result.curve, key),
         "summary": json.dumps(record, sort_keys=True),
         "wall_s": result.wall_time, "steps": record["steps"], "finished_at": _now(),
     }
+
+
+def _curve_rows(curve: Curve, key: str) -> list[tuple]:
+    def column(values) -> list:
+        return [None] * len(curve.eps) if values is None else [_finite_or_none(v) for v in np.asarray(values).tolist()]
+
+    return list(zip([key] * len(curve.eps), range(len(curve.eps)), np.asarray(curve.eps).tolist(),
+                    column(curve.force), column(curve.force_min), column(curve.force_max)))
+
+
+def _finite_or_none(value: float):
+    return value if math.isfinite(value) else None
 
 
 #: The columns ``export_table`` writes, one row per point.
@@ -287,14 +328,19 @@ def export_table(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[
     return columns
 
 
+#: The columns ``export_curves`` writes, one row per (point, sample).
+EXPORT_CURVE_COLUMNS = ("key", "phi", "psi", "mu_i", "mu_e", "sample", "eps", "force", "force_min", "force_max")
+
+
 def export_curves(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[str, list]:
-    """Every force curve in long format: one row per (point, sample)."""
-    long: dict[str, list] = {"key": [], "phi": [], "psi": [], "mu_i": [], "mu_e": [], "eps": [], "force": []}
+    """Every force curve in long format, straight from the ``curves`` table: one row per (point, sample)."""
+    long: dict[str, list] = {name: [] for name in EXPORT_CURVE_COLUMNS}
     for s in sets:
-        for row in points(connection, s.id):
-            eps, force = json.loads(row["curve_eps"]), json.loads(row["curve_force"])
-            for name in ("key", "phi", "psi", "mu_i", "mu_e"):
-                long[name].extend([row[name]] * len(eps))
-            long["eps"].extend(eps)
-            long["force"].extend(force)
+        rows = connection.execute(
+            "SELECT p.key, p.phi, p.psi, p.mu_i, p.mu_e, c.sample, c.eps, c.force, c.force_min, c.force_max "
+            "FROM points p JOIN curves c ON c.point_key = p.key WHERE p.options_id = ? "
+            "ORDER BY p.mu_i, p.mu_e, p.psi, p.phi, c.sample", (s.id,))
+        for row in rows:
+            for name, value in zip(EXPORT_CURVE_COLUMNS, row):
+                long[name].append(value)
     return long

@@ -65,25 +65,36 @@ def linear_phase_figure(phase_map: LinearPhaseMap) -> Figure:
 
 
 def ratio_surfaces_figure(phase_map: LinearPhaseMap) -> Figure:
-    """Fig. 4a, b: the surfaces η_i and η_e over (Ψ̃, Φ̃) with their threshold planes."""
-    fig = Figure(figsize=(10.5, 4.8), layout="constrained")
+    """Fig. 4a, b: the surfaces η_i and η_e over (Ψ̃, Φ̃), with their thresholds ±μ as lines.
+
+    The paper draws the thresholds as planes; translucent planes hide the lines where the surface
+    crosses them, so the crossings are drawn on the surface and again on the floor, and each
+    threshold level is a line on the back walls.  Values beyond the z range are held at its edge.
+    """
+    fig = Figure(figsize=(11.0, 5.2), layout="constrained")
     psi, phi = np.meshgrid(phase_map.psi, phase_map.phi)
     panels = (
         (r"$\eta_i=f_{Lx}/f_{Ly}$", phase_map.eta_i, (phase_map.mu_i, -phase_map.mu_i), "(a)", (-1.0, 1.0)),
         (r"$\eta_e=f_{c,t}/f_{c,n}$", phase_map.eta_e, (phase_map.mu_e, -phase_map.mu_e), "(b)", (-3.0, 1.5)),
     )
     for k, (label, field, planes, tag, clip) in enumerate(panels, start=1):
-        ax = fig.add_subplot(1, 2, k, projection="3d")
+        # computed_zorder off: the threshold lines are drawn over the surface they lie on, not hidden in it
+        ax = fig.add_subplot(1, 2, k, projection="3d", computed_zorder=False)
         shown = np.clip(field, *clip)
-        ax.plot_surface(psi, phi, shown, cmap="viridis", linewidth=0, antialiased=True, alpha=0.9)
+        ax.plot_surface(psi, phi, shown, cmap="viridis", linewidth=0, antialiased=True, alpha=0.9, zorder=1)
         for level, colour in zip(planes, ("tab:red", "tab:orange")):
-            ax.plot_surface(psi, phi, np.full_like(shown, level), color=colour, alpha=0.25, linewidth=0)
-            ax.contour(psi, phi, field, levels=[level], colors=colour, linewidths=2.0, offset=None)
+            ax.contour(psi, phi, field, levels=[level], colors=colour, linewidths=2.4, zorder=3)  # on the surface
+            ax.contour(psi, phi, field, levels=[level], colors=colour, linewidths=1.4, offset=clip[0],
+                       zorder=0)                                                                   # on the floor
+            ax.plot([psi.min(), psi.max()], [phi.max()] * 2, [level] * 2, color=colour, linewidth=1.0,
+                    linestyle="--")
         ax.set_xlabel(r"$\tilde\Psi$")
         ax.set_ylabel(r"$\tilde\Phi$")
-        ax.set_zlabel(label)
+        ax.set_zlabel(label, labelpad=10)
         ax.set_zlim(*clip)
-        ax.set_title(f"{tag} {label}, planes at $\\pm${planes[0]:g} (clipped to {clip})", fontsize=9)
+        ax.set_box_aspect(None, zoom=0.82)   # room for the z label inside the figure
+        sign = "+" if planes[0] >= 0 else ""
+        ax.set_title(f"{tag} {label}; red {sign}{planes[0]:g}, orange {planes[1]:g}", fontsize=9)
         ax.view_init(elev=24, azim=-130)
     return fig
 
@@ -100,12 +111,19 @@ def friction_panels_figure(phase_maps: list[LinearPhaseMap]) -> Figure:
 
 def elastica_phase_figure(nonlinear: ElasticaPhaseMap, linear: LinearPhaseMap) -> Figure:
     """Beyond the paper: the elastica's first slip up to eps_max, over the linear boundaries."""
-    fig = Figure(figsize=(9.6, 5.2), layout="constrained")
+    fig = Figure(figsize=(9.0, 5.2), layout="constrained")
     ax = fig.add_subplot()
     colours = ["#dddddd", MODE_COLOURS[0], MODE_COLOURS[1], MODE_COLOURS[2], "#c9a6e4"]
     cmap = ListedColormap(colours)
     norm = BoundaryNorm([-1.5, -0.5, 0.5, 1.5, 2.5, 3.5], 5)
-    ax.pcolormesh(nonlinear.psi, nonlinear.phi, nonlinear.code, cmap=cmap, norm=norm, shading="nearest")
+    # Cells underneath; each outcome's region contoured over them, so a coarse grid gives smooth
+    # boundaries (half-way between cells) rather than stairs.
+    ax.pcolormesh(nonlinear.psi, nonlinear.phi, nonlinear.code, cmap=cmap, norm=norm, shading="nearest",
+                  rasterized=True)
+    for code, colour in zip(range(-1, 4), colours):
+        inside = (nonlinear.code == code).astype(float)
+        if inside.any() and not inside.all():
+            ax.contourf(nonlinear.psi, nonlinear.phi, inside, levels=[0.5, 1.5], colors=[colour])
     delayed = np.isfinite(nonlinear.onset_eps) & (nonlinear.onset_eps > 0)
     if delayed.any():
         psi, phi = np.meshgrid(nonlinear.psi, nonlinear.phi)
@@ -119,7 +137,7 @@ def elastica_phase_figure(nonlinear: ElasticaPhaseMap, linear: LinearPhaseMap) -
                ((0, "Folding"), (1, "Pinning to " + rf"$\varepsilon={nonlinear.eps_max:g}$"), (2, "Unfolding"),
                 (EDGE_OUTWARD_CODE, "corner slips out first"))]
     handles += [Line2D([], [], label="linear: " + BOUNDARY_LABELS[n], **s) for n, s in BOUNDARY_STYLES.items()]
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.3, 1.0), fontsize=7, borderaxespad=0.0)
+    fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
     ax.set_xlim(linear.psi[0], linear.psi[-1])
     ax.set_ylim(linear.phi[0], linear.phi[-1])
     ax.set_xlabel(r"$\tilde\Psi=\Psi/\pi$")
@@ -145,10 +163,10 @@ def _draw_sim_points(ax, points, *, size: float = 34.0) -> None:
         chosen = [p for p in points if p.sim == mode]
         if not chosen:
             continue
-        filled = mode == "diverged"
-        ax.scatter([p.psi for p in chosen], [p.phi for p in chosen], s=size, marker=style["marker"],
-                   facecolors=style["color"] if filled else "none", edgecolors=style["color"], linewidths=1.4,
-                   label=f"simulation: {mode}", zorder=4)
+        # open symbols for the modes; "x" is a line marker, coloured by c (an edgecolor would be ignored, with a warning)
+        colours = dict(c=style["color"]) if mode == "diverged" else dict(facecolors="none", edgecolors=style["color"])
+        ax.scatter([p.psi for p in chosen], [p.phi for p in chosen], s=size, marker=style["marker"], linewidths=1.4,
+                   label=f"simulation: {mode}", zorder=4, **colours)
     wrong = [p for p in points if p.sim != p.linear]
     if wrong:
         ax.scatter([p.psi for p in wrong], [p.phi for p in wrong], s=size * 3.2, marker="o", facecolors="none",

@@ -19,11 +19,15 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
                        title: str = "") -> Figure:
     """F_y(ε) with × at each contact's first slip and the linear slope dashed (the paper's Fig. 2).
 
+    Every later slip is a tick on a rug along the bottom, in its contact's colour, so that
+    thirty events of a stick-slip run stay visible without hiding the curve.  The legend sits
+    below the axes, off the data.
+
     ``events`` are (eps, contact name, direction) tuples; ``elastica`` is the
     pinned elastica's (ε, F), ``quasistatic`` the quasi-static path with sliding contacts;
     ``band`` the (min, max) of F within each record interval, drawn where it is wider than the line.
     """
-    fig = Figure(figsize=(6.0, 4.2), layout="constrained")
+    fig = Figure(figsize=(6.0, 4.8), layout="constrained")
     ax = fig.add_subplot()
     if band is not None and len(eps):
         low, high = band
@@ -38,15 +42,7 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
     if linear_slope is not None:
         ax.plot(eps, linear_slope * np.asarray(eps), color="k", linestyle="--", linewidth=1.0,
                 label=f"linear theory, slope {linear_slope:.3g}")
-    seen = set()
-    for e, contact, direction, *censored in events:
-        if contact in seen:
-            continue
-        seen.add(contact)
-        colour = _CONTACT_COLOURS.get(contact) or _OTHER_COLOURS[(len(seen) - 1) % len(_OTHER_COLOURS)]
-        at = f"ε ≤ {e:.2f}" if censored and censored[0] else f"ε = {e:.3f}"
-        ax.plot(e, np.interp(e, eps, force), "x", color=colour, markersize=10, mew=2,
-                label=f"{contact} slips {direction} ({at})")
+    _draw_slips(ax, eps, force, events)
     ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
     ax.set_ylabel(r"$F_y R^2/B$")
     top = max(float(np.nanmax(force)) if len(force) else 1.0, 1e-9) * 1.15
@@ -55,9 +51,34 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
     if force_unit_N:
         right = ax.secondary_yaxis("right", functions=(lambda f: f * force_unit_N, lambda n: n / force_unit_N))
         right.set_ylabel(r"$F_y$ [N]")
-    ax.legend(fontsize=7, loc="upper left")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, fontsize=7, frameon=False)
     ax.set_title(title, fontsize=9)
     return fig
+
+
+def _contact_colour(contact: str, order: list[str]) -> str:
+    if contact in _CONTACT_COLOURS:
+        return _CONTACT_COLOURS[contact]
+    return _OTHER_COLOURS[order.index(contact) % len(_OTHER_COLOURS)]
+
+
+def _draw_slips(ax, eps, force, events) -> None:
+    """× at each contact's first slip (labelled); a rug tick at the bottom for every slip, first ones included."""
+    from matplotlib.transforms import blended_transform_factory
+
+    rug = blended_transform_factory(ax.transData, ax.transAxes)   # x in ε, y in axes fraction
+    order: list[str] = []
+    for e, contact, direction, *censored in events:
+        if contact not in order:
+            order.append(contact)
+            colour = _contact_colour(contact, order)
+            at = rf"$\varepsilon\leq{e:.2f}$" if censored and censored[0] else rf"$\varepsilon={e:.3f}$"
+            ax.plot(e, np.interp(e, eps, force), "x", color=colour, markersize=10, mew=2,
+                    label=f"first slip: {contact} {direction} ({at})")
+        ax.plot([e, e], [0.0, 0.035], color=_contact_colour(contact, order), linewidth=1.0, transform=rug,
+                solid_capstyle="butt")
+    if len(events) > len(order):
+        ax.plot([], [], color="0.3", linewidth=1.0, label=f"ticks: all {len(events)} slip events")
 
 
 def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title: str = "", count: int = 6) -> Figure:
@@ -70,7 +91,7 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
     from matplotlib.patches import Circle as CirclePatch
     from matplotlib.patches import Polygon, Rectangle
 
-    fig = Figure(figsize=(6.0, 4.6), layout="constrained")
+    fig = Figure(figsize=(6.4, 5.0), layout="constrained")
     ax = fig.add_subplot()
     picks = np.unique(np.linspace(0, len(eps) - 1, count).round().astype(int)) if len(eps) else []
     cmap = colormaps["viridis"]
@@ -82,9 +103,16 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
                 label=f"ε = {eps[k]:.3f}")
         for face in faces:
             ax.plot([-x_extent, x_extent], [face - eps[k]] * 2, color=colour, linewidth=0.8, linestyle="--")
+    pins = [p for p in scene.fixed if isinstance(p, Circle)]
+    for primitive in pins:
+        ax.add_patch(CirclePatch(primitive.centre, primitive.radius, color="0.3"))
+    if pins:   # a pin of r = 0.005 R is below a pixel: mark where it is, at a size one can see
+        ax.plot([p.centre[0] for p in pins], [p.centre[1] for p in pins], "o", markersize=5, color="k",
+                markerfacecolor="white", markeredgewidth=1.2, zorder=5,
+                label=f"corner pin (r = {pins[0].radius:g} R, marked enlarged)")
     for primitive in scene.fixed:
         if isinstance(primitive, Circle):
-            ax.add_patch(CirclePatch(primitive.centre, primitive.radius, color="0.3"))
+            continue
         elif isinstance(primitive, Slab):
             (x, y), (hx, hy) = primitive.centre, primitive.half_size
             ax.add_patch(Rectangle((x - hx, y - hy), 2 * hx, 2 * hy, color="0.3"))
@@ -95,8 +123,10 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
     ax.set_aspect("equal")
     ax.set_xlabel("x / R")
     ax.set_ylabel("y / R")
-    ax.set_title(title + "  (dashed: indenter face)", fontsize=9)
-    ax.legend(fontsize=7, loc="lower left")
+    ax.set_title(title, fontsize=9)
+    if faces:
+        ax.plot([], [], color="0.4", linewidth=0.8, linestyle="--", label="indenter face")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=7, frameon=False)
     return fig
 
 
@@ -106,8 +136,8 @@ def run_force_figure(result) -> Figure:
     path = result.theory.path
     events = [(e.eps, e.contact, e.direction, e.censored) for e in result.events]
     mode = result.mode.value if result.mode else None
-    title = (f"Φ/π = {p.opening.phi_over_pi:.3g}, Ψ/π = {p.opening.psi_over_pi:.3g}, "
-             f"μ_i = {p.friction.mu_i:g}, μ_e = {p.friction.mu_e:g}: {mode}")
+    title = (rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$, "
+             rf"$\mu_i={p.friction.mu_i:g}$, $\mu_e={p.friction.mu_e:g}$: {mode}")
     sliding = result.theory.quasistatic
     curve = result.curve
     band = (curve.force_min, curve.force_max) if curve.force_min is not None else None
@@ -121,5 +151,5 @@ def run_shapes_figure(result, scene: Scene) -> Figure:
     """One run's shapes over the obstacles of ``scene``."""
     p = result.params
     mode = result.mode.value if result.mode else None
-    title = f"Φ/π = {p.opening.phi_over_pi:.3g}, Ψ/π = {p.opening.psi_over_pi:.3g}: {mode}"
+    title = rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$: {mode}"
     return shapes_figure(result.curve.vertices, result.curve.eps, scene, title=title)

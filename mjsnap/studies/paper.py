@@ -122,7 +122,7 @@ def fig2_panels(runs: list[RunResult], points=tuple(zip(CANONICAL, ("folding", "
                           "elastica_slip": run.theory.elastica_slip, "events": events, "eps": eps, "force": force,
                           "quasistatic": quasistatic, "quasistatic_mode": _mode_text(run.theory.quasistatic_mode)})
         if curves:
-            panels.append({"title": f"paper: {name}, Ψ/π = {psi:g}, Φ/π = {phi:g}, μ_e = {mu_e:g}",
+            panels.append({"title": rf"{name}: $\Psi/\pi={psi:g}$, $\Phi/\pi={phi:g}$, $\mu_e={mu_e:g}$",
                            "slope": slope, "elastica": (path.eps, path.force), "curves": curves})
     return panels, table
 
@@ -232,15 +232,15 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
                                and all(v is not None and abs(v) < 0.05 for v in late))))
     base = comparisons.get((BASE_MU, BASE_MU))
     if base is not None:
-        far = base.agreement["linear"]["away from boundaries"]
+        far = base.agreement["linear"]["away_from_boundaries"]
         every = base.agreement["linear"]["all"]
         found.append(("Fig. 3a: simulations agree with the linear theory except near the phase boundaries.",
                       f"agreement {every.text()} overall, {far.text()} farther than {base.near:g} from a boundary; "
                       f"extended rule (corner slip out of the hole as its own outcome): "
-                      f"{base.agreement['linear_extended']['away from boundaries'].text()} away from boundaries; "
+                      f"{base.agreement['linear_extended']['away_from_boundaries'].text()} away from boundaries; "
                       f"under the paper's observable (the simulation classified by its tips, corner slides out of "
                       f"the hole set aside): {base.agreement['observable']['all'].text()} overall, "
-                      f"{base.agreement['observable']['away from boundaries'].text()} away from boundaries",
+                      f"{base.agreement['observable']['away_from_boundaries'].text()} away from boundaries",
                       _verdict(far.fraction is not None and far.fraction >= 0.9)))
         large_psi = [p for p in base.points if p.psi >= 0.3]
         if large_psi:
@@ -311,7 +311,7 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
                               ("quasistatic", "quasi-static path"), ("observable", "paper's rule, seen by the tips"),
                               ("elastica", "elastica")):
             a = comparison.agreement[name]
-            lines.append(f"- simulation vs {heading}: {a['all'].text()} agree; {a['away from boundaries'].text()} "
+            lines.append(f"- simulation vs {heading}: {a['all'].text()} agree; {a['away_from_boundaries'].text()} "
                          f"farther than {comparison.near:g} from a linear boundary")
         lines += ["", "Simulation (rows) against the paper's rule (columns):", "", "```"]
         lines += format_confusion_rows(comparison.linear)
@@ -334,6 +334,11 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
     return "\n".join(lines)
 
 
+def _save(folder: Path, stem: str, fig) -> list[Path]:
+    """PNG to look at, PDF (vector) for a paper."""
+    return [save_figure(folder / f"{stem}.{ext}", fig) for ext in ("png", "pdf")]
+
+
 def write_paper(plan: PaperPlan, folder: Path, run: Callable[[SweepGrid, str], None]) -> list[Path]:
     """Run every grid (``run`` does it, e.g. a sweep into folder/paper.db), then write figures and report."""
     for label, grid in plan.grids():
@@ -347,16 +352,16 @@ def write_paper(plan: PaperPlan, folder: Path, run: Callable[[SweepGrid, str], N
     panels, table = fig2_panels(runs)
     caption_panels, caption_table = fig2_panels(runs, CAPTION_POINTS)
     table += caption_table
-    written = [save_figure(folder / "fig2_force_curves.png", plots.friction_force_figure(panels)),
-               save_figure(folder / "fig2_caption_point.png", plots.friction_force_figure(caption_panels))]
+    written = [*_save(folder, "fig2_force_curves", plots.friction_force_figure(panels)),
+               *_save(folder, "fig2_caption_point", plots.friction_force_figure(caption_panels))]
     if (BASE_MU, BASE_MU) in comparisons:
-        written.append(save_figure(folder / "fig3a_phase_sim.png", plots.sim_phase_figure(
-            _sim_panels(comparisons, [(BASE_MU, BASE_MU)]), title="Fig. 3a: simulations (symbols) over the linear theory")))
+        written += _save(folder, "fig3a_phase_sim", plots.sim_phase_figure(
+            _sim_panels(comparisons, [(BASE_MU, BASE_MU)]), title="Fig. 3a: simulations (symbols) over the linear theory"))
     fine_psi, fine_phi = np.linspace(*PAPER_PSI_RANGE, 60), np.linspace(*PAPER_PHI_RANGE, 60)
-    written.append(save_figure(folder / "fig4ab_ratio_surfaces.png",
-                               plots.ratio_surfaces_figure(linear_phase_map(fine_psi, fine_phi, BASE_MU, BASE_MU))))
-    written.append(save_figure(folder / "fig4cde_friction_sim.png", plots.sim_phase_figure(
-        _sim_panels(comparisons, FIG4_FRICTIONS), title="Fig. 4c-e: simulations over the linear theory")))
+    written += _save(folder, "fig4ab_ratio_surfaces",
+                     plots.ratio_surfaces_figure(linear_phase_map(fine_psi, fine_phi, BASE_MU, BASE_MU)))
+    written += _save(folder, "fig4cde_friction_sim", plots.sim_phase_figure(
+        _sim_panels(comparisons, FIG4_FRICTIONS), title="Fig. 4c-e: simulations over the linear theory"))
     pinning = []
     for mu_i, mu_e in FIG4_FRICTIONS:
         if (mu_i, mu_e) in comparisons:

@@ -8,6 +8,7 @@ and at every ``record_spacing`` in ε a sample is recorded.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from typing import Callable
@@ -21,6 +22,7 @@ from ..recording import CurveRecorder, EngineRun, Frame, LoadCell, RunStatus
 from .build import MOVING_BODY, build_mjcf
 from .contacts import ContactIndex, ContactSnapshot, measure
 from .layout import ModelLayout
+from .messages import caught_warnings
 
 #: Steps between contact checks (friction switching and slip detection).
 CONTROL_INTERVAL = 10
@@ -98,7 +100,17 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     ``progress`` is called with the current ε at each record; ``on_frame`` with a
     Frame every ``frame_interval`` of simulated time (at the first control step
     after it).  Divergence and snapping in end the run early with a status; they never raise.
+    MuJoCo's own warnings end up in the run's message, not on the terminal.
     """
+    with caught_warnings() as caught:
+        run = _simulate(params, progress, on_frame, frame_interval)
+    if caught:
+        run = dataclasses.replace(run, message=f"{run.message}; MuJoCo: {caught[0]}"
+                                  + (f" (and {len(caught) - 1} more)" if len(caught) > 1 else ""))
+    return run
+
+
+def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> EngineRun:
     started = time.perf_counter()
     num, load = params.numerics, params.loading
     m = _Model(params)
@@ -118,6 +130,8 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
     # halfway through the strip means the contact solver has lost the shell.
     penetration_limit = PENETRATION_FRACTION * layout.capsule_radius
+    # the scenario's μ per slot: MuJoCo stores μ = 0 as its floor 1e-5, which is no cone to measure against
+    declared_mu = np.array([params.friction.static(role) for role in index.roles])
 
     step = 0
     while True:
@@ -142,13 +156,16 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
                                snapshot.normal, snapshot.tangent, slipping.copy()))
         if due:
             next_record += num.record_spacing
-            safe_normal = np.where(snapshot.active, snapshot.normal_force, np.nan)
+            # F_t/(μ F_n) where it means something: a contact that touches, with a cone (μ > 0); else NaN.
+            cone = declared_mu * snapshot.normal_force
+            defined = snapshot.active & (cone > 0)
+            ratio = np.divide(snapshot.tangential_force, cone, out=np.full(cone.shape, np.nan), where=defined)
             recorder.add(
                 eps=eps, time=data.time, force=np.nan, force_min=np.nan, force_max=np.nan,   # the load cell fills these
                 tip_left=vertices[0], tip_right=vertices[-1], vertices=vertices,
                 active=snapshot.active, position=snapshot.position, arclength=snapshot.arclength,
                 normal_force=snapshot.normal_force, tangential_force=snapshot.tangential_force,
-                ratio=snapshot.tangential_force / (index.static_mu * safe_normal),
+                ratio=ratio,
                 tangential_velocity=snapshot.tangential_velocity, slipping=slipping,
             )
             if progress is not None:
