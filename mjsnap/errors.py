@@ -28,3 +28,9 @@ class OutsidePaperRangeWarning(UserWarning):
 
 class Interrupted(Exception):
     """Long work stopped gracefully (Ctrl-C); finished results are saved and the message says how to resume."""
+
+
+class OutputError(Exception):
+    """A result could not be written (full disk, file size limit, ...): one line saying what and why.
+
+    Nothing already computed and saved elsewhere is lost; the message says what was kept."""

@@ -1,8 +1,10 @@
 """Bad input, across every subcommand: exit 2, one line naming the parameter, the value and what is
 allowed, no traceback, nothing written.  Then a fuzz test of the validation behind it."""
 
+import contextlib
 import io
 import math
+import shutil
 import sqlite3
 import subprocess
 import sys
@@ -102,7 +104,63 @@ BAD = [
     (["inspect", "{tmp}/truncated.mcap"], "mcap", "truncated.mcap"),
     (["inspect", "{tmp}/missing.mcap"], "mcap", "missing.mcap"),
     (["paper", "--out", "{tmp}/p", "--jobs", "0"], "jobs", "0"),
+    # issue 15: outputs that are inputs, folders, or empty names
+    (["export", "{db}", "--csv", "{db}"], "csv", "valid.db"),
+    (["export", "{db}", "--csv", "{tmp}/p.csv", "--curves", "{db}"], "curves", "valid.db"),
+    (["inspect", "{tmp}/run/run.mcap", "--csv", "{tmp}/run/run.mcap"], "csv", "run.mcap"),
+    (["export", "{db}", "--csv", "{tmp}"], "csv", "{tmp}"),
+    (["export", "{db}", "--csv", "{tmp}/p.csv", "--curves", "{tmp}"], "curves", "{tmp}"),
+    (["inspect", "{tmp}/run/run.mcap", "--csv", "{tmp}"], "csv", "{tmp}"),
+    (["model", *GEOMETRY, "-o", "{tmp}"], "output", "{tmp}"),
+    (["layout", "-o", "{tmp}"], "output", "{tmp}"),
+    (["run", *GEOMETRY, "--out", ""], "out", "''"),
+    (["figures", "--out", " ", "--no-elastica"], "out", "' '"),
+    (["paper", "--out", "", "--quick"], "out", "''"),
+    (["compare", "{db}", "--out", ""], "out", "''"),
+    (["export", "{db}", "--csv", ""], "csv", "''"),
+    (["sweep", *GRID, "--db", "{tmp}/new.db", "--mcap", ""], "mcap", "''"),
+    # issue 15: values that passed validation and then crashed
+    (["run", *GEOMETRY, "--segments", "900", "--out", "{tmp}/out"], "segments", "900"),
+    (["run", *GEOMETRY, "--segments", "1000", "--out", "{tmp}/out"], "segments", "1000"),
+    (["run", *GEOMETRY, "--thickness-mm", "1e-6", "--out", "{tmp}/out"], "thickness", "1e-09"),
+    (["run", *GEOMETRY, "--mu-e", "1e308", "--out", "{tmp}/out"], "mu_e", "1e+308"),
+    (["run", *GEOMETRY, "--mu-i", "1e200", "--out", "{tmp}/out"], "mu_i", "1e+200"),
+    (["sweep", *GRID, "--mu-e", "1e308", "--db", "{tmp}/new.db"], "mu_e", "1e+308"),
+    (["run", *GEOMETRY, "--youngs-gpa", "1e300", "--out", "{tmp}/out"], "youngs_gpa", "1e+300"),
+    (["run", "--phi", "0.75", "--psi", "0.749", "--eps-max", "0.001", "--out", "{tmp}/out"], "psi", "0.749"),
+    (["sweep", "--phi", "0.55:0.9:10000000", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "10000000"),
+    (["sweep", "--phi", "0.55:0.9:1000000000000", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "1000000000000"),
+    (["sweep", "--phi", "0.55:0.9:1000", "--psi", "0.1:0.3:1000", "--db", "{tmp}/new.db"], "grid", "1000000 points"),
+    (["sweep", *GRID, "--db", "/dev/full"], "db", "not a regular file"),
+    (["sweep", *GRID, "--executor", "dask", "--scheduler", "not-an-address", "--db", "{tmp}/new.db"], "scheduler",
+     "not-an-address"),
+    (["sweep", *GRID, "--executor", "dask", "--scheduler", "tcp://127.0.0.1:1", "--db", "{tmp}/new.db"], "scheduler",
+     "Connection refused"),
+    # issue 15: damaged databases (made by ``fixtures``): one line naming what is wrong and what is readable
+    (["export", "{tmp}/damaged_column.db", "--csv", "{tmp}/p.csv"], "db", "lacks column reason"),
+    (["compare", "{tmp}/damaged_table.db"], "db", "no table curves"),
+    (["sweep", *GRID, "--db", "{tmp}/damaged_table.db"], "db", "no table curves"),
+    (["export", "{tmp}/damaged_options.db", "--csv", "{tmp}/p.csv"], "db", "0 of 1 points are readable"),
+    (["compare", "{tmp}/damaged_phi.db"], "db", "phi is str"),
+    (["compare", "{tmp}/damaged_blob.db"], "db", "phi is bytes"),
+    (["export", "{tmp}/damaged_mode.db", "--csv", "{tmp}/p.csv"], "db", "unknown mode 'wobbling'"),
+    (["export", "{tmp}/damaged_events.db", "--csv", "{tmp}/p.csv"], "db", "slip_events is not valid JSON"),
+    (["sweep", *GRID, "--db", "{tmp}/damaged_summary.db"], "db", "summary cannot be read"),
+    (["compare", "{tmp}/damaged_options_empty.db"], "db", "options lack numerics"),
 ]
+
+#: A damaged copy of the valid database per case: (file name, the SQL that damages it).
+DAMAGE = {
+    "damaged_column.db": "ALTER TABLE points DROP COLUMN reason",
+    "damaged_table.db": "ALTER TABLE curves RENAME TO curves_old",
+    "damaged_options.db": "UPDATE option_sets SET options = '{not json'",
+    "damaged_options_empty.db": "UPDATE option_sets SET options = '{}'",
+    "damaged_phi.db": "UPDATE points SET phi = 'abc'",
+    "damaged_blob.db": "UPDATE points SET phi = x'0102'",
+    "damaged_mode.db": "UPDATE points SET mode = 'wobbling'",
+    "damaged_events.db": "UPDATE points SET slip_events = '[oops'",
+    "damaged_summary.db": "UPDATE points SET summary = '{}'",
+}
 
 
 @pytest.fixture(scope="module")
@@ -124,6 +182,11 @@ def fixtures(tmp_path_factory):
     assert run.returncode == 0, run.stderr
     data = (root / "run" / "run.mcap").read_bytes()
     (root / "truncated.mcap").write_bytes(data[: len(data) // 2])
+    for name, damage in DAMAGE.items():
+        shutil.copy(root / "valid.db", root / name)
+        with contextlib.closing(sqlite3.connect(root / name)) as connection:
+            connection.execute(damage)
+            connection.commit()
     return root
 
 

@@ -89,8 +89,8 @@ class _StopAfter:
     def __init__(self, count: int) -> None:
         self.inner, self.count = InProcess(), count
 
-    def results(self, run, tasks):
-        for k, result in enumerate(self.inner.results(run, tasks)):
+    def results(self, run, tasks, lost=None):
+        for k, result in enumerate(self.inner.results(run, tasks, lost)):
             yield result
             if k + 1 == self.count:
                 raise KeyboardInterrupt

@@ -9,14 +9,18 @@ from __future__ import annotations
 import concurrent.futures as cf
 import multiprocessing
 import signal
+from concurrent.futures.process import BrokenProcessPool
 from typing import Iterator, Protocol
 
 
 class Executor(Protocol):
     """Runs ``run(task)`` for each task and yields the results as they finish; ``drain`` after a KeyboardInterrupt
-    stops what has not started and yields what finishes of what had."""
+    stops what has not started and yields what finishes of what had.
 
-    def results(self, run, tasks: tuple) -> Iterator: ...
+    ``lost(task, why)`` makes the result of a task whose worker process died under it (killed, out of
+    memory, a crash in C): the sweep records it as failed and goes on."""
+
+    def results(self, run, tasks: tuple, lost) -> Iterator: ...
     def drain(self) -> Iterator: ...
     def close(self) -> None: ...
 
@@ -24,7 +28,7 @@ class Executor(Protocol):
 class InProcess:
     """``--jobs 1``: no worker processes at all."""
 
-    def results(self, run, tasks):
+    def results(self, run, tasks, lost=None):
         for task in tasks:
             yield run(task)
 
@@ -35,26 +39,111 @@ class InProcess:
         pass
 
 
-def _ignore_sigint() -> None:
-    # Ctrl-C reaches the whole process group; the coordinator alone handles it, so
-    # running points finish and are committed instead of dying mid-run.
+#: How often a worker checks that the process that started it is still there.
+PARENT_CHECK_S = 0.5
+
+
+def _init_worker(parent: int) -> None:
+    """A pool worker ignores Ctrl-C and ends when the coordinator does.
+
+    Ctrl-C reaches the whole process group; the coordinator alone handles it, so running points
+    finish and are committed instead of dying mid-run.  If the coordinator is killed (even with
+    SIGKILL), its workers must not live on holding the caller's terminal or pipe open: on Linux
+    the kernel sends them SIGTERM (PR_SET_PDEATHSIG), and everywhere a watchdog thread sees the
+    parent change and exits.
+    """
+    import os
+    import sys
+    import threading
+    import time
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM))
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_CHECK_S)
+        os._exit(1)
+
+    if os.getppid() != parent:   # already gone before the watchdog could start
+        os._exit(1)
+    threading.Thread(target=watch, name="mjsnap-parent-watchdog", daemon=True).start()
+
+
+def _exit_text(code: int | None) -> str:
+    if code is None:
+        return "the worker process died"
+    if code < 0:
+        try:
+            return f"the worker process was killed by {signal.Signals(-code).name}"
+        except ValueError:
+            return f"the worker process was killed by signal {-code}"
+    return f"the worker process exited with status {code}"
 
 
 class LocalPool:
-    """A pool of ``jobs`` worker processes (started with spawn: no state inherited, on any OS)."""
+    """A pool of ``jobs`` worker processes (started with spawn: no state inherited, on any OS).
+
+    A worker that dies breaks a ``ProcessPoolExecutor`` and every point in flight with it.  The
+    pool is then started again and those points are run again one at a time: one whose worker
+    dies again is the cause, and comes back as ``lost`` (with how the worker died); the others
+    complete.  A one-off kill loses nothing; a point that kills its worker is recorded as failed.
+    """
 
     def __init__(self, jobs: int) -> None:
-        self.pool = cf.ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("spawn"),
-                                           initializer=_ignore_sigint)
+        self.jobs = jobs
+        self.pool = self._start(jobs)
         self.futures: list[cf.Future] = []
         self.yielded: set[cf.Future] = set()
 
-    def results(self, run, tasks):
-        self.futures = [self.pool.submit(run, task) for task in tasks]
-        for future in cf.as_completed(self.futures):
-            self.yielded.add(future)
-            yield future.result()
+    @staticmethod
+    def _start(workers: int) -> cf.ProcessPoolExecutor:
+        import os
+
+        return cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                                      initializer=_init_worker, initargs=(os.getpid(),))
+
+    def _restart(self, workers: int) -> None:
+        self.pool.shutdown(wait=True, cancel_futures=True)
+        self.pool = self._start(workers)
+
+    def results(self, run, tasks, lost=None):
+        submitted = {self.pool.submit(run, task): task for task in tasks}
+        self.futures = list(submitted)
+        broken = False
+        try:
+            for future in cf.as_completed(self.futures):
+                result = future.result()   # raises for every point in flight once a worker has died
+                self.yielded.add(future)
+                yield result
+        except BrokenProcessPool:
+            broken = True
+        if broken:
+            in_flight = [task for future, task in submitted.items() if future not in self.yielded]
+            self._restart(1)
+            for task in in_flight:
+                yield self._alone(run, task, lost)
+            self._restart(self.jobs)
+
+    def _alone(self, run, task, lost):
+        """Run one task on a pool of its own; a worker that dies now died of this task."""
+        future = self.pool.submit(run, task)
+        self.futures, self.yielded = [future], set()
+        try:
+            result = future.result()
+        except BrokenProcessPool:
+            codes = [p.exitcode for p in list(getattr(self.pool, "_processes", {}).values())]
+            self._restart(1)
+            why = _exit_text(next((c for c in codes if c), None)) + " while running this point (twice)"
+            if lost is None:
+                raise
+            return lost(task, why)
+        self.yielded.add(future)
+        return result
 
     def drain(self):
         for future in self.futures:
@@ -62,10 +151,42 @@ class LocalPool:
         for future in self.futures:
             if future not in self.yielded and not future.cancelled():
                 self.yielded.add(future)
-                yield future.result()
+                try:
+                    yield future.result()
+                except BrokenProcessPool:   # a worker died during the drain: its point stays to run next time
+                    return
 
     def close(self) -> None:
         self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+#: How long a sweep waits for a Dask scheduler to answer before it gives up (exit 2, nothing written).
+SCHEDULER_TIMEOUT_S = 10.0
+_SCHEMES = ("tcp", "tls")
+
+
+def check_scheduler(address: str, timeout: float = SCHEDULER_TIMEOUT_S) -> None:
+    """Refuse, before any file is made, an address that is malformed or where no scheduler answers."""
+    import socket
+    from urllib.parse import urlsplit
+
+    from ..errors import InputError
+
+    allowed = "a Dask scheduler address such as tcp://host:8786"
+    text = address if "://" in address else f"tcp://{address}"
+    try:
+        parts = urlsplit(text)
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        raise InputError("scheduler", address, allowed) from None
+    if parts.scheme not in _SCHEMES or not host or port is None or parts.path not in ("", "/"):
+        raise InputError("scheduler", address, allowed + f" ({'/'.join(_SCHEMES)}, a host and a port)")
+    try:
+        socket.create_connection((host, port), timeout=timeout).close()
+    except OSError as error:
+        reason = "no answer" if isinstance(error, TimeoutError) else (error.strerror or str(error))
+        raise InputError("scheduler", address, f"{allowed} where a scheduler answers (tried for {timeout:g} s: "
+                                               f"{reason})") from None
 
 
 class DaskCluster:
@@ -76,31 +197,61 @@ class DaskCluster:
 
         self.cluster = None
         if scheduler is None:
-            self.cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True, dashboard_address=None)
+            # The workers start with Ctrl-C ignored (inherited): the coordinator alone handles it, so running
+            # points finish, and no worker prints its own traceback.
+            previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+            try:
+                self.cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                                            dashboard_address=None)
+            finally:
+                signal.signal(signal.SIGINT, previous)
             scheduler = self.cluster.scheduler_address
-        self.client = Client(scheduler, timeout="20s")
+        try:
+            self.client = Client(scheduler, timeout=f"{SCHEDULER_TIMEOUT_S:g}s")
+        except Exception as error:  # noqa: BLE001 - whatever answered there, it is not a scheduler we can use
+            if self.cluster is not None:
+                self.cluster.close()
+            from ..errors import InputError
+
+            raise InputError("scheduler", scheduler, f"a Dask scheduler that answers its protocol within "
+                                                     f"{SCHEDULER_TIMEOUT_S:g} s (here: {type(error).__name__})") from None
         self.futures = []
         self.yielded: set[str] = set()
 
-    def results(self, run, tasks):
+    def results(self, run, tasks, lost=None):
         from dask.distributed import as_completed
+        from distributed.scheduler import KilledWorker
 
         # pure=False: a task's identity is its key in our database, not dask's hash of the arguments.
         self.futures = self.client.map(run, tasks, pure=False)
+        task_of = {future.key: task for future, task in zip(self.futures, tasks)}
         for future in as_completed(self.futures):
             self.yielded.add(future.key)
-            yield future.result()
+            try:
+                yield future.result()
+            except KilledWorker as killed:   # the scheduler gave up on it after its workers died
+                if lost is None:
+                    raise
+                yield lost(task_of[future.key], f"its Dask workers died while running it ({killed})")
 
     def drain(self):
+        """Cancel what no worker has started; let what is running finish (as the local pool does)."""
         pending = [f for f in self.futures if f.key not in self.yielded]
+        running = {key for keys in self.client.processing().values() for key in keys}
         for future in pending:
-            if not future.done():
+            if not future.done() and future.key not in running:
                 future.cancel()
         for future in pending:
-            if future.status == "finished":
-                yield future.result()
+            if future.key in running or future.done():
+                try:
+                    yield future.result()
+                except Exception:  # noqa: BLE001 - cancelled or lost meanwhile: it stays to run next time
+                    continue
 
     def close(self) -> None:
+        if getattr(self, "closed", False):
+            return
+        self.closed = True
         self.client.close()
         if self.cluster is not None:
             self.cluster.close()

@@ -19,6 +19,9 @@ from ..errors import InputError
 from ..params import RunParams
 from ..scenario import Friction, Opening
 
+#: The most points a sweep takes.  At about 1.5 s a run on 2 cores that is a day of computing; a bigger grid
+#: is almost surely a typo (planning 1e7 points took 90 s and 2.9 GB before any run), and it can be split.
+MAX_POINTS = 100_000
 _SPEC_HELP = "START:STOP:COUNT with START < STOP and an integer COUNT >= 1, or a comma list of numbers"
 
 
@@ -28,11 +31,18 @@ def parse_axis(text: str, parameter: str) -> tuple[float, ...]:
     try:
         if ":" in text:
             start, stop, count = text.split(":")
-            values = _linspace(float(start), float(stop), int(count))
+            start, stop, count = float(start), float(stop), int(count)
         else:
             values = tuple(float(item) for item in text.split(","))
     except ValueError:
         raise InputError(parameter, text, _SPEC_HELP) from None
+    if ":" in text:
+        if count > MAX_POINTS:   # counted before anything is built
+            raise InputError(parameter, text, f"COUNT <= {MAX_POINTS} (a sweep takes at most {MAX_POINTS} points)")
+        try:
+            values = _linspace(start, stop, count)
+        except ValueError:
+            raise InputError(parameter, text, _SPEC_HELP) from None
     if not values or not all(math.isfinite(v) for v in values):
         raise InputError(parameter, text, _SPEC_HELP + ", all finite")
     return tuple(dict.fromkeys(values))  # a repeated value is one point
@@ -58,6 +68,11 @@ class SweepGrid:
     template: RunParams
 
     def __post_init__(self) -> None:
+        count = len(self.phi) * len(self.psi) * len(self.mu_i) * len(self.mu_e)
+        if count > MAX_POINTS:
+            raise InputError("grid", f"{len(self.phi)} x {len(self.psi)} x {len(self.mu_i)} x {len(self.mu_e)} = {count} "
+                             "points", f"at most {MAX_POINTS} points in one sweep (split it into several databases, "
+                                      "or use fewer values per axis)")
         for value in self.phi:
             if not 0.0 < value < 1.0:
                 raise InputError("phi", value, "0 < phi < 1 (Φ/π; the shell must be an open arc)")

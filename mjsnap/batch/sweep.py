@@ -13,16 +13,17 @@ the steps in C gained nothing (benchmarks/bench_batch.py): the step itself domin
 from __future__ import annotations
 
 import datetime as _dt
+import sqlite3
 import traceback
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Iterable
 
-from ..errors import InputError
+from ..errors import InputError, OutputError
 from ..io.versions import versions
 from ..params import RunParams
-from .executors import Executor, InProcess, make_executor
+from .executors import Executor, InProcess, make_executor  # noqa: F401 - InProcess is re-exported for callers
 from .grid import SweepGrid, options_id, options_record, point_key
 
 
@@ -54,6 +55,11 @@ def label(params: RunParams) -> str:
 
 def _now() -> str:
     return _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def _lost(task: PointTask, why: str) -> PointFailure:
+    """The result of a point whose worker process died under it."""
+    return PointFailure(task.key, label(task.params), why)
 
 
 def run_point(task: PointTask) -> dict | PointFailure:
@@ -109,6 +115,17 @@ def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[s
     return SweepPlan(tuple(tasks), finished, skipped, sets)
 
 
+#: Wall time of one simulated step with its share of the control loop, and the fixed cost of a run (model,
+#: theory, files), measured on the project's 2-core VM (bench_run.py): an estimate, shown before a sweep starts.
+SECONDS_PER_STEP, SECONDS_PER_RUN = 1.9e-4, 0.6
+
+
+def estimated_seconds(tasks: tuple[PointTask, ...], jobs: int) -> float:
+    """About how long the tasks take on ``jobs`` workers."""
+    steps = sum(t.params.loading.time_to(t.params.loading.eps_max) / t.params.numerics.timestep for t in tasks)
+    return (steps * SECONDS_PER_STEP + len(tasks) * SECONDS_PER_RUN) / max(1, min(jobs, len(tasks) or 1))
+
+
 # ----------------------------------------------------------------------------- the sweep
 
 @dataclass(frozen=True)
@@ -134,13 +151,17 @@ def run_sweep(writer, sweep: SweepPlan, executor: Executor,
         if isinstance(result, PointFailure):
             failures.append(result)
         else:
-            writer.add_point(result)
+            try:
+                writer.add_point(result)
+            except sqlite3.Error as error:   # a full disk, a quota: what is committed stays; say so and stop
+                raise OutputError(f"{sweep.finished + ran} points saved in {writer.path}; the next could not be "
+                                  f"({error}): free space and run the same command again") from None
             ran += 1
         on_point(result)
 
     try:
         try:
-            for result in executor.results(run_point, sweep.tasks):
+            for result in executor.results(run_point, sweep.tasks, lost=_lost):
                 commit(result)
         except KeyboardInterrupt:
             interrupted = True
@@ -149,6 +170,16 @@ def run_sweep(writer, sweep: SweepPlan, executor: Executor,
     finally:
         executor.close()
     return SweepOutcome(ran, tuple(failures), interrupted)
+
+
+def _remove_partial_mcaps(tasks: tuple[PointTask, ...]) -> None:
+    """A killed run of one of these points may have left ``.NAME.*.part``; they are this sweep's (it holds the
+    database's lock, and the names carry the points' keys), so they go."""
+    for task in tasks:
+        if task.mcap_path is not None:
+            target = Path(task.mcap_path)
+            for leftover in target.parent.glob(f".{target.name}.*.part"):
+                leftover.unlink(missing_ok=True)
 
 
 @dataclass(frozen=True)
@@ -165,7 +196,7 @@ class SweepReport:
 
 
 def execute_sweep(grid: SweepGrid, db: Path, *, jobs: int, executor: str = "local", scheduler: str | None = None,
-                  mcap: Path | None = None, frame_interval: float = 0.1,
+                  mcap: str | Path | None = None, frame_interval: float = 0.1,
                   on_point: Callable[[dict | PointFailure], None] = lambda _: None,
                   on_plan: Callable[[SweepPlan], None] = lambda _: None) -> SweepReport:
     """Plan, run and commit a sweep of ``grid`` into ``db`` (resumed if it exists).
@@ -180,7 +211,7 @@ def execute_sweep(grid: SweepGrid, db: Path, *, jobs: int, executor: str = "loca
     if not runs:
         raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
                          "at least one point with psi < phi and eps_max below its tip height")
-    check_target(db)   # every refusal comes before the first file is made
+    finished = check_target(db)   # every refusal comes before the first file is made
     mcap_folder = writable_folder(mcap, "mcap") if mcap is not None else None
     modes: Counter = Counter()
 
@@ -189,12 +220,19 @@ def execute_sweep(grid: SweepGrid, db: Path, *, jobs: int, executor: str = "loca
             modes[result["mode"] or "diverged"] += 1
         on_point(result)
 
-    with SweepWriter(db) as writer:
-        sweep = plan(runs, writer.finished_keys(), skipped=skipped, mcap_folder=mcap_folder,
-                     frame_interval=frame_interval)
+    sweep = plan(runs, finished, skipped=skipped, mcap_folder=mcap_folder, frame_interval=frame_interval)
+    if not sweep.tasks:   # nothing left to run: the database is not even opened for writing
         on_plan(sweep)
-        # No more workers than points; nothing left to run needs no workers at all.
-        runner = (make_executor(executor, jobs=min(jobs, len(sweep.tasks)), scheduler=scheduler)
-                  if sweep.tasks else InProcess())
-        outcome = run_sweep(writer, sweep, runner, counted)
+        return SweepReport(sweep, SweepOutcome(0, (), False), {})
+    # The executor before the database: a scheduler that does not answer leaves no file behind.
+    runner = make_executor(executor, jobs=min(jobs, len(sweep.tasks)), scheduler=scheduler)
+    try:
+        with SweepWriter(db) as writer:
+            sweep = plan(runs, writer.finished_keys(), skipped=skipped, mcap_folder=mcap_folder,
+                         frame_interval=frame_interval)
+            on_plan(sweep)
+            _remove_partial_mcaps(sweep.tasks)
+            outcome = run_sweep(writer, sweep, runner, counted)
+    finally:
+        runner.close()
     return SweepReport(sweep, outcome, dict(modes))

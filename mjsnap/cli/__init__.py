@@ -7,12 +7,13 @@ command validates through the library's constructors, so a value is checked once
 from __future__ import annotations
 
 import io
+import sqlite3
 import sys
 import warnings
 from typing import Sequence, TextIO
 
 from .._version import __version__
-from ..errors import InputError, Interrupted
+from ..errors import InputError, Interrupted, OutputError
 from . import paper_command, run_commands, sweep_commands, theory_commands
 from .args import Parser
 
@@ -30,6 +31,11 @@ def build_parser() -> Parser:
 
 def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
     print(f"mjsnap: warning: {message}", file=sys.stderr)
+
+
+def _os_error_text(error: OSError) -> str:
+    where = f" ({error.filename})" if error.filename else ""
+    return f"could not write{where}: {error.strerror or error}; nothing was left half-written"
 
 
 def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
@@ -54,6 +60,15 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
         except InputError as error:
             print(f"mjsnap {args.command}: error: {error}", file=sys.stderr)
             return 2
+        except OutputError as error:
+            print(f"mjsnap {args.command}: error: {error}", file=sys.stderr)
+            return 1
+        except sqlite3.DatabaseError as error:   # past the checks at open (a page damaged after them)
+            print(f"mjsnap {args.command}: error: damaged database: {error}", file=sys.stderr)
+            return 2
+        except OSError as error:   # a write the system refused (full disk, file size limit, ...): the cause, in one line
+            print(f"mjsnap {args.command}: error: {_os_error_text(error)}", file=sys.stderr)
+            return 1
         except KeyboardInterrupt:
             print("mjsnap: interrupted", file=sys.stderr)
             return 130

@@ -148,8 +148,14 @@ def opening(args: argparse.Namespace):
 def material(args: argparse.Namespace):
     from ..scenario import Material
 
-    return Material(youngs_modulus=args.youngs_gpa * 1e9, thickness=args.thickness_mm * 1e-3,
-                    width=args.width_mm * 1e-3, radius=args.radius_mm * 1e-3)
+    si = {}
+    for option, name, scale in (("youngs_gpa", "youngs_modulus", 1e9), ("thickness_mm", "thickness", 1e-3),
+                                ("width_mm", "width", 1e-3), ("radius_mm", "radius", 1e-3)):
+        value = getattr(args, option)
+        if not (math.isfinite(value) and value > 0 and math.isfinite(value * scale) and value * scale > 0):
+            raise InputError(option, value, f"{option} > 0, finite in SI units")
+        si[name] = value * scale
+    return Material(**si)
 
 
 def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | None = None):
@@ -207,12 +213,3 @@ def progress_bar(total: float, label: str, show: bool, unit: str = "ε"):
         return bar, update
     bar = tqdm(total=total, desc=label, unit=unit, file=sys.stderr, disable=quiet or total == 0, smoothing=0.1)
     return bar, bar.update
-
-
-def check_parent(target, parameter: str) -> None:
-    from pathlib import Path
-
-    from ..io.files import writable_folder
-
-    target = Path(target)
-    writable_folder(target.parent if target.parent != Path("") else Path("."), parameter)

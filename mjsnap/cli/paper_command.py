@@ -22,7 +22,8 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
     paper_plan = PaperPlan.quick() if args.quick else PaperPlan.default()
 
     def run(grid, label: str):
-        outcome = run_with_bar(grid, folder / "paper.db", jobs=args.jobs, show=a.show_progress(args), label=label).outcome
+        outcome = run_with_bar(grid, folder / "paper.db", jobs=args.jobs, show=a.show_progress(args), quiet=args.quiet,
+                               label=label).outcome
         if outcome.interrupted:
             raise Interrupted(f"interrupted: finished points are in {folder / 'paper.db'}; "
                                    "run the same command again to resume")

@@ -13,11 +13,10 @@ from . import args as a
 
 def cmd_model(args: argparse.Namespace, out: TextIO) -> int:
     from ..engines.mujoco.build import build_mjcf
-    from ..io.files import write_text
+    from ..io.files import output_file, write_text
 
     params = a.run_params(args)
-    target = Path(args.output)
-    a.check_parent(target, "output")
+    target = output_file(args.output, "output")
     xml = build_mjcf(params)
     write_text(target, xml)
     a.report_written(args, [target], out, segments=params.numerics.segments, bytes=len(xml.encode()))
@@ -26,28 +25,29 @@ def cmd_model(args: argparse.Namespace, out: TextIO) -> int:
 
 def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.files import writable_folder
-    from ..io.runfolder import RunFolder
+    from ..io.runfolder import RunFolder, StagedFolder
     from ..pipeline import run
 
     params = a.run_params(args)
     if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
         raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
     folder = writable_folder(args.out)
-    sinks = [RunFolder(folder)]
-    if not args.no_mcap:
-        from ..io.mcap_writer import McapSink
+    with StagedFolder(folder) as staged:
+        sinks = [RunFolder(staged.path)]
+        if not args.no_mcap:
+            from ..io.mcap_writer import McapSink
 
-        sinks.append(McapSink(folder / "run.mcap", frame_interval=args.frame_interval))
-    bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", a.show_progress(args))
-    with bar:
-        result = run(params, sinks=sinks, progress=update)
+            sinks.append(McapSink(staged.path / "run.mcap", frame_interval=args.frame_interval))
+        bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", a.show_progress(args))
+        with bar:
+            result = run(params, sinks=sinks, progress=update)
+        written = staged.commit([path for sink in sinks for path in sink.written])
     record = result.to_dict()
     if args.json:
         a.print_json(record, out)
         return 0
     _print_run(record, out)
-    for sink in sinks:
-        a.print_written(sink.written, out)
+    a.print_written(written, out)
     return 0
 
 
@@ -75,17 +75,16 @@ def _print_run(record: dict, out: TextIO) -> None:
 
 def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.columns import write_dictionary
-    from ..io.files import csv_text, format_value, write_text
+    from ..io.files import csv_text, format_value, output_file, write_text
     from ..io.mcap_reader import read_run
 
+    target = output_file(args.csv, "csv", inputs=(args.file,)) if args.csv is not None else None
     run = read_run(args.file)
     written = []
-    if args.csv:
-        target = Path(args.csv)
-        a.check_parent(target, "csv")
+    if target is not None:
         columns = {k: run.curve[k] for k in ("eps", "displacement_mm", "force", "force_N")}
         written = [write_text(target, csv_text(columns, format_value)),
-                   write_dictionary(target, columns, title=f"the force curve logged in {Path(args.file).name}")]
+                   *write_dictionary(target, columns, title=f"the force curve logged in {Path(args.file).name}")]
     record = {"topics": run.topics, "message_count": run.message_count, "duration_s": run.duration_s,
               "mode": run.mode, "status": run.status, "slip_events": run.events, "params": run.params,
               "versions": run.versions, "written": [str(p) for p in written]}
@@ -108,10 +107,9 @@ def cmd_inspect(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_layout(args: argparse.Namespace, out: TextIO) -> int:
     from importlib.resources import files
 
-    from ..io.files import write_text
+    from ..io.files import output_file, write_text
 
-    target = Path(args.output)
-    a.check_parent(target, "output")
+    target = output_file(args.output, "output")
     write_text(target, (files("mjsnap.io") / "foxglove_layout.json").read_text(encoding="utf-8"))
     a.report_written(args, [target], out)
     return 0

@@ -76,18 +76,33 @@ def _check_execution(args: argparse.Namespace) -> None:
         raise InputError("scheduler", args.scheduler, "only with --executor dask")
     if not (math.isfinite(args.frame_interval) and args.frame_interval > 0):
         raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
+    if args.scheduler is not None:
+        from ..batch.executors import check_scheduler
+
+        check_scheduler(args.scheduler)
 
 
-def run_with_bar(grid, db: Path, *, jobs: int, show: bool, label: str = "sweep", **options):
-    """``batch.sweep.execute_sweep`` with a progress bar counting points and modes (on stderr)."""
+def _duration(seconds: float) -> str:
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
+
+
+def run_with_bar(grid, db: Path, *, jobs: int, show: bool, quiet: bool = False, label: str = "sweep", **options):
+    """``batch.sweep.execute_sweep`` with the plan announced and a progress bar counting points and modes (on stderr)."""
     from collections import Counter
 
-    from ..batch.sweep import PointFailure, execute_sweep
+    from ..batch.sweep import PointFailure, estimated_seconds, execute_sweep
 
     state: dict = {}
     modes: Counter = Counter()
 
     def on_plan(sweep) -> None:
+        if not quiet and sweep.tasks:
+            workers = min(jobs, len(sweep.tasks))
+            print(f"mjsnap {label}: {len(sweep.tasks)} points to run ({sweep.finished} already in {db}), "
+                  f"about {_duration(estimated_seconds(sweep.tasks, jobs))} on {workers} worker"
+                  f"{'s' if workers > 1 else ''}", file=sys.stderr)
         state["bar"], _ = a.progress_bar(len(sweep.tasks), label, show, unit="pt")
 
     def on_point(result) -> None:
@@ -109,8 +124,8 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
     _check_execution(args)
     started = time.perf_counter()
     report = run_with_bar(grid, Path(args.db), jobs=args.jobs, executor=args.executor, scheduler=args.scheduler,
-                          mcap=Path(args.mcap) if args.mcap else None, frame_interval=args.frame_interval,
-                          show=a.show_progress(args))
+                          mcap=args.mcap, frame_interval=args.frame_interval,
+                          show=a.show_progress(args), quiet=args.quiet)
     sweep, outcome, modes = report.plan, report.outcome, report.modes
     elapsed = time.perf_counter() - started
     stored = sweep.finished + outcome.ran
@@ -141,33 +156,31 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
 
 def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.columns import write_dictionary
-    from ..io.files import csv_text, write_text
+    from ..io.files import csv_text, output_file, write_text
     from ..io.sweepdb import choose_option_set, export_curves, export_table, open_existing, option_sets
 
+    target = output_file(args.csv, "csv", inputs=(args.db,))
+    curve_target = output_file(args.curves, "curves", inputs=(args.db, args.csv)) if args.curves is not None else None
     connection = open_existing(args.db)
     sets = [choose_option_set(connection, args.db, args.options)] if args.options else \
         [s for s in option_sets(connection) if s.points]
     if not sets:
         raise InputError("db", args.db, "a database with at least one finished point (this one has none)")
-    target = Path(args.csv)
-    a.check_parent(target, "csv")
     table = export_table(connection, sets)
     write_text(target, csv_text(table, _cell))
-    written = [target, write_dictionary(target, table, title=f"the points of {Path(args.db).name}, one row each")]
+    written = [target, *write_dictionary(target, table, title=f"the points of {Path(args.db).name}, one row each")]
     summary = {"db": args.db, "points": len(table["key"]), "option_sets": [s.id for s in sets]}
-    if args.curves:
-        curve_target = Path(args.curves)
-        a.check_parent(curve_target, "curves")
+    if curve_target is not None:
         curves = export_curves(connection, sets)
         write_text(curve_target, csv_text(curves, _cell))
-        written += [curve_target, write_dictionary(curve_target, curves,
+        written += [curve_target, *write_dictionary(curve_target, curves,
                                                    title=f"the force curves of {Path(args.db).name}, one row per sample")]
         summary["curve_samples"] = len(curves["key"])
     if len(sets) > 1:
         a.note(args, f"{len(sets)} option sets exported; the options_id column tells them apart")
     if not args.json:
         out.write(f"{args.db}: {summary['points']} points" + (f", {summary['curve_samples']} curve samples"
-                                                             if args.curves else "") + "\n")
+                                                             if curve_target else "") + "\n")
     a.report_written(args, written, out, **summary)
     return 0
 

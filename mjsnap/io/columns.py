@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from .files import write_json
+from .files import is_stream, write_json
 
 #: Exact column names: (unit, meaning).
 COLUMNS: dict[str, tuple[str, str]] = {
@@ -96,6 +96,9 @@ def sidecar_path(csv_path: Path) -> Path:
     return csv_path.with_name(csv_path.stem + ".columns.json")
 
 
-def write_dictionary(csv_path: Path, names, *, title: str) -> Path:
-    """Write ``NAME.columns.json`` beside ``NAME.csv``; returns its path."""
-    return write_json(sidecar_path(csv_path), dictionary(names, title=title))
+def write_dictionary(csv_path: Path, names, *, title: str) -> list[Path]:
+    """Write ``NAME.columns.json`` beside ``NAME.csv``: the list of what was written (nothing beside a FIFO or
+    a device such as /dev/stdout, whose folder is not the user's)."""
+    if is_stream(Path(csv_path)):
+        return []
+    return [write_json(sidecar_path(csv_path), dictionary(names, title=title))]

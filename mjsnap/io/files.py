@@ -1,5 +1,11 @@
 """Files: every write goes to a temporary name in the same folder and is renamed
-when complete, so a killed process never leaves a truncated result behind."""
+when complete, so a killed process never leaves a truncated result behind.
+
+A FIFO or a character device given as an output (``--csv /dev/stdout``, a named pipe)
+is written straight into: renaming over it would replace the node with a plain file.
+Outputs are checked before any work (``output_file``): not empty, not a folder, and not
+one of the command's own inputs.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +15,7 @@ import io
 import json
 import math
 import os
+import stat
 import tempfile
 from pathlib import Path
 from typing import Iterator
@@ -18,9 +25,17 @@ import numpy as np
 from ..errors import InputError
 
 
+def _not_empty(path: str | Path, parameter: str, what: str) -> None:
+    if not str(path).strip():
+        raise InputError(parameter, repr(str(path)), f"{what} (an empty name would write into the current folder)")
+
+
 def writable_folder(path: str | Path, parameter: str = "out") -> Path:
     """Create ``path`` if needed and check it can be written; InputError otherwise."""
+    _not_empty(path, parameter, "a folder name")
     folder = Path(path)
+    if folder.exists() and not folder.is_dir():
+        raise InputError(parameter, str(path), "a folder (this is a file)")
     try:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=folder, prefix=".mjsnap-probe-"):
@@ -30,10 +45,48 @@ def writable_folder(path: str | Path, parameter: str = "out") -> Path:
     return folder
 
 
+def is_stream(path: Path) -> bool:
+    """A FIFO or a character device: written straight into, never renamed over."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        return False
+    return stat.S_ISFIFO(mode) or stat.S_ISCHR(mode)
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return a.resolve() == b.resolve()
+
+
+def output_file(path: str | Path, parameter: str, *, inputs: tuple = ()) -> Path:
+    """Check an output file before any work: a name, not a folder, not one of ``inputs``, in a writable folder."""
+    _not_empty(path, parameter, "a file name")
+    target = Path(path)
+    if target.is_dir():
+        raise InputError(parameter, str(path), "a file name (this is a folder)")
+    for source in inputs:
+        if _same_file(target, Path(source)):
+            raise InputError(parameter, str(path), f"a file other than the input {source} (it would be overwritten)")
+    if is_stream(target):
+        return target
+    if target.exists() and not target.is_file():
+        raise InputError(parameter, str(path), "a regular file, a FIFO or a character device")
+    writable_folder(target.parent if str(target.parent) else Path("."), parameter)
+    return target
+
+
 @contextlib.contextmanager
 def atomic_path(target: Path) -> Iterator[Path]:
-    """Yield a temporary path next to ``target``; rename it onto ``target`` if the block succeeds."""
+    """Yield a temporary path next to ``target``; rename it onto ``target`` if the block succeeds.
+
+    A FIFO or character device is yielded as itself (written in place)."""
     target = Path(target)
+    if is_stream(target):
+        yield target
+        return
     handle, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".part")
     os.close(handle)
     umask = os.umask(0)
@@ -51,6 +104,12 @@ def atomic_path(target: Path) -> Iterator[Path]:
 def write_text(target: Path, text: str) -> Path:
     with atomic_path(target) as temporary:
         temporary.write_text(text, encoding="utf-8")
+    return target
+
+
+def write_bytes(target: Path, content: bytes) -> Path:
+    with atomic_path(target) as temporary:
+        temporary.write_bytes(content)
     return target
 
 

@@ -19,6 +19,7 @@ The file is written under a temporary name and renamed when it is complete.
 
 from __future__ import annotations
 
+import io
 import json
 import math
 from pathlib import Path
@@ -46,7 +47,7 @@ from foxglove.messages import (
 from ..engines.recording import Frame
 from ..scenario import Circle, Scene, Slab
 from ..scenario.obstacles import DEPTH
-from .files import atomic_path
+from .files import write_bytes
 
 FRAME_ID = "world"
 _STICK = Color(r=0.1, g=0.7, b=0.2, a=1.0)
@@ -119,25 +120,29 @@ def _colour(rgba: tuple[float, float, float, float]) -> Color:
 
 
 class McapSink:
-    """Streams one run into ``target`` (via a temporary file): a sink of the pipeline, used as a context manager."""
+    """Records one run and writes it to ``target``: a sink of the pipeline, used as a context manager.
+
+    The SDK writes into memory (a run's MCAP is about 1 MB) and the file is written by Python,
+    atomically, when the run is done: a full disk or a file size limit then raises the OSError
+    that says so, where the SDK's own file writer only says "I/O error", and a killed run
+    leaves no partial file.
+    """
 
     def __init__(self, target: Path, *, frame_interval: float = 0.1) -> None:
         self.target = Path(target)
         self.frame_interval = frame_interval
         self.written: list[Path] = []
-        self._atomic = atomic_path(self.target)
 
     def __enter__(self) -> "McapSink":
-        temporary = self._atomic.__enter__()
+        self._buffer = io.BytesIO()
         self.context = foxglove.Context()
-        self.writer = foxglove.open_mcap(temporary, allow_overwrite=True, context=self.context)
+        self.writer = foxglove.open_mcap(self._buffer, context=self.context)
         return self
 
     def __exit__(self, kind, value, traceback) -> bool:
-        try:
-            self.writer.close()
-        finally:
-            self._atomic.__exit__(kind, value, traceback)
+        self.writer.close()
+        if kind is None:
+            write_bytes(self.target, self._buffer.getvalue())
         return False
 
     def begin(self, params, scene: Scene) -> None:

@@ -6,12 +6,26 @@ Files written (each atomically):
   ``curve.columns.json`` (name, unit, meaning);
 - ``force.png`` and ``shapes.png``.
 ``run.mcap`` is its own sink (``mcap_writer.McapSink``).
+
+``StagedFolder`` is where the command line points both sinks: the files of one run are
+written into a hidden staging folder inside the target and moved into place together
+once every one of them is complete, so a full disk, a file size limit or a killed run
+never leaves a folder holding half of one run (or a mix of two).  The target is locked
+(``flock``, released by the kernel if the process dies) for the whole run: a second run
+into the same folder is refused at once.  What a killed run left (its staging folder,
+``.part`` files) is removed by the next run into that folder.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
+import os
+import shutil
+import tempfile
 from pathlib import Path
 
+from ..errors import InputError
 from .columns import write_dictionary
 from .files import csv_text, format_value, save_figure, write_json, write_text
 
@@ -45,7 +59,50 @@ class RunFolder:
         self.written = [
             write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
             write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
-            write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
+            *write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
             save_figure(self.folder / "force.png", plots.run_force_figure(result)),
             save_figure(self.folder / "shapes.png", plots.run_shapes_figure(result, self.scene)),
         ]
+
+
+LOCK_NAME = ".mjsnap-run.lock"
+
+
+class StagedFolder:
+    """A locked run folder whose files are written into ``path`` (staging) and moved into place by ``commit``."""
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = Path(folder)
+        self._lock = os.open(self.folder / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o666)
+        try:
+            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            os.close(self._lock)
+            raise InputError("out", str(folder), "a folder no other mjsnap run is writing into (one is running "
+                                                 "there now: wait for it, or use another --out)") from None
+        self._remove_leftovers()
+        self.path = Path(tempfile.mkdtemp(dir=self.folder, prefix=".staging-"))
+
+    def _remove_leftovers(self) -> None:
+        """What a killed run left behind; safe, since the lock says no run is writing here."""
+        for leftover in self.folder.glob(".staging-*"):
+            shutil.rmtree(leftover, ignore_errors=True)
+        for leftover in self.folder.glob(".*.part"):
+            with contextlib.suppress(OSError):
+                leftover.unlink()
+
+    def __enter__(self) -> "StagedFolder":
+        return self
+
+    def __exit__(self, kind, value, traceback) -> None:
+        shutil.rmtree(self.path, ignore_errors=True)   # after commit, an empty folder; after a failure, everything
+        os.close(self._lock)
+
+    def commit(self, written) -> list[Path]:
+        """Move the staged files into the folder (renames: they cannot run out of space); their final paths."""
+        final = []
+        for path in written:
+            target = self.folder / Path(path).name
+            os.replace(path, target)
+            final.append(target)
+        return final

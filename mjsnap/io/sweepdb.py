@@ -30,6 +30,7 @@ import numpy as np
 from ..engines.recording import Curve
 from ..errors import InputError
 from .migrations import CURVES_TABLE, MIGRATIONS, migrate, transaction
+from .sweepdb_check import OPTION_SET_COLUMNS, row_problems, structure_problem
 
 #: "mjsn" as a 32-bit integer, in the file header (sqlite.org/fileformat.html#application_id).
 APPLICATION_ID = 0x6D6A736E
@@ -108,6 +109,7 @@ def _version(connection: sqlite3.Connection, path: Path) -> int:
 def _check(connection: sqlite3.Connection, path: Path) -> None:
     """Refuse what is not an mjsnap database; bring an older schema up to date (nothing is lost: tests)."""
     version = _version(connection, path)
+    _check_structure(connection, path, version)
     if version != SCHEMA_VERSION:
         try:
             migrate(connection, version)
@@ -115,6 +117,7 @@ def _check(connection: sqlite3.Connection, path: Path) -> None:
             raise _refuse(path, f"a database of schema version {SCHEMA_VERSION}; this one has version {version} and "
                                 f"could not be brought up to date here ({error}): make it writable, or use "
                                 "the mjsnap version that made it") from None
+        _check_structure(connection, path)
 
 
 def open_existing(path: str | Path) -> sqlite3.Connection:
@@ -124,7 +127,28 @@ def open_existing(path: str | Path) -> sqlite3.Connection:
         raise _refuse(path, "an existing mjsnap sweep database file")
     connection = _connect(path)
     _check(connection, path)
+    _check_contents(connection, path)
     return connection
+
+
+def _tables(version: int) -> dict[str, tuple[str, ...]]:
+    tables = {"option_sets": OPTION_SET_COLUMNS, "points": POINT_COLUMNS}
+    return tables | {"curves": CURVE_COLUMNS} if version >= 2 else tables
+
+
+def _check_structure(connection: sqlite3.Connection, path: Path, version: int = SCHEMA_VERSION) -> None:
+    problem = structure_problem(connection, _tables(version))
+    if problem:
+        raise damaged(path, problem)
+
+
+def _check_contents(connection: sqlite3.Connection, path: Path) -> None:
+    """Every row a reader will read, read once; the first problem and how many points are readable."""
+    count, problems = row_problems(connection)
+    if problems:
+        bad = sum(p.startswith("point ") for p in problems)
+        raise damaged(path, f"{problems[0]}{f' (and {len(problems) - 1} more problems)' if len(problems) > 1 else ''}; "
+                            f"{count - bad} of {count} points are readable")
 
 
 def _create_or_open(path: Path) -> sqlite3.Connection:
@@ -140,22 +164,46 @@ def _create_or_open(path: Path) -> sqlite3.Connection:
         connection.executescript(f"BEGIN IMMEDIATE; {_SCHEMA} PRAGMA application_id = {APPLICATION_ID}; "
                                  f"PRAGMA user_version = {SCHEMA_VERSION}; COMMIT;")
     _check(connection, path)
-    connection.execute("PRAGMA journal_mode = WAL")
+    try:
+        connection.execute("PRAGMA journal_mode = WAL")
+    except sqlite3.OperationalError as error:
+        connection.close()
+        raise _refuse(path, f"a database in a folder mjsnap can write: SQLite keeps its journal beside the file "
+                            f"({error})") from None
     connection.execute("PRAGMA synchronous = NORMAL")  # with WAL: durable at each checkpoint, never corrupt
     return connection
 
 
-def check_target(path: str | Path) -> None:
-    """Refuse, before anything is written anywhere, a --db that exists and is not a usable mjsnap database."""
+def _not_a_regular_file(path: Path) -> InputError:
+    what = "a folder" if path.is_dir() else "not a regular file (a device, a FIFO or a socket)"
+    return _refuse(path, f"a database file (this is {what})")
+
+
+def check_target(path: str | Path) -> set[str]:
+    """Refuse, before anything is written anywhere, a --db that exists and is not a usable mjsnap database;
+    the keys of the points it already holds (read only: a finished sweep needs no write access at all)."""
     path = Path(path)
-    if path.is_dir():
-        raise _refuse(path, "a database file (this is a folder)")
-    if path.is_file() and path.stat().st_size > 0:
-        connection = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
-        try:
-            _version(connection, path)
-        finally:
-            connection.close()
+    if path.exists() and not path.is_file():
+        raise _not_a_regular_file(path)
+    if not (path.is_file() and path.stat().st_size > 0):
+        return set()
+    connection = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+    try:
+        version = _version(connection, path)
+        _check_structure(connection, path, version)
+        connection.row_factory = sqlite3.Row
+        _check_contents(connection, path)
+        return {row[0] for row in connection.execute("SELECT key FROM points")}
+    except sqlite3.DatabaseError as error:
+        raise damaged(path, error) from None
+    finally:
+        connection.close()
+
+
+def damaged(path: Path, error: Exception | str) -> InputError:
+    text = " ".join(str(error).split())   # SQLite's reports span lines; the refusal is one
+    return _refuse(path, f"an undamaged mjsnap database (damaged database: {text}; check it with "
+                         f"sqlite3 {path.name} 'PRAGMA integrity_check')")
 
 
 class SweepWriter:
@@ -164,7 +212,7 @@ class SweepWriter:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         if self.path.exists() and not self.path.is_file():
-            raise _refuse(self.path, "a database file (this is a folder)")
+            raise _not_a_regular_file(self.path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._lock = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o666)
@@ -174,8 +222,8 @@ class SweepWriter:
             fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             os.close(self._lock)
-            raise _refuse(self.path, "a database no other sweep is writing (another mjsnap sweep has it open; "
-                                     "wait for it, or use another --db)") from None
+            raise _refuse(self.path, "a database no other process is writing (another mjsnap sweep or paper "
+                                     "is writing it now: wait for it, or write elsewhere)") from None
         try:
             self.connection = _create_or_open(self.path)
         except BaseException:

@@ -8,10 +8,14 @@ from dataclasses import dataclass
 from ..errors import InputError
 from .roles import ContactKind, ContactRole
 
+#: The largest coefficient accepted.  Nothing changes above it: at μ = 10 a run is already the no-slip run
+#: (peak force equal to 1e-7 up to μ = 1e5, measured), while μ ~ 1e300 overflows the friction cone to inf.
+MU_MAX = 1e3
+
 
 def validate_friction(name: str, mu: float) -> None:
-    if not (math.isfinite(mu) and mu >= 0.0):
-        raise InputError(name, mu, f"{name} >= 0 (a friction coefficient)")
+    if not (math.isfinite(mu) and 0.0 <= mu <= MU_MAX):
+        raise InputError(name, mu, f"0 <= {name} <= {MU_MAX:g} (a friction coefficient; above {MU_MAX:g} nothing slips)")
 
 
 @dataclass(frozen=True)

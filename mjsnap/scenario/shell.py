@@ -76,6 +76,10 @@ def validate_eps_max(eps_max: float, opening: Opening) -> None:
         )
 
 
+#: The thinnest strip, over R: at 5e-8 MuJoCo refuses the capsules' mass and inertia (below mjMINVAL); 5e-7 runs.
+MIN_THICKNESS_OVER_R = 1e-6
+
+
 @dataclass(frozen=True)
 class Material:
     """The strip's SI properties; defaults are the paper's PETG strip."""
@@ -92,6 +96,13 @@ class Material:
                 raise InputError(name, value, f"{name} > 0")
         if self.thickness >= 0.2 * self.radius:
             raise InputError("thickness", self.thickness, f"thickness < 0.2 R = {0.2 * self.radius:g} m (a thin shell)")
+        if self.thickness < MIN_THICKNESS_OVER_R * self.radius:
+            raise InputError("thickness", self.thickness, f"thickness >= {MIN_THICKNESS_OVER_R:g} R = "
+                             f"{MIN_THICKNESS_OVER_R * self.radius:g} m (a thinner strip's capsules weigh less than "
+                             "MuJoCo's smallest mass, mjMINVAL)")
+        if not (math.isfinite(self.force_unit) and self.force_unit > 0):
+            raise InputError("youngs_modulus", self.youngs_modulus, "a value for which B = E t³ b/12 and B/R² are "
+                             f"finite and > 0 (here B/R² = {self.force_unit:g} N)")
 
     @property
     def bending_modulus(self) -> float:

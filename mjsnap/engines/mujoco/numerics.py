@@ -9,6 +9,10 @@ from ...errors import InputError
 
 #: The largest time step accepted: above it the explicit joint springs go unstable.
 MAX_TIMESTEP = 5e-3
+#: The most capsules accepted.  The chain nests one body per capsule: from about 900 MuJoCo's recursive
+#: compiler overflows its stack (and its XML parser refuses the nesting at 1000), and a step costs
+#: about nv² (2.8 ms at 400 against 61 µs at 60, measured), so 400 already takes a minute per run.
+MAX_SEGMENTS = 400
 
 
 @dataclass(frozen=True)
@@ -33,8 +37,8 @@ class Numerics:
     contact_impedance: float = 0.9
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.segments, int) and self.segments >= 8 and self.segments % 2 == 0):
-            raise InputError("segments", self.segments, "an even integer >= 8")
+        if not (isinstance(self.segments, int) and 8 <= self.segments <= MAX_SEGMENTS and self.segments % 2 == 0):
+            raise InputError("segments", self.segments, f"an even integer from 8 to {MAX_SEGMENTS}")
         for name in ("timestep", "record_spacing"):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):

@@ -32,9 +32,16 @@ def corner_centred_partition(phi: float, psi: float, links_per_side: int) -> tup
     it share their arcs equally.  InputError if there are too few links for a
     link outside the corner one.
     """
+    from .numerics import MAX_SEGMENTS
+
     angles = _partition(phi, psi, links_per_side)
     if angles is None:
-        fewest = next(n for n in range(links_per_side + 1, 10_000) if _partition(phi, psi, n) is not None)
-        raise InputError("segments", 2 * links_per_side, f"an even number >= {2 * fewest} at phi = "
-                         f"{phi / math.pi:.4g}, psi = {psi / math.pi:.4g} (links on both sides of the corner)")
+        where = f"phi = {phi / math.pi:.4g}, psi = {psi / math.pi:.4g}"
+        fewest = next((n for n in range(links_per_side + 1, MAX_SEGMENTS // 2 + 1) if _partition(phi, psi, n)), None)
+        if fewest is None:
+            raise InputError("psi", f"{psi / math.pi:.4g}", f"a mouth the shell spans with links on both sides of "
+                             f"the corner in at most {MAX_SEGMENTS} segments: at {where} the corner is too close "
+                             "to the shell's ends (choose psi farther below phi)")
+        raise InputError("segments", 2 * links_per_side, f"an even number >= {2 * fewest} at {where} "
+                         "(links on both sides of the corner)")
     return angles
