@@ -86,16 +86,17 @@ class RunParams:
             "phi": op.phi_over_pi, "psi": op.psi_over_pi, "phi_rad": op.phi, "psi_rad": op.psi,
             "material": asdict(m), "bending_modulus": m.bending_modulus,
             "half_length_L": m.radius * op.phi, "mouth_half_width_W": m.radius * math.sin(op.psi),
-            "friction": asdict(self.friction), "loading": self.loading.to_dict(),
+            "friction": self.friction.to_dict(), "loading": self.loading.to_dict(),
             "obstacles": [o.to_dict() for o in self.scenario.obstacles],
             "numerics": asdict(self.numerics),
-        }
+        } | ({"setup": self.scenario.setup} if self.scenario.setup != "hole" else {})   # hole records as before
 
     @classmethod
     def from_dict(cls, record: dict) -> "RunParams":
         """The inverse of ``to_dict`` (for results read back from files and databases)."""
         loading = {k: v for k, v in record["loading"].items() if k != "protocol"}
-        corners = next(o for o in record["obstacles"] if o["kind"] == "hole-corners")
+        corners = next(o for o in record["obstacles"] if o["kind"] in ("hole-corners", "point-indenter"))
         opening = Opening.from_over_pi(record["phi"], record["psi"], warn=False)
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
-                            DisplacementRamp(**loading), corners["radius"]), Numerics(**record["numerics"]))
+                            DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole")),
+                   Numerics(**record["numerics"]))

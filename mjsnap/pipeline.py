@@ -41,7 +41,10 @@ def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
     """Classify an engine's run and put the theory at its parameters beside it."""
     classification = classify(engine_run.curve, engine_run.status, engine_run.message,
                               engine_run.slip_detected_from)
-    theory = TheoryAtPoint.of(params.opening, params.friction, params.loading.eps_max)
+    friction = params.friction
+    # The symmetric theories hold up to the first slip, which is on the weaker side; past it, only the
+    # symmetric shell's quasi-static path is known.
+    theory = TheoryAtPoint.of(params.opening, friction.weakest, params.loading.eps_max, sliding=friction.symmetric)
     return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
                      engine_run.steps, engine_run.wall_time, engine_run.model_text)
 

@@ -147,6 +147,14 @@ BAD = [
     (["export", "{tmp}/damaged_events.db", "--csv", "{tmp}/p.csv"], "db", "slip_events is not valid JSON"),
     (["sweep", *GRID, "--db", "{tmp}/damaged_summary.db"], "db", "summary cannot be read"),
     (["compare", "{tmp}/damaged_options_empty.db"], "db", "options lack numerics"),
+    # issue 16: new scenarios and per-side friction
+    (["theory", "--scenario", "ring", "--phi", "0.7"], "scenario", "ring"),
+    (["run", "--scenario", "ring", *GEOMETRY, "--out", "{tmp}/out"], "scenario", "ring"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--psi", "0.1", "--out", "{tmp}/out"], "psi", "0.1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-i", "-0.1", "--out", "{tmp}/out"], "mu_i", "-0.1"),
+    (["theory", "--scenario", "arch", "--phi", "1.2"], "phi", "1.2"),
+    (["run", *GEOMETRY, "--mu-i-left", "-0.1", "--out", "{tmp}/out"], "mu_i_left", "-0.1"),
+    (["run", *GEOMETRY, "--mu-e-right", "nan", "--out", "{tmp}/out"], "mu_e_right", "nan"),
 ]
 
 #: A damaged copy of the valid database per case: (file name, the SQL that damages it).

@@ -92,7 +92,7 @@ def test_outside_paper_range_warns_but_runs():
 def test_figures_are_written_and_readable(tmp_path, capsys):
     assert main(["figures", "--out", str(tmp_path), "--resolution", "5", "--quiet"]) == 0
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == ["fig3a_linear_phase.png", "fig4ab_ratio_surfaces.png", "fig4cde_friction.png",
+    assert names == ["arch_phase.png", "fig3a_linear_phase.png", "fig4ab_ratio_surfaces.png", "fig4cde_friction.png",
                      "phase_elastica_vs_linear.png"]
     for name in names:
         with Image.open(tmp_path / name) as image:  # read back by a different library

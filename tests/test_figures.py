@@ -19,6 +19,7 @@ from mjsnap.analysis.compare import compare, phase_panels
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run, scene
 from mjsnap.scenario import DisplacementRamp, Opening
+from mjsnap.studies.arch import arch_figure
 from mjsnap.theory.phase import elastica_phase_map, linear_phase_map
 
 
@@ -46,6 +47,7 @@ def _figures(results):
         "fig4cde": plots.friction_panels_figure([base, base, base]),
         "elastica": plots.elastica_phase_figure(nonlinear, base),
         "sim_phase": plots.sim_phase_figure(phase_panels(compare(results).points), title="simulated modes"),
+        "arch": arch_figure([(0.7, 0.05, "outward"), (0.9, 0.1, "inward"), (0.9, 0.5, "held")]),
     }
 
 

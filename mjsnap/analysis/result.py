@@ -17,10 +17,30 @@ from ..io.versions import versions
 from ..params import RunParams
 from ..scenario import Direction, Mode, Slip
 from .classify import Classification, SlipEvent
+from .sides import side_outcomes
 from .theory import TheoryAtPoint, _finite
 
 _UNITS = {"eps": "indenter displacement / R", "force": "F_y R^2/B (both tips)", "force_N": "N",
           "displacement_mm": "mm"}
+
+
+#: The arch names its modes by what its ends do on the substrate (Yoshida & Wada): the same slips as the hole's.
+ARCH_MODE_NAMES = {Mode.FOLDING: "inward", Mode.UNFOLDING: "outward", Mode.PINNING: "held"}
+
+
+def mode_name(mode: Mode | None, setup: str = "hole") -> str | None:
+    """The mode as a set-up's records name it."""
+    if mode is None:
+        return None
+    return ARCH_MODE_NAMES.get(mode, mode.value) if setup == "arch" else mode.value
+
+
+def mode_of_name(name: str, setup: str = "hole") -> Mode:
+    if setup == "arch":
+        by_name = {v: k for k, v in ARCH_MODE_NAMES.items()}
+        if name in by_name:
+            return by_name[name]
+    return Mode(name)
 
 
 @dataclass(frozen=True, repr=False)
@@ -87,7 +107,7 @@ class RunResult:
         peak = self.peak_force
         left, right = c.tip_displacement
         return {
-            "mode": self.mode.value if self.mode else None,
+            "mode": mode_name(self.mode, self.params.scenario.setup),
             "status": self.status.value,
             "message": self.message,
             "reason": c.reason,
@@ -106,7 +126,12 @@ class RunResult:
             "steps": self.steps,
             "versions": versions(),
             "units": _UNITS,
-        }
+        } | ({"sides": self.sides} if not self.params.friction.symmetric else {})   # symmetric records as before
+
+    @property
+    def sides(self) -> dict:
+        """Each tip's and corner's outcome, rolling and asymmetry (``analysis.sides``)."""
+        return side_outcomes(self.events, self.curve.vertices, self.params.opening.psi)
 
     def timing(self) -> dict:
         """The machine-dependent part, kept out of ``to_dict`` so that stays reproducible."""
@@ -121,7 +146,8 @@ class RunResult:
         events = tuple(SlipEvent(e["eps"], e["contact"], Slip.of(roles[e["contact"]].kind, Direction(e["direction"])),
                                  e.get("censored", False)) for e in record["slip_events"])
         tips = record["tip_displacement"]
-        classification = Classification(None if record["mode"] is None else Mode(record["mode"]), events,
+        mode = None if record["mode"] is None else mode_of_name(record["mode"], params.scenario.setup)
+        classification = Classification(mode, events,
                                         (tips["left"], tips["right"]), record["reason"])
         return cls(params, RunStatus(record["status"]), record["message"], classification,
                    Curve(np.asarray(curve.eps, float), np.asarray(curve.force, float), params.scenario.roles),

@@ -47,10 +47,10 @@ class TheoryAtPoint:
     path: ElasticaPath | None = field(default=None, repr=False, compare=False)
 
     @classmethod
-    def of(cls, opening: Opening, friction: Friction, eps_max: float) -> "TheoryAtPoint":
+    def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True) -> "TheoryAtPoint":
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
-        sliding = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS)
+        sliding = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
         return cls.from_parts(linear, path, friction, sliding)
 
     @classmethod

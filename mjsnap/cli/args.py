@@ -45,6 +45,26 @@ def print_written(paths, out: TextIO) -> None:
         out.write(f"wrote {path}\n")
 
 
+def add_scenario(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scenario", default="hole", metavar="NAME",
+                        help="hole: the shell pressed into a hole (default, the paper's); arch: the shell standing on a "
+                             "flat substrate of friction --mu-i, pushed at its middle (Yoshida & Wada; needs no --psi)")
+
+
+def check_scenario(args: argparse.Namespace) -> str:
+    """The --scenario, checked; the hole needs --psi, the arch takes none."""
+    from ..scenario import SETUPS
+
+    scenario = getattr(args, "scenario", "hole")
+    if scenario not in SETUPS:
+        raise InputError("scenario", scenario, f"one of {', '.join(SETUPS)}")
+    if scenario == "arch" and getattr(args, "psi", None) is not None:
+        raise InputError("psi", args.psi, "no --psi with --scenario arch (the arch has no hole)")
+    if scenario == "hole" and getattr(args, "psi", None) is None and getattr(args, "mouth_mm", None) is None:
+        raise InputError("psi", None, "--psi (the hole's half opening angle over π), e.g. --psi 0.15")
+    return scenario
+
+
 def add_opening(parser: argparse.ArgumentParser, *, required: bool = True) -> None:
     parser.add_argument("--phi", required=required, metavar="ANGLE",
                         help="shell half opening angle Φ/π (e.g. 0.75), or with a unit: 135deg, 2.356rad")
@@ -57,6 +77,13 @@ def add_friction(parser) -> None:
                         help="static friction coefficient at the indenter (default 0.2)")
     parser.add_argument("--mu-e", type=number, default=0.2, metavar="MU",
                         help="static friction coefficient at the hole corners (default 0.2)")
+
+
+def add_side_friction(parser) -> None:
+    for kind, where in (("i", "tip on the indenter"), ("e", "hole corner")):
+        for side in ("left", "right"):
+            parser.add_argument(f"--mu-{kind}-{side}", type=number, metavar="MU",
+                                help=f"the {side} {where} only (default: --mu-{kind})")
 
 
 def add_material(parser: argparse.ArgumentParser) -> None:
@@ -91,6 +118,7 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Geometry (over π, or in SI), material, friction and numerics of one run."""
+    add_scenario(parser)
     geometry = parser.add_argument_group("geometry (give --phi and --psi, or --length-mm and --mouth-mm)")
     add_opening(geometry, required=False)
     geometry.add_argument("--length-mm", type=number, metavar="MM", help="half arclength L of the strip [mm] (Φ = L/R)")
@@ -98,6 +126,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_material(parser)
     friction = parser.add_argument_group("friction")
     add_friction(friction)
+    add_side_friction(friction)
     add_kinetic(friction)
     add_numerics(parser)
 
@@ -164,8 +193,9 @@ def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | 
 
     if not (math.isfinite(args.kinetic_ratio) and 0.0 < args.kinetic_ratio <= 1.0):
         raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
+    sides = {name: getattr(args, name, None) for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")}
     return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e,
-                    None if args.no_kinetic else args.kinetic_ratio)
+                    None if args.no_kinetic else args.kinetic_ratio, **sides)
 
 
 def numerics(args: argparse.Namespace):
@@ -180,8 +210,28 @@ def loading(args: argparse.Namespace):
     return DisplacementRamp(speed=args.speed, eps_max=args.eps_max)
 
 
+def arch_params(args: argparse.Namespace):
+    from ..engines.mujoco.numerics import Numerics
+    from ..params import RunParams
+    from ..scenario import arch_scenario
+    from ..scenario.angles import parse_angle_over_pi
+    from ..scenario.friction import validate_friction
+
+    if args.phi is None:
+        raise InputError("phi", None, "--phi (the arch's half opening angle over π), e.g. --phi 0.9")
+    validate_friction("mu_i", args.mu_i)
+    kinetic = friction(args).kinetic_ratio
+    scenario = arch_scenario(parse_angle_over_pi(args.phi, "phi"), args.mu_i, kinetic_ratio=kinetic,
+                             material=material(args), loading=loading(args))
+    engine = numerics(args)
+    return RunParams(scenario, Numerics(**{**engine.__dict__}))
+
+
 def run_params(args: argparse.Namespace):
     from ..params import RunParams
+
+    if check_scenario(args) == "arch":
+        return arch_params(args)
 
     scenario = {"material": material(args), "friction": friction(args), "loading": loading(args)}
     engine = numerics(args)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import TextIO
@@ -11,9 +12,31 @@ from ..errors import InputError
 from . import args as a
 
 
+def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
+    from ..scenario.angles import parse_angle_over_pi
+    from ..scenario.friction import validate_friction
+    from ..theory.arch import predict_arch
+
+    validate_friction("mu_i", args.mu_i)
+    phi = parse_angle_over_pi(args.phi, "phi")
+    if not 0.0 < phi < 1.0:
+        raise InputError("phi", args.phi, "0 < phi < 1 (Φ/π; the arch must be an open arc)")
+    record = predict_arch(phi * math.pi, args.mu_i).to_dict()
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    out.write(f"arch on a substrate (Ψ → 0 of the linear theory), Φ = {record['phi_deg']:.2f}°, μ = {args.mu_i:g}\n")
+    out.write(f"  η_i = {record['eta_i']:+.5f} (two-hinged arch closed form {record['eta_i_closed_form']:+.5f})\n")
+    out.write(f"  mode: {record['mode']}   (ends slide inward above Φ_c = {record['phi_c_deg']:.2f}°, "
+              f"published ≈ 142°; none slides there for μ > μ_c = {record['mu_c']:.4f}, published ≈ 0.424)\n")
+    return 0
+
+
 def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import theory
 
+    if a.check_scenario(args) == "arch":
+        return cmd_arch_theory(args, out)
     prediction = theory(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e)
     result = prediction.to_dict()
     if args.json:
@@ -126,6 +149,7 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
     from .. import plots
     from ..io.files import save_figure, writable_folder
     from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE
+    from ..studies.arch import arch_figure
     from ..theory.phase import elastica_phase_map, linear_phase_map
 
     if args.resolution < 4:
@@ -141,6 +165,7 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
         linear_phase_map(np.linspace(*PAPER_PSI_RANGE, 60), np.linspace(*PAPER_PHI_RANGE, 60), 0.2, 0.2))
     figures["fig4cde_friction"] = plots.friction_panels_figure(
         [linear_phase_map(fine_psi, fine_phi, mu_i, 0.3) for mu_i in (0.1, 0.3, 0.5)])
+    figures["arch_phase"] = arch_figure()
     if not args.no_elastica:
         n = args.resolution
         nonlinear = elastica_phase_map(
@@ -155,8 +180,10 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
 
 def add_commands(commands) -> None:
     theory = commands.add_parser("theory", help="linear-response stiffnesses, slip ratios and mode at one point",
-                                 description="Linear-response theory at one (Φ, Ψ): stiffnesses, slip ratios, mode.")
-    a.add_opening(theory)
+                                 description="Linear-response theory at one (Φ, Ψ): stiffnesses, slip ratios, mode. "
+                                             "With --scenario arch: the arch on a substrate (Ψ → 0).")
+    a.add_scenario(theory)
+    a.add_opening(theory, required=False)
     a.add_friction(theory)
     a.add_output(theory)
     theory.set_defaults(handler=cmd_theory)

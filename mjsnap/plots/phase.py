@@ -195,3 +195,43 @@ def sim_phase_figure(panels: list[tuple[LinearPhaseMap, list]], *, title: str = 
     if title:
         fig.suptitle(title, fontsize=10)
     return fig
+
+
+def arch_phase_figure(phi_over_pi: np.ndarray, mu: np.ndarray, eta_i: np.ndarray, *, phi_c: float, mu_c: float,
+                      published: tuple[float, float], points=()) -> Figure:
+    """The arch on a substrate: where its ends slide inward, outward, or hold, over (Φ, μ).
+
+    ``eta_i`` is the linear theory's η_i at each Φ; ``phi_c`` (over π) and ``mu_c`` its thresholds,
+    ``published`` Yoshida & Wada's (Φ_c over π, μ_c); ``points`` simulated (phi, mu, mode) to overlay.
+    """
+    fig = Figure(figsize=(7.6, 4.6), layout="constrained")
+    ax = fig.add_subplot()
+    need = eta_i[None, :]
+    code = np.where(need > mu[:, None], 0, np.where(need < -mu[:, None], 2, 1))
+    ax.pcolormesh(phi_over_pi, mu, code, cmap=_MODE_CMAP, norm=_MODE_NORM, shading="nearest", rasterized=True)
+    ax.plot(phi_over_pi, np.abs(eta_i), color="k", linewidth=1.4)
+    ax.axvline(phi_c, color="k", linestyle="--", linewidth=1.0)
+    ax.axhline(mu_c, color="k", linestyle=":", linewidth=1.2)
+    ax.plot([published[0]], [published[1]], "D", color="#7a3da8", markersize=7, zorder=4)
+    markers = {"inward": "v", "held": "o", "outward": "^"}
+    for mode, marker in markers.items():
+        chosen = [(p, m) for p, m, seen in points if seen == mode]
+        if chosen:
+            ax.scatter(*zip(*chosen), marker=marker, facecolors="none", edgecolors="k", s=50, linewidths=1.3, zorder=5)
+    ax.set_xlim(phi_over_pi[0], phi_over_pi[-1])
+    ax.set_ylim(mu[0], mu[-1])
+    ax.set_xlabel(r"$\Phi/\pi$ (arch half opening angle)")
+    ax.set_ylabel(r"substrate friction $\mu$")
+    ax.set_title("Arch on a frictional substrate: the ends' first slip (linear theory)", fontsize=10)
+    handles = [Patch(facecolor=MODE_COLOURS[0], label="ends slide inward"),
+               Patch(facecolor=MODE_COLOURS[1], label="ends held"),
+               Patch(facecolor=MODE_COLOURS[2], label="ends slide outward"),
+               Line2D([], [], color="k", linewidth=1.4, label=r"$\mu=|\eta_i|$"),
+               Line2D([], [], color="k", linestyle="--", label=rf"$\Phi_c={phi_c * 180:.1f}^\circ$"),
+               Line2D([], [], color="k", linestyle=":", label=rf"$\mu_c=4/(3\pi)={mu_c:.3f}$"),
+               Line2D([], [], color="#7a3da8", marker="D", linestyle="none",
+                      label=rf"published: ${published[0] * 180:.0f}^\circ$, ${published[1]:.3f}$")]
+    handles += [Line2D([], [], color="k", marker=m, markerfacecolor="none", linestyle="none",
+                       label=f"MuJoCo: {mode}") for mode, m in markers.items() if any(s == mode for *_, s in points)]
+    fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
+    return fig

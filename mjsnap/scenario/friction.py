@@ -6,7 +6,9 @@ import math
 from dataclasses import dataclass
 
 from ..errors import InputError
-from .roles import ContactKind, ContactRole
+from .roles import ContactKind, ContactRole, Side
+
+SIDE_OVERRIDES = ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")
 
 #: The largest coefficient accepted.  Nothing changes above it: at μ = 10 a run is already the no-slip run
 #: (peak force equal to 1e-7 up to μ = 1e5, measured), while μ ~ 1e300 overflows the friction cone to inf.
@@ -24,18 +26,50 @@ class Friction:
 
     ``kinetic_ratio`` is the kinetic/static ratio applied while a contact slides
     (the paper uses 0.8); None keeps the static coefficient throughout.
+    ``mu_i_left`` ... ``mu_e_right`` override ``mu_i``/``mu_e`` on one side (None: the same as it):
+    the paper names unequal tip friction as the likely cause of asymmetric sliding.
     """
 
     mu_i: float = 0.2
     mu_e: float = 0.2
     kinetic_ratio: float | None = 0.8
+    mu_i_left: float | None = None
+    mu_i_right: float | None = None
+    mu_e_left: float | None = None
+    mu_e_right: float | None = None
 
     def __post_init__(self) -> None:
         validate_friction("mu_i", self.mu_i)
         validate_friction("mu_e", self.mu_e)
+        for name in SIDE_OVERRIDES:
+            if getattr(self, name) is not None:
+                validate_friction(name, getattr(self, name))
         if self.kinetic_ratio is not None and not (math.isfinite(self.kinetic_ratio) and 0.0 < self.kinetic_ratio <= 1.0):
             raise InputError("kinetic_ratio", self.kinetic_ratio, "0 < kinetic_ratio <= 1")
 
     def static(self, role: ContactRole) -> float:
-        """The static coefficient at a contact of this role."""
-        return self.mu_i if role.kind is ContactKind.TIP else self.mu_e
+        """The static coefficient at a contact of this role (its side's, where one is given)."""
+        kind = "i" if role.kind is ContactKind.TIP else "e"
+        side = getattr(self, f"mu_{kind}_{'left' if role.side is Side.LEFT else 'right'}")
+        return getattr(self, f"mu_{kind}") if side is None else side
+
+    def side(self, kind: str, side: str) -> float:
+        """μ of ``kind`` "i" or "e" on ``side`` "left" or "right"."""
+        value = getattr(self, f"mu_{kind}_{side}")
+        return getattr(self, f"mu_{kind}") if value is None else value
+
+    @property
+    def symmetric(self) -> bool:
+        return all(self.side(k, "left") == self.side(k, "right") for k in ("i", "e"))
+
+    @property
+    def weakest(self) -> "Friction":
+        """Each kind at its smaller side: before any slip the pinned shell is symmetric whatever the friction,
+        so the symmetric theories' first slip is this friction's, on the weaker side."""
+        return Friction(min(self.side("i", "left"), self.side("i", "right")),
+                        min(self.side("e", "left"), self.side("e", "right")), self.kinetic_ratio)
+
+    def to_dict(self) -> dict:
+        """A record; side overrides only where given (records of symmetric friction are as they always were)."""
+        record = {"mu_i": self.mu_i, "mu_e": self.mu_e, "kinetic_ratio": self.kinetic_ratio}
+        return record | {name: getattr(self, name) for name in SIDE_OVERRIDES if getattr(self, name) is not None}

@@ -210,3 +210,20 @@ class HoleCorners(Obstacle):
 
     def to_dict(self) -> dict:
         return {"kind": "hole-corners", "radius": self.radius}
+
+
+class PointIndenter(HoleCorners):
+    """The arch's indenter at the shell's middle (Yoshida & Wada's set-up, upside down): a small round
+    indenter, modelled as two pins at s = ±Ψ_a on the middle of the two central links.
+
+    No walls: nothing is below the shell but the indenter; nothing snaps in.
+    """
+
+    def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
+        return ()
+
+    def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        return False
+
+    def to_dict(self) -> dict:
+        return {"kind": "point-indenter", "radius": self.radius}

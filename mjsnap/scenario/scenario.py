@@ -8,9 +8,26 @@ from dataclasses import dataclass, field
 from ..errors import InputError
 from .friction import Friction
 from .loading import DisplacementRamp
-from .obstacles import FlatIndenter, HoleCorners, Obstacle
+from .obstacles import FlatIndenter, HoleCorners, Obstacle, PointIndenter
 from .roles import ContactRole
 from .shell import Material, Opening, validate_eps_max
+
+SETUPS = ("hole", "arch")
+#: The arch's indenter: two pins at s = ±0.01π (1.8°), 2 R sin(0.01π) = 0.063 R apart: a small round indenter.
+#: They hold (μ = 1000): the arch's crown does not slide on its indenter.
+ARCH_INDENTER_PSI, ARCH_INDENTER_MU = 0.01, 1000.0
+
+
+def arch_scenario(phi_over_pi: float, mu: float, *, kinetic_ratio: float | None = 0.8,
+                  material: Material | None = None, loading: DisplacementRamp | None = None) -> "Scenario":
+    """Yoshida & Wada's arch on a substrate of friction ``mu``, pushed at its middle (arXiv:2311.11504).
+
+    Upside down, it is the hole problem with the mouth closed: the flat indenter is the substrate
+    (relative motion is all that matters without gravity), and the corners merge into the indenter.
+    """
+    opening = Opening.from_over_pi(phi_over_pi, ARCH_INDENTER_PSI, warn=False)
+    return Scenario(opening, material or Material(), Friction(mu, ARCH_INDENTER_MU, kinetic_ratio),
+                    loading or DisplacementRamp(), setup="arch")
 
 
 @dataclass(frozen=True)
@@ -26,14 +43,21 @@ class Scenario:
     friction: Friction = field(default_factory=Friction)
     loading: DisplacementRamp = field(default_factory=DisplacementRamp)
     corner_radius: float = 0.005
+    #: ``hole`` (the paper's set-up) or ``arch`` (the shell on a flat frictional substrate, pushed at its middle:
+    #: ``arch_scenario``).
+    setup: str = "hole"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.corner_radius) and self.corner_radius > 0):
             raise InputError("corner_radius", self.corner_radius, "corner_radius > 0")
+        if self.setup not in SETUPS:
+            raise InputError("scenario", self.setup, f"one of {', '.join(SETUPS)}")
         validate_eps_max(self.loading.eps_max, self.opening)
 
     @property
     def obstacles(self) -> tuple[Obstacle, ...]:
+        if self.setup == "arch":
+            return FlatIndenter(), PointIndenter(self.opening.psi, self.corner_radius)
         return FlatIndenter(), HoleCorners(self.opening.psi, self.corner_radius)
 
     @property

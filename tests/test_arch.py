@@ -1,0 +1,72 @@
+"""The arch on a frictional substrate (Yoshida & Wada 2024, arXiv:2311.11504), issue 16 part 1.
+
+References: the two-hinged circular arch's closed form (Castigliano), the published
+thresholds Φ_c ≈ 142° and μ_c ≈ 0.424, and the linear theory for the simulated modes."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from mjsnap.cli import main
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import DisplacementRamp, arch_scenario
+from mjsnap.theory.arch import (
+    PUBLISHED_MU_C,
+    PUBLISHED_PHI_C_DEG,
+    THRESHOLD_MU,
+    limit_eta_i,
+    predict_arch,
+    threshold_phi,
+    two_hinged_arch_eta,
+)
+
+
+def test_the_hole_theory_at_a_closed_mouth_is_the_two_hinged_arch():
+    """The general linear theory (the paper's, re-derived) at Ψ → 0 against an independent closed form."""
+    for phi in np.linspace(0.3 * math.pi, 0.999 * math.pi, 60):
+        assert limit_eta_i(phi) == pytest.approx(two_hinged_arch_eta(phi), abs=1e-9)
+    assert two_hinged_arch_eta(math.pi / 2) == pytest.approx(-2 / math.pi, abs=1e-12)   # Timoshenko: H = P/π
+
+
+def test_the_thresholds_are_the_published_ones():
+    phi_c = math.degrees(threshold_phi())
+    assert abs(phi_c - PUBLISHED_PHI_C_DEG) < 0.6          # 141.55° against "≈ 142°"
+    assert limit_eta_i(math.radians(phi_c)) == pytest.approx(0.0, abs=1e-9)
+    # above Φ_c, η_i grows to its limit at Φ → π: μ_c = 4/(3π) = 0.4244 against "≈ 0.424"
+    assert THRESHOLD_MU == pytest.approx(PUBLISHED_MU_C, abs=5e-4)
+    assert limit_eta_i(0.99999 * math.pi) == pytest.approx(THRESHOLD_MU, abs=1e-4)
+    above = np.linspace(threshold_phi(), 0.9999 * math.pi, 200)
+    assert np.all(np.diff([limit_eta_i(p) for p in above]) > 0)   # the largest need is the limit
+
+
+def test_theory_command_for_the_arch(capsys):
+    assert main(["theory", "--scenario", "arch", "--phi", "0.9", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["mode"] == "inward" and record["eta_i"] == pytest.approx(two_hinged_arch_eta(0.9 * math.pi))
+    assert main(["theory", "--scenario", "arch", "--phi", "0.9", "--mu-i", "0.5", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["mode"] == "held"
+
+
+#: (Φ/π, μ): both sides of Φ_c at small μ, and μ above μ_c where the theory holds every end.
+POINTS = [(0.70, 0.05), (0.76, 0.02), (0.82, 0.02), (0.90, 0.10), (0.90, 0.50), (0.97, 0.45)]
+
+
+@pytest.mark.parametrize("phi, mu", POINTS)
+def test_the_simulated_arch_does_what_the_linear_theory_says(phi, mu):
+    params = RunParams(arch_scenario(phi, mu, loading=DisplacementRamp(eps_max=0.05)))
+    result = run(params)
+    expected = predict_arch(math.pi * phi, mu).mode
+    assert result.to_dict()["mode"] == expected
+    assert {e.contact for e in result.events} <= {"tip-left", "tip-right"}   # the indenter holds the crown
+
+
+def test_run_command_for_the_arch_writes_its_summary(tmp_path, capsys):
+    folder = tmp_path / "arch"
+    assert main(["run", "--scenario", "arch", "--phi", "0.9", "--mu-i", "0.1", "--eps-max", "0.03", "--out",
+                 str(folder), "--no-mcap", "--quiet"]) == 0
+    summary = json.loads((folder / "summary.json").read_text())
+    assert summary["mode"] == "inward" and summary["params"]["setup"] == "arch"
+    assert main(["run", "--scenario", "arch", "--phi", "0.9", "--psi", "0.1", "--out", str(tmp_path / "x")]) == 2

@@ -1,0 +1,71 @@
+"""Unequal friction on the two sides (issue 16, part 2).
+
+References: the symmetric run (equal overrides must change nothing), the mirror image of the
+set-up (it must mirror every result), and the linear theory: before any slip the pinned shell is
+symmetric whatever the friction, so the side whose μ is below |η_i| slips first."""
+
+import math
+
+import numpy as np
+import pytest
+
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import DisplacementRamp, Friction, Opening
+from mjsnap.theory.linear import predict
+
+SHORT = DisplacementRamp(eps_max=0.08)
+OPENING = Opening.from_over_pi(0.6, 0.15)     # the paper's unfolding point: η_i = −0.24
+
+
+def _run(**friction):
+    return run(RunParams.of(OPENING, loading=SHORT, friction=Friction(**friction)))
+
+
+def test_equal_sides_reproduce_the_symmetric_run_exactly():
+    plain = _run(mu_i=0.2, mu_e=0.2)
+    sided = _run(mu_i=0.2, mu_e=0.2, mu_i_left=0.2, mu_i_right=0.2, mu_e_left=0.2, mu_e_right=0.2)
+    assert np.array_equal(plain.curve.force, sided.curve.force)
+    assert np.array_equal(plain.curve.vertices, sided.curve.vertices)
+    assert plain.events == sided.events and plain.mode == sided.mode
+
+
+@pytest.fixture(scope="module")
+def unequal():
+    """μ_i 0.1 on the left and 0.3 on the right, corners held; and its mirror image."""
+    return (_run(mu_i=0.2, mu_e=10.0, mu_i_left=0.1, mu_i_right=0.3),
+            _run(mu_i=0.2, mu_e=10.0, mu_i_left=0.3, mu_i_right=0.1))
+
+
+def test_the_low_friction_tip_slips_first_as_the_linear_theory_says(unequal):
+    result, _ = unequal
+    eta_i = predict(OPENING.psi, OPENING.phi, 0.2, 0.2).eta_i
+    assert 0.1 < abs(eta_i) < 0.3     # the theory: the left tip's cone is exceeded, the right one's is not
+    assert result.first_event.contact == "tip-left" and result.first_event.direction == "outward"
+    sides = result.sides
+    assert sides["tip_left"] == "outward" and sides["asymmetric"] is (sides["tip_right"] == "held")
+    assert result.to_dict()["sides"] == sides
+
+
+def _mirrored(name: str) -> str:
+    return name.replace("left", "@").replace("right", "left").replace("@", "right")
+
+
+def test_the_mirror_image_mirrors_every_result(unequal):
+    result, mirror = unequal
+    assert [(_mirrored(e.contact), e.direction) for e in result.events][:4] == \
+        [(e.contact, e.direction) for e in mirror.events][:4]
+    first, mirrored = result.sides, mirror.sides
+    for key in ("tip", "corner"):
+        assert first[f"{key}_left"] == mirrored[f"{key}_right"] and first[f"{key}_right"] == mirrored[f"{key}_left"]
+    assert first["rotation_deg"] == pytest.approx(-mirrored["rotation_deg"], abs=0.01)
+    # the shapes mirror in x, and the force is the same
+    assert np.allclose(result.curve.vertices[-1][::-1, 0], -mirror.curve.vertices[-1][:, 0], atol=2e-3)
+    assert np.allclose(result.curve.force, mirror.curve.force, rtol=0.02, atol=0.02)
+
+
+def test_a_symmetric_run_does_not_roll():
+    result = _run(mu_i=0.2, mu_e=0.2)
+    assert "sides" not in result.to_dict()     # symmetric records are as they always were
+    assert abs(result.sides["rotation_deg"]) < 0.05 and not result.sides["rolling"]
+    assert math.isfinite(result.sides["rotation_deg"])
