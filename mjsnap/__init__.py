@@ -18,13 +18,29 @@ The layers behind it: ``scenario`` (what is simulated), ``theory``, ``engines``,
 # function ``theory(phi=..., psi=...)`` (see theory/__init__.py).
 from . import theory
 from ._version import __version__
-from .analysis.compare import Comparison
-from .analysis.result import RunResult
-from .api import SweepResults, compare, elastica, load_sweep, quasistatic, run, run_params, sweep
 from .errors import InputError
-from .scenario import Material, Mode
 
 __all__ = [
     "Comparison", "InputError", "Material", "Mode", "RunResult", "SweepResults", "__version__", "compare",
     "elastica", "load_sweep", "quasistatic", "run", "run_params", "sweep", "theory",
 ]
+
+#: Where each public name lives, imported on first use (PEP 562): ``import mjsnap`` and the command line's
+#: ``--help`` then load neither scipy nor matplotlib nor MuJoCo.
+_LAZY = {"Comparison": "analysis.compare", "RunResult": "analysis.result", "Material": "scenario", "Mode": "scenario",
+         **{name: "api" for name in ("SweepResults", "compare", "elastica", "load_sweep", "quasistatic", "run",
+                                     "run_params", "sweep")}}
+
+
+def __getattr__(name: str):
+    if name not in _LAZY:
+        raise AttributeError(f"module 'mjsnap' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

@@ -12,15 +12,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
-from .analysis.compare import Comparison
-from .analysis.result import RunResult
 from .errors import InputError
 from .scenario import DisplacementRamp, Friction, Material, Opening
 from .scenario.angles import parse_angle_over_pi
-from .theory.linear import LinearPrediction
-from .theory.onset import ElasticaPrediction
+
+if TYPE_CHECKING:   # imported where used: the linear theory alone needs neither scipy nor the analysis layer
+    from .analysis.compare import Comparison
+    from .analysis.result import RunResult
+    from .theory.linear import LinearPrediction
+    from .theory.onset import ElasticaPrediction
 
 Angle = float | str
 
@@ -63,7 +65,7 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
     """
     from .scenario.shell import validate_eps_max
     from .theory.elastica import follow_path
-    from .theory.onset import find_slip_onset
+    from .theory.onset import ElasticaPrediction, find_slip_onset
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
     validate_eps_max(eps_max, opening)

@@ -133,3 +133,21 @@ def test_a_new_obstacle_needs_only_its_class(tmp_path):
         back = read_run(tmp_path / "run.mcap")
     assert back.topics["/contacts"]["messages"] == len(supported.curve)
     assert json.loads(json.dumps(supported.to_dict()))["status"] == "completed"
+
+
+@pytest.mark.parametrize("argv, allowed", [
+    (["--help"], ()),
+    (["theory", "--phi", "0.75", "--psi", "0.15", "--json"], ()),
+    (["theory", "--scenario", "arch", "--phi", "0.9", "--json"], ("scipy",)),
+    (["elastica", "--phi", "0.75", "--psi", "0.15", "--points", "3", "--eps-max", "0.02", "--json"], ("scipy",)),
+])
+def test_the_theory_commands_load_neither_matplotlib_nor_mujoco(argv, allowed):
+    """What a command imports is what it costs at start (issue 17): checked in a fresh interpreter."""
+    import subprocess
+    import sys
+
+    probe = ("import sys\nfrom mjsnap.cli import main\ntry:\n    main(sys.argv[1:])\nexcept SystemExit:\n    pass\n"
+             "print('LOADED', *[m for m in ('matplotlib', 'mujoco', 'scipy') if m in sys.modules])")
+    done = subprocess.run([sys.executable, "-c", probe, *argv], capture_output=True, text=True, timeout=120)
+    loaded = done.stdout.strip().splitlines()[-1].split()[1:]
+    assert set(loaded) <= set(allowed), loaded
