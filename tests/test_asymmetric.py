@@ -69,3 +69,30 @@ def test_a_symmetric_run_does_not_roll():
     assert "sides" not in result.to_dict()     # symmetric records are as they always were
     assert abs(result.sides["rotation_deg"]) < 0.05 and not result.sides["rolling"]
     assert math.isfinite(result.sides["rotation_deg"])
+
+
+def test_a_sweep_maps_each_sides_outcome_over_the_tips_friction(tmp_path, capsys):
+    """Per-side μ as sweep axes: the exported outcomes follow the linear theory side by side (η_i = −0.24:
+    a tip whose μ is below 0.24 slides out, one above holds), and mirror about the diagonal."""
+    import csv
+
+    from mjsnap.cli import main
+
+    db = tmp_path / "asym.db"
+    assert main(["sweep", "--phi", "0.6", "--psi", "0.15", "--mu-e", "10", "--mu-i-left", "0.1,0.3", "--mu-i-right",
+                 "0.1,0.3", "--eps-max", "0.05", "--db", str(db), "--jobs", "1", "--quiet"]) == 0
+    assert main(["export", str(db), "--csv", str(tmp_path / "a.csv"), "--quiet"]) == 0
+    with open(tmp_path / "a.csv", newline="") as handle:
+        rows = {(float(r["mu_i_left"]), float(r["mu_i_right"])): r for r in csv.DictReader(handle)}
+    eta_i = predict(OPENING.psi, OPENING.phi, 0.2, 0.2).eta_i
+    for (left, right), row in rows.items():
+        for side, mu in (("left", left), ("right", right)):
+            if mu > abs(eta_i):
+                assert row[f"outcome_tip_{side}"] == "held", row
+        first = "left" if left < right else "right" if right < left else None
+        if first is not None:    # the weaker tip slips first, and alone
+            assert row["first_slip_contact"] == f"tip-{first}" and row["outcome_asymmetric"] == "1"
+        mirror = rows[(right, left)]
+        assert row["outcome_tip_left"] == mirror["outcome_tip_right"]
+    assert main(["compare", str(db), "--out", str(tmp_path / "cmp"), "--quiet"]) == 0
+    assert (tmp_path / "cmp" / "asymmetry.png").stat().st_size > 10_000

@@ -155,6 +155,8 @@ BAD = [
     (["theory", "--scenario", "arch", "--phi", "1.2"], "phi", "1.2"),
     (["run", *GEOMETRY, "--mu-i-left", "-0.1", "--out", "{tmp}/out"], "mu_i_left", "-0.1"),
     (["run", *GEOMETRY, "--mu-e-right", "nan", "--out", "{tmp}/out"], "mu_e_right", "nan"),
+    (["sweep", *GRID, "--mu-i-left", "0.1,-0.2", "--db", "{tmp}/new.db"], "mu_i_left", "-0.2"),
+    (["sweep", *GRID, "--mu-e-right", "0.1:x:3", "--db", "{tmp}/new.db"], "mu_e_right", "0.1:x:3"),
 ]
 
 #: A damaged copy of the valid database per case: (file name, the SQL that damages it).

@@ -47,6 +47,9 @@ def _figures(results):
         "fig4cde": plots.friction_panels_figure([base, base, base]),
         "elastica": plots.elastica_phase_figure(nonlinear, base),
         "sim_phase": plots.sim_phase_figure(phase_panels(compare(results).points), title="simulated modes"),
+        "asymmetry": plots.asymmetry_figure([(0.1, 0.3, "outward", "held", False), (0.3, 0.1, "held", "outward", True),
+                                             (0.1, 0.1, "outward", "outward", False), (0.3, 0.3, "held", "held", False)],
+                                            title=r"$\Phi/\pi=0.6$"),
         "arch": arch_figure([(0.7, 0.05, "outward"), (0.9, 0.1, "inward"), (0.9, 0.5, "held")]),
     }
 

@@ -202,7 +202,8 @@ def compare(results: Iterable[RunResult], near: float = 0.02) -> Comparison:
     maps: dict[tuple[float, float], LinearPhaseMap] = {}
     points = []
     for result in results:
-        op, fr = result.params.opening, result.params.friction
+        # before any slip the pinned shell is symmetric whatever the friction: the weaker side slips first
+        op, fr = result.params.opening, result.params.friction.weakest
         friction = (fr.mu_i, fr.mu_e)
         if friction not in maps:
             maps[friction] = boundary_map(*friction)

@@ -45,14 +45,19 @@ def chord_rotation_deg(vertices: np.ndarray, psi: float) -> float:
     return math.degrees((turn + math.pi) % (2 * math.pi) - math.pi)
 
 
-def side_outcomes(events, vertices: np.ndarray | None, psi: float) -> dict:
-    """The per-side record of a run: ``events`` its slip events, ``vertices`` its shapes (n, N+1, 2)."""
+def slip_outcomes(slips) -> dict:
+    """Each tip's and corner's outcome from (contact, direction) pairs in the order they slipped."""
     first: dict[str, str] = {}
-    for event in events:
-        first.setdefault(event.contact, event.direction)
+    for contact, direction in slips:
+        first.setdefault(contact, direction)
     tips = {side: first.get(f"tip-{side}", "held") for side in ("left", "right")}
     corners = {side: _CORNER.get(first.get(f"edge-{side}", ""), "held") for side in ("left", "right")}
-    rotation = chord_rotation_deg(vertices, psi)
     return {"tip_left": tips["left"], "tip_right": tips["right"], "corner_left": corners["left"],
-            "corner_right": corners["right"], "rotation_deg": rotation, "rolling": abs(rotation) > ROLLING_DEG,
-            "asymmetric": (tips["left"] == "held") != (tips["right"] == "held")}
+            "corner_right": corners["right"], "asymmetric": (tips["left"] == "held") != (tips["right"] == "held")}
+
+
+def side_outcomes(events, vertices: np.ndarray | None, psi: float) -> dict:
+    """The per-side record of a run: ``events`` its slip events, ``vertices`` its shapes (n, N+1, 2)."""
+    rotation = chord_rotation_deg(vertices, psi)
+    return {**slip_outcomes((e.contact, e.direction) for e in events), "rotation_deg": rotation,
+            "rolling": abs(rotation) > ROLLING_DEG}

@@ -9,6 +9,7 @@ option, or the simulator, makes new points instead of mixing old results in.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import json
 import math
 from dataclasses import dataclass
@@ -59,20 +60,26 @@ def _linspace(start: float, stop: float, count: int) -> tuple[float, ...]:
 
 @dataclass(frozen=True)
 class SweepGrid:
-    """The axes of a sweep over (Φ̃, Ψ̃, μ_i, μ_e); every other run option comes from ``template``."""
+    """The axes of a sweep over (Φ̃, Ψ̃, μ_i, μ_e); every other run option comes from ``template``.
+
+    ``sides``: optional per-side friction axes, ((name, values), ...) with names among ``mu_i_left``,
+    ``mu_i_right``, ``mu_e_left``, ``mu_e_right``, to map asymmetric outcomes over Δμ.
+    """
 
     phi: tuple[float, ...]
     psi: tuple[float, ...]
     mu_i: tuple[float, ...]
     mu_e: tuple[float, ...]
     template: RunParams
+    sides: tuple[tuple[str, tuple[float, ...]], ...] = ()
 
     def __post_init__(self) -> None:
-        count = len(self.phi) * len(self.psi) * len(self.mu_i) * len(self.mu_e)
+        lengths = [len(self.phi), len(self.psi), len(self.mu_i), len(self.mu_e)] + [len(v) for _, v in self.sides]
+        count = math.prod(lengths)
         if count > MAX_POINTS:
-            raise InputError("grid", f"{len(self.phi)} x {len(self.psi)} x {len(self.mu_i)} x {len(self.mu_e)} = {count} "
-                             "points", f"at most {MAX_POINTS} points in one sweep (split it into several databases, "
-                                      "or use fewer values per axis)")
+            raise InputError("grid", f"{' x '.join(map(str, lengths))} = {count} points",
+                             f"at most {MAX_POINTS} points in one sweep (split it into several databases, "
+                             "or use fewer values per axis)")
         for value in self.phi:
             if not 0.0 < value < 1.0:
                 raise InputError("phi", value, "0 < phi < 1 (Φ/π; the shell must be an open arc)")
@@ -87,17 +94,16 @@ class SweepGrid:
         """
         base = self.template
         runs, skipped = [], []
-        for mu_i in self.mu_i:
-            for mu_e in self.mu_e:
-                friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio)
-                for psi in self.psi:
-                    for phi in self.phi:
-                        reason = _skip_reason(phi, psi, base.loading.eps_max)
-                        if reason:
-                            skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
-                            continue
-                        opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
-                        runs.append(base.with_changes(opening=opening, friction=friction))
+        names = [name for name, _ in self.sides]
+        for mu_i, mu_e, *side_values in itertools.product(self.mu_i, self.mu_e, *(v for _, v in self.sides)):
+            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **dict(zip(names, side_values)))
+            for psi, phi in itertools.product(self.psi, self.phi):   # friction outermost, then Ψ̃, then Φ̃
+                reason = _skip_reason(phi, psi, base.loading.eps_max)
+                if reason:
+                    skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
+                    continue
+                opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
+                runs.append(base.with_changes(opening=opening, friction=friction))
         return tuple(runs), tuple(dict.fromkeys(skipped))
 
 

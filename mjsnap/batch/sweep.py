@@ -49,8 +49,10 @@ class PointFailure:
 
 def label(params: RunParams) -> str:
     p = params
+    sides = "".join(f", {name} = {value:g}" for name, value in p.friction.to_dict().items() if name.endswith(("left",
+                                                                                                          "right")))
     return (f"phi = {p.opening.phi_over_pi:g}, psi = {p.opening.psi_over_pi:g}, "
-            f"mu_i = {p.friction.mu_i:g}, mu_e = {p.friction.mu_e:g}")
+            f"mu_i = {p.friction.mu_i:g}, mu_e = {p.friction.mu_e:g}{sides}")
 
 
 def _now() -> str:

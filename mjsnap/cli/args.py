@@ -187,15 +187,16 @@ def material(args: argparse.Namespace):
     return Material(**si)
 
 
-def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | None = None):
-    """The Friction of the arguments (its constructor validates); a sweep passes its first grid values."""
+def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | None = None, *, sides: bool = True):
+    """The Friction of the arguments (its constructor validates); a sweep passes its first grid values, and
+    its per-side axes separately (``sides=False``)."""
     from ..scenario import Friction
 
     if not (math.isfinite(args.kinetic_ratio) and 0.0 < args.kinetic_ratio <= 1.0):
         raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
-    sides = {name: getattr(args, name, None) for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")}
+    overrides = {name: getattr(args, name, None) for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")}
     return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e,
-                    None if args.no_kinetic else args.kinetic_ratio, **sides)
+                    None if args.no_kinetic else args.kinetic_ratio, **(overrides if sides else {}))
 
 
 def numerics(args: argparse.Namespace):

@@ -21,6 +21,10 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     grid.add_argument("--psi", required=True, metavar="SPEC", help="hole angles Ψ/π, e.g. 0.1:0.35:6")
     grid.add_argument("--mu-i", default="0.2", metavar="SPEC", help="indenter friction values (default 0.2)")
     grid.add_argument("--mu-e", default="0.2", metavar="SPEC", help="corner friction values (default 0.2)")
+    for kind, where in (("i", "tip on the indenter"), ("e", "hole corner")):
+        for side in ("left", "right"):
+            grid.add_argument(f"--mu-{kind}-{side}", metavar="SPEC",
+                              help=f"the {side} {where}'s friction values, as an axis of its own (default: --mu-{kind})")
     a.add_material(parser)
     a.add_kinetic(parser.add_argument_group("friction"))
     a.add_numerics(parser)
@@ -43,6 +47,7 @@ def _grid(args: argparse.Namespace):
     from ..batch.grid import SweepGrid, parse_axis
     from ..params import RunParams
     from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Friction, Opening
+    from ..scenario.friction import SIDE_OVERRIDES
 
     axes = {name: parse_axis(getattr(args, name), name) for name in ("phi", "psi", "mu_i", "mu_e")}
     for name in ("mu_i", "mu_e"):
@@ -53,9 +58,14 @@ def _grid(args: argparse.Namespace):
         raise InputError("eps_max", loading.eps_max, "0 < eps_max < 1 (points whose tip height is lower are skipped)")
     # The template's opening is replaced at every point; it only has to admit eps_max.
     template = RunParams.of(Opening.from_over_pi(0.99, 0.01, warn=False), material=a.material(args),
-                            friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0]), loading=loading,
+                            friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0], sides=False), loading=loading,
                             numerics=a.numerics(args))
-    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
+    sides = tuple((name, parse_axis(getattr(args, name), name)) for name in SIDE_OVERRIDES
+                  if getattr(args, name) is not None)
+    for name, values in sides:
+        for value in values:
+            Friction(**{name: value})
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, sides)
     if not grid.points()[0]:
         raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
                          "at least one point with psi < phi and eps_max below its tip height")
@@ -156,8 +166,9 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
 
 def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.columns import write_dictionary
+    from ..io.export import export_curves, export_table
     from ..io.files import csv_text, output_file, write_text
-    from ..io.sweepdb import choose_option_set, export_curves, export_table, open_existing, option_sets
+    from ..io.sweepdb import choose_option_set, open_existing, option_sets
 
     target = output_file(args.csv, "csv", inputs=(args.db,))
     curve_target = output_file(args.curves, "curves", inputs=(args.db, args.csv)) if args.curves is not None else None
@@ -195,6 +206,20 @@ def _cell(value) -> str:
 
 # ----------------------------------------------------------------------------- compare
 
+def asymmetry_figure(results):
+    """The asymmetry map of the runs with unequal tip friction (each side's outcome from its slip events)."""
+    from .. import plots
+
+    points = []
+    for result in results:
+        # a database keeps no shapes: its runs' rotation is in the export (outcome_rotation_deg), not here
+        friction, outcome = result.params.friction, result.sides
+        points.append((friction.side("i", "left"), friction.side("i", "right"), outcome["tip_left"],
+                       outcome["tip_right"], outcome["rolling"]))
+    op = results[0].params.opening
+    return plots.asymmetry_figure(points, title=rf"$\Phi/\pi={op.phi_over_pi:g}$, $\Psi/\pi={op.psi_over_pi:g}$")
+
+
 def comparison_figure(comparison, title: str = ""):
     from .. import plots
     from ..analysis.compare import phase_panels
@@ -226,6 +251,8 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
         written = [write_json(folder / "comparison.json", record),
                    save_figure(folder / f"phase_sim_vs_theory.{args.format}",
                                comparison_figure(comparison, "simulated modes over the linear theory"))]
+        if any(not r.params.friction.symmetric for r in stored.results):   # a map over the tips' friction
+            written.append(save_figure(folder / f"asymmetry.{args.format}", asymmetry_figure(stored.results)))
     if args.json:
         a.print_json(record, out)
         return 0
