@@ -134,8 +134,13 @@ def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> E
     declared_mu = np.array([params.friction.static(role) for role in index.roles])
 
     step = 0
+    # Hot path: the indenter's travel is computed once per step (the next step's is this step's target:
+    # MuJoCo advances time by the same addition), and the mocap row is a view written in place.
+    dt, eps_max = num.timestep, load.eps_max
+    mocap = data.mocap_pos[m.mocap]
+    travel = load.travel(data.time)
     while True:
-        eps = min(load.travel(data.time), load.eps_max)
+        eps = min(travel, eps_max)
         due = eps >= next_record - 1e-12 or step >= total_steps
         if step % CONTROL_INTERVAL == 0 or due:
             reason = _diverged(data, penetration_limit)  # NaN and MuJoCo's warnings persist: a check per interval suffices
@@ -175,7 +180,8 @@ def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> E
                 break
         if step >= total_steps:
             break
-        data.mocap_pos[m.mocap][1] = m.start_y - load.travel(data.time + num.timestep)
+        travel = load.travel(data.time + dt)
+        mocap[1] = m.start_y - travel
         mujoco.mj_step(model, data)
         step += 1
     recorder.set_force(load_cell.flush())
