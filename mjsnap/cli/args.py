@@ -212,7 +212,6 @@ def loading(args: argparse.Namespace):
 
 
 def arch_params(args: argparse.Namespace):
-    from ..engines.mujoco.numerics import Numerics
     from ..params import RunParams
     from ..scenario import arch_scenario
     from ..scenario.angles import parse_angle_over_pi
@@ -224,8 +223,7 @@ def arch_params(args: argparse.Namespace):
     kinetic = friction(args).kinetic_ratio
     scenario = arch_scenario(parse_angle_over_pi(args.phi, "phi"), args.mu_i, kinetic_ratio=kinetic,
                              material=material(args), loading=loading(args))
-    engine = numerics(args)
-    return RunParams(scenario, Numerics(**{**engine.__dict__}))
+    return RunParams(scenario, numerics(args))
 
 
 def run_params(args: argparse.Namespace):
