@@ -21,14 +21,14 @@ from ._version import __version__
 from .errors import InputError
 
 __all__ = [
-    "Comparison", "InputError", "Material", "Mode", "RunResult", "SweepResults", "__version__", "compare",
+    "Comparison", "InputError", "Material", "Mode", "RunResult", "SweepResults", "__version__", "arch", "compare",
     "elastica", "load_sweep", "quasistatic", "run", "run_params", "sweep", "theory",
 ]
 
 #: Where each public name lives, imported on first use (PEP 562): ``import mjsnap`` and the command line's
 #: ``--help`` then load neither scipy nor matplotlib nor MuJoCo.
 _LAZY = {"Comparison": "analysis.compare", "RunResult": "analysis.result", "Material": "scenario", "Mode": "scenario",
-         **{name: "api" for name in ("SweepResults", "compare", "elastica", "load_sweep", "quasistatic", "run",
+         **{name: "api" for name in ("SweepResults", "arch", "compare", "elastica", "load_sweep", "quasistatic", "run",
                                      "run_params", "sweep")}}
 
 

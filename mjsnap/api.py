@@ -10,6 +10,7 @@ Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
@@ -96,28 +97,73 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     return follow_quasistatic(opening, friction, eps_max, points=points)
 
 
-def run_params(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
-               eps_max: float = 0.3, speed: float | None = None, segments: int | None = None,
-               timestep: float | None = None, material: Material | None = None):
-    """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor."""
+def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
+               kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
+               segments: int | None = None, timestep: float | None = None, material: Material | None = None,
+               scenario: str = "hole", sides: dict | None = None):
+    """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
+
+    ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
+    friction, e.g. ``{"mu_i_left": 0.1, "mu_i_right": 0.3}``.
+    """
+    from .scenario import SETUPS, arch_scenario
+
+    if scenario not in SETUPS:
+        raise InputError("scenario", scenario, f"one of {', '.join(SETUPS)}")
+    if scenario == "arch":
+        if psi is not None:
+            raise InputError("psi", psi, "no psi with scenario='arch' (the arch has no hole)")
+        from .engines.mujoco.numerics import Numerics
+        from .params import RunParams
+
+        built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
+                              loading=_loading(eps_max, speed))
+        return RunParams(built, Numerics(**_numerics(segments, timestep)))
+    if psi is None:
+        raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
-                   speed=speed, segments=segments, timestep=timestep, material=material)
+                   speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {})
 
 
-def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material):
+def _numerics(segments, timestep) -> dict:
+    return {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
+
+
+def _loading(eps_max, speed) -> DisplacementRamp:
+    return DisplacementRamp(eps_max=eps_max, **({} if speed is None else {"speed": speed}))
+
+
+def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
+    from .scenario.friction import SIDE_OVERRIDES
 
-    numerics = {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
-    loading = DisplacementRamp(eps_max=eps_max, **({} if speed is None else {"speed": speed}))
-    return RunParams.of(opening, material=material or Material(), friction=Friction(mu_i, mu_e, kinetic_ratio),
-                        loading=loading, numerics=Numerics(**numerics))
+    unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
+    if unknown:
+        raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
+    return RunParams.of(opening, material=material or Material(),
+                        friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
+                        loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)))
 
 
-def run(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
-        eps_max: float = 0.3, speed: float | None = None, segments: int | None = None, timestep: float | None = None,
-        material: Material | None = None, out: str | Path | None = None, mcap: str | Path | None = None,
-        frame_interval: float = 0.1) -> RunResult:
+def arch(*, phi: Angle, mu: float = 0.2):
+    """The linear theory of the arch on a substrate of friction ``mu`` (Yoshida & Wada): ``eta_i``, ``mode``
+    (inward, outward or held) and the thresholds (``to_dict()``)."""
+    from .scenario.friction import validate_friction
+    from .theory.arch import predict_arch
+
+    validate_friction("mu", mu)
+    value = parse_angle_over_pi(phi, "phi")
+    if not 0.0 < value < 1.0:
+        raise InputError("phi", phi, "0 < phi < 1 (Φ/π; the arch must be an open arc)")
+    return predict_arch(math.pi * value, mu)
+
+
+def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
+        kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
+        segments: int | None = None, timestep: float | None = None, material: Material | None = None,
+        out: str | Path | None = None, mcap: str | Path | None = None, frame_interval: float = 0.1,
+        scenario: str = "hole", sides: dict | None = None) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -136,6 +182,10 @@ def run(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic
         Also write summary.json, curve.csv, force.png and shapes.png into this folder.
     mcap : path, optional
         Also log the run to this MCAP file for Foxglove.
+    scenario : str
+        ``"hole"`` (default) or ``"arch"`` (the arch on a substrate of friction ``mu_i``; no ``psi``).
+    sides : dict, optional
+        Per-side friction: ``{"mu_i_left": 0.1, "mu_i_right": 0.3}`` (also ``mu_e_left``, ``mu_e_right``).
 
     Returns
     -------
@@ -147,7 +197,8 @@ def run(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic
     from .pipeline import run as run_pipeline
 
     params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
-                        speed=speed, segments=segments, timestep=timestep, material=material)
+                        speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
+                        sides=sides)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval))
 
 

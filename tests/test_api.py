@@ -115,3 +115,23 @@ def test_the_readme_python_example_runs(tmp_path, monkeypatch):
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
     monkeypatch.chdir(tmp_path)
     exec(compile(code, "README.md", "exec"), {})
+
+
+def test_the_new_scenarios_from_python():
+    """The arch and per-side friction as a notebook user reaches them, against the theory."""
+    import math
+
+    from mjsnap.theory.arch import two_hinged_arch_eta
+
+    arch = mjsnap.arch(phi=0.9, mu=0.1)
+    assert arch.eta_i == pytest.approx(two_hinged_arch_eta(0.9 * math.pi)) and arch.mode == "inward"
+    assert mjsnap.run(phi=0.9, scenario="arch", mu_i=0.1, eps_max=0.03).to_dict()["mode"] == arch.mode
+    sided = mjsnap.run(phi=0.6, psi=0.15, mu_e=10, sides={"mu_i_left": 0.1, "mu_i_right": 0.3}, eps_max=0.05)
+    assert sided.first_event.contact == "tip-left" and sided.sides["tip_right"] == "held"
+    for kwargs, parameter in (({"phi": 0.9, "psi": 0.1, "scenario": "arch"}, "psi"),
+                              ({"phi": 0.9, "scenario": "ring"}, "scenario"),
+                              ({"phi": 0.6, "psi": 0.15, "sides": {"mu_i_middle": 0.1}}, "sides"),
+                              ({"phi": 0.6}, "psi")):
+        with pytest.raises(InputError) as refused:
+            mjsnap.run_params(**kwargs)
+        assert refused.value.parameter == parameter
