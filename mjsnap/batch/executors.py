@@ -132,11 +132,15 @@ class LocalPool:
     def _alone(self, run, task, lost):
         """Run one task on a pool of its own; a worker that dies now died of this task."""
         future = self.pool.submit(run, task)
+        # the pool's one worker, held now: once the pool breaks it forgets its processes
+        workers = list((getattr(self.pool, "_processes", None) or {}).values())
         self.futures, self.yielded = [future], set()
         try:
             result = future.result()
         except BrokenProcessPool:
-            codes = [p.exitcode for p in list(getattr(self.pool, "_processes", {}).values())]
+            for worker in workers:
+                worker.join(timeout=5.0)
+            codes = [worker.exitcode for worker in workers]
             self._restart(1)
             why = _exit_text(next((c for c in codes if c), None)) + " while running this point (twice)"
             if lost is None:
