@@ -79,11 +79,16 @@ def add_friction(parser) -> None:
                         help="static friction coefficient at the hole corners (default 0.2)")
 
 
-def add_side_friction(parser) -> None:
+def add_side_friction(parser, *, axes: bool = False) -> None:
+    """``--mu-i-left`` ... ``--mu-e-right``: one value each, or (a sweep's) an axis spec each."""
     for kind, where in (("i", "tip on the indenter"), ("e", "hole corner")):
         for side in ("left", "right"):
-            parser.add_argument(f"--mu-{kind}-{side}", type=number, metavar="MU",
-                                help=f"the {side} {where} only (default: --mu-{kind})")
+            if axes:
+                parser.add_argument(f"--mu-{kind}-{side}", metavar="SPEC", help=f"the {side} {where}'s friction "
+                                    f"values, as an axis of its own (default: --mu-{kind})")
+            else:
+                parser.add_argument(f"--mu-{kind}-{side}", type=number, metavar="MU",
+                                    help=f"the {side} {where} only (default: --mu-{kind})")
 
 
 def add_material(parser: argparse.ArgumentParser) -> None:
@@ -212,18 +217,13 @@ def loading(args: argparse.Namespace):
 
 
 def arch_params(args: argparse.Namespace):
-    from ..params import RunParams
-    from ..scenario import arch_scenario
-    from ..scenario.angles import parse_angle_over_pi
-    from ..scenario.friction import validate_friction
+    from ..api import run_params as api_run_params
 
     if args.phi is None:
         raise InputError("phi", None, "--phi (the arch's half opening angle over π), e.g. --phi 0.9")
-    validate_friction("mu_i", args.mu_i)
-    kinetic = friction(args).kinetic_ratio
-    scenario = arch_scenario(parse_angle_over_pi(args.phi, "phi"), args.mu_i, kinetic_ratio=kinetic,
-                             material=material(args), loading=loading(args))
-    return RunParams(scenario, numerics(args))
+    return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i,
+                          kinetic_ratio=friction(args).kinetic_ratio, eps_max=args.eps_max, speed=args.speed,
+                          segments=args.segments, timestep=args.timestep, material=material(args))
 
 
 def run_params(args: argparse.Namespace):

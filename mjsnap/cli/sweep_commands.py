@@ -21,10 +21,7 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     grid.add_argument("--psi", required=True, metavar="SPEC", help="hole angles Ψ/π, e.g. 0.1:0.35:6")
     grid.add_argument("--mu-i", default="0.2", metavar="SPEC", help="indenter friction values (default 0.2)")
     grid.add_argument("--mu-e", default="0.2", metavar="SPEC", help="corner friction values (default 0.2)")
-    for kind, where in (("i", "tip on the indenter"), ("e", "hole corner")):
-        for side in ("left", "right"):
-            grid.add_argument(f"--mu-{kind}-{side}", metavar="SPEC",
-                              help=f"the {side} {where}'s friction values, as an axis of its own (default: --mu-{kind})")
+    a.add_side_friction(grid, axes=True)
     a.add_material(parser)
     a.add_kinetic(parser.add_argument_group("friction"))
     a.add_numerics(parser)

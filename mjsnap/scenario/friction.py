@@ -49,9 +49,7 @@ class Friction:
 
     def static(self, role: ContactRole) -> float:
         """The static coefficient at a contact of this role (its side's, where one is given)."""
-        kind = "i" if role.kind is ContactKind.TIP else "e"
-        side = getattr(self, f"mu_{kind}_{'left' if role.side is Side.LEFT else 'right'}")
-        return getattr(self, f"mu_{kind}") if side is None else side
+        return self.side("i" if role.kind is ContactKind.TIP else "e", "left" if role.side is Side.LEFT else "right")
 
     def side(self, kind: str, side: str) -> float:
         """μ of ``kind`` "i" or "e" on ``side`` "left" or "right"."""
