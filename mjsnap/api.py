@@ -100,11 +100,12 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
 def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
                kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
                segments: int | None = None, timestep: float | None = None, material: Material | None = None,
-               scenario: str = "hole", sides: dict | None = None):
+               scenario: str = "hole", sides: dict | None = None, offset: float = 0.0):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
-    friction, e.g. ``{"mu_i_left": 0.1, "mu_i_right": 0.3}``.
+    friction, e.g. ``{"mu_i_left": 0.1, "mu_i_right": 0.3}``.  ``offset``: the shell's axis that far
+    (units of R) to the right of the hole's.
     """
     from .scenario import SETUPS, arch_scenario
 
@@ -113,6 +114,8 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
     if scenario == "arch":
         if psi is not None:
             raise InputError("psi", psi, "no psi with scenario='arch' (the arch has no hole)")
+        if offset:
+            raise InputError("offset", offset, "offset = 0 with scenario='arch' (the arch has no hole to miss)")
         from .engines.mujoco.numerics import Numerics
         from .params import RunParams
 
@@ -122,7 +125,8 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
     if psi is None:
         raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
-                   speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {})
+                   speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
+                   offset=offset)
 
 
 def _numerics(segments, timestep) -> dict:
@@ -133,7 +137,8 @@ def _loading(eps_max, speed) -> DisplacementRamp:
     return DisplacementRamp(eps_max=eps_max, **({} if speed is None else {"speed": speed}))
 
 
-def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None):
+def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
+            offset: float = 0.0):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -143,7 +148,8 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
         raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
     return RunParams.of(opening, material=material or Material(),
                         friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
-                        loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)))
+                        loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
+                        offset=offset)
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -163,7 +169,7 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
         kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
         segments: int | None = None, timestep: float | None = None, material: Material | None = None,
         out: str | Path | None = None, mcap: str | Path | None = None, frame_interval: float = 0.1,
-        scenario: str = "hole", sides: dict | None = None) -> RunResult:
+        scenario: str = "hole", sides: dict | None = None, offset: float = 0.0) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -186,6 +192,8 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
         ``"hole"`` (default) or ``"arch"`` (the arch on a substrate of friction ``mu_i``; no ``psi``).
     sides : dict, optional
         Per-side friction: ``{"mu_i_left": 0.1, "mu_i_right": 0.3}`` (also ``mu_e_left``, ``mu_e_right``).
+    offset : float
+        The shell's axis this far to the right of the hole's, in units of R (a misaligned shell).
 
     Returns
     -------
@@ -198,7 +206,7 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
 
     params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
-                        sides=sides)
+                        sides=sides, offset=offset)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval))
 
 

@@ -98,5 +98,6 @@ class RunParams:
         corners = next(o for o in record["obstacles"] if o["kind"] in ("hole-corners", "point-indenter"))
         opening = Opening.from_over_pi(record["phi"], record["psi"], warn=False)
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
-                            DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole")),
+                            DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
+                            corners.get("offset", 0.0)),
                    Numerics(**record["numerics"]))

@@ -44,7 +44,7 @@ def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
     friction = params.friction
     # The symmetric theories hold up to the first slip, which is on the weaker side; past it, only the
     # symmetric shell's quasi-static path is known.
-    theory = TheoryAtPoint.of(params.opening, friction.weakest, params.loading.eps_max, sliding=friction.symmetric)
+    theory = TheoryAtPoint.of(params.opening, friction.weakest, params.loading.eps_max, sliding=params.scenario.symmetric)
     return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
                      engine_run.steps, engine_run.wall_time, engine_run.model_text)
 

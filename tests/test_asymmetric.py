@@ -96,3 +96,70 @@ def test_a_sweep_maps_each_sides_outcome_over_the_tips_friction(tmp_path, capsys
         assert row["outcome_tip_left"] == mirror["outcome_tip_right"]
     assert main(["compare", str(db), "--out", str(tmp_path / "cmp"), "--quiet"]) == 0
     assert (tmp_path / "cmp" / "asymmetry.png").stat().st_size > 10_000
+
+
+# ----------------------------------------------------------------------------- misalignment (--offset)
+
+def _offset_run(offset: float, eps_max: float = 0.1):
+    return run(RunParams.of(OPENING, loading=DisplacementRamp(eps_max=eps_max), offset=offset))
+
+
+def test_the_pin_placement_by_stadia_meets_the_closed_form_at_the_aligned_corner():
+    """The offset's placement (the pin rising until it meets the first capsule grown by its radius) against the
+    aligned closed form (one pin radius beyond the link's middle, radially from the arc's centre)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+    from mjsnap.scenario.obstacles import HoleCorners
+
+    for phi, psi in ((0.6, 0.15), (0.75, 0.3), (0.9, 0.1)):
+        params = RunParams.of(Opening.from_over_pi(phi, psi))
+        layout = ModelLayout.of(params)
+        x, y = HoleCorners(params.opening.psi, 0.005).corner(layout)
+        assert layout.touch_height(x, 0.005) == pytest.approx(y, abs=1e-12)
+
+
+def test_offset_zero_is_todays_model_and_key():
+    from mjsnap.batch.grid import point_key
+    from mjsnap.engines.mujoco.build import build_mjcf
+    from mjsnap.io.versions import versions
+
+    aligned, plain = RunParams.of(OPENING, offset=0.0), RunParams.of(OPENING)
+    assert build_mjcf(aligned) == build_mjcf(plain)
+    assert point_key(aligned, versions()) == point_key(plain, versions())   # old databases stay valid
+
+
+@pytest.fixture(scope="module")
+def misaligned():
+    """The shell's axis 0.03 R right of the hole's, and its mirror image."""
+    return _offset_run(0.03), _offset_run(-0.03)
+
+
+def test_only_the_nearer_corner_touches_at_the_start_and_without_penetrating(misaligned):
+    result, mirror = misaligned
+    slots = {role.name: i for i, role in enumerate(result.params.scenario.roles)}
+    first = result.curve.active[0]
+    assert first[slots["edge-right"]] and not first[slots["edge-left"]]
+    assert mirror.curve.active[0][slots["edge-left"]] and not mirror.curve.active[0][slots["edge-right"]]
+    # placed exactly: the first sample's contact force on the touching corner is from the loading, not from overlap
+    assert result.curve.normal_force[0][slots["edge-right"]] < 0.05 * np.max(result.curve.force)
+    assert "sides" in result.to_dict() and result.to_dict()["params"]["obstacles"][1]["offset"] == 0.03
+
+
+def test_the_mirrored_offset_mirrors_every_result(misaligned):
+    result, mirror = misaligned
+    first, mirrored = result.sides, mirror.sides
+    for key in ("tip", "corner"):
+        assert first[f"{key}_left"] == mirrored[f"{key}_right"] and first[f"{key}_right"] == mirrored[f"{key}_left"]
+    assert first["rotation_deg"] == pytest.approx(-mirrored["rotation_deg"], abs=0.01)
+    assert np.allclose(result.curve.vertices[-1][::-1, 0], -mirror.curve.vertices[-1][:, 0], atol=2e-3)
+    assert np.allclose(result.curve.vertices[-1][::-1, 1], mirror.curve.vertices[-1][:, 1], atol=2e-3)
+    assert np.allclose(result.curve.force, mirror.curve.force, rtol=0.02, atol=0.02)
+
+
+def test_an_offset_sweep_is_one_option_set_with_the_offset_per_point(tmp_path):
+    from mjsnap.batch.grid import SweepGrid, options_id
+    from mjsnap.io.versions import versions
+
+    grid = SweepGrid((0.6,), (0.15,), (0.2,), (0.2,), RunParams.of(OPENING), (("offset", (-0.05, 0.0, 0.05)),))
+    runs, _ = grid.points()
+    assert [r.scenario.offset for r in runs] == [-0.05, 0.0, 0.05]
+    assert len({options_id(r, versions()) for r in runs}) == 1

@@ -157,6 +157,14 @@ BAD = [
     (["run", *GEOMETRY, "--mu-e-right", "nan", "--out", "{tmp}/out"], "mu_e_right", "nan"),
     (["sweep", *GRID, "--mu-i-left", "0.1,-0.2", "--db", "{tmp}/new.db"], "mu_i_left", "-0.2"),
     (["sweep", *GRID, "--mu-e-right", "0.1:x:3", "--db", "{tmp}/new.db"], "mu_e_right", "0.1:x:3"),
+    # a corner off the shell: at (0.75, 0.15) the far corner leaves the shell's side beyond |offset| = 0.55
+    (["run", *GEOMETRY, "--offset", "0.6", "--out", "{tmp}/out"], "offset", "0.6"),
+    (["run", *GEOMETRY, "--offset", "-0.6", "--out", "{tmp}/out"], "offset", "-0.6"),
+    (["run", *GEOMETRY, "--offset", "nan", "--out", "{tmp}/out"], "offset", "nan"),
+    (["run", *GEOMETRY, "--offset-mm", "20", "--out", "{tmp}/out"], "offset", "1.05"),
+    (["run", *GEOMETRY, "--offset", "0.1", "--offset-mm", "1", "--out", "{tmp}/out"], "offset", "offset_mm=1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--offset", "0.1", "--out", "{tmp}/out"], "offset", "0.1"),
+    (["sweep", *GRID, "--offset", "0,0.7", "--db", "{tmp}/new.db"], "offset", "0.7"),
 ]
 
 #: A damaged copy of the valid database per case: (file name, the SQL that damages it).

@@ -18,6 +18,7 @@ from mjsnap import plots
 from mjsnap.analysis.compare import compare, phase_panels
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run, scene
+from mjsnap.plots.asymmetry import OFFSET_AXES
 from mjsnap.scenario import DisplacementRamp, Opening
 from mjsnap.studies.arch import arch_figure
 from mjsnap.theory.phase import elastica_phase_map, linear_phase_map
@@ -50,6 +51,9 @@ def _figures(results):
         "asymmetry": plots.asymmetry_figure([(0.1, 0.3, "outward", "held", False), (0.3, 0.1, "held", "outward", True),
                                              (0.1, 0.1, "outward", "outward", False), (0.3, 0.3, "held", "held", False)],
                                             title=r"$\Phi/\pi=0.6$"),
+        "asymmetry_offset": plots.asymmetry_figure([(-0.05, 0.2, "held", "outward", False),
+                                                    (0.05, -0.2, "outward", "held", True), (0.0, 0.0, "held", "held", False)],
+                                                   title=r"$\Phi/\pi=0.6$", axes=OFFSET_AXES),
         "arch": arch_figure([(0.7, 0.05, "outward"), (0.9, 0.1, "inward"), (0.9, 0.5, "held")]),
     }
 

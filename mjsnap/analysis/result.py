@@ -126,7 +126,7 @@ class RunResult:
             "steps": self.steps,
             "versions": versions(),
             "units": _UNITS,
-        } | ({"sides": self.sides} if not self.params.friction.symmetric else {})   # symmetric records as before
+        } | ({"sides": self.sides} if not self.params.scenario.symmetric else {})   # symmetric records as before
 
     @property
     def sides(self) -> dict:

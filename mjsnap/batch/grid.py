@@ -62,8 +62,9 @@ def _linspace(start: float, stop: float, count: int) -> tuple[float, ...]:
 class SweepGrid:
     """The axes of a sweep over (Φ̃, Ψ̃, μ_i, μ_e); every other run option comes from ``template``.
 
-    ``sides``: optional per-side friction axes, ((name, values), ...) with names among ``mu_i_left``,
-    ``mu_i_right``, ``mu_e_left``, ``mu_e_right``, to map asymmetric outcomes over Δμ.
+    ``asymmetry``: optional axes that break the mirror symmetry, ((name, values), ...) with names among
+    ``mu_i_left``, ``mu_i_right``, ``mu_e_left``, ``mu_e_right`` (per-side friction) and ``offset`` (the
+    shell's axis off the hole's, units of R), to map asymmetric outcomes over (offset, Δμ).
     """
 
     phi: tuple[float, ...]
@@ -71,10 +72,10 @@ class SweepGrid:
     mu_i: tuple[float, ...]
     mu_e: tuple[float, ...]
     template: RunParams
-    sides: tuple[tuple[str, tuple[float, ...]], ...] = ()
+    asymmetry: tuple[tuple[str, tuple[float, ...]], ...] = ()
 
     def __post_init__(self) -> None:
-        lengths = [len(self.phi), len(self.psi), len(self.mu_i), len(self.mu_e)] + [len(v) for _, v in self.sides]
+        lengths = [len(self.phi), len(self.psi), len(self.mu_i), len(self.mu_e)] + [len(v) for _, v in self.asymmetry]
         count = math.prod(lengths)
         if count > MAX_POINTS:
             raise InputError("grid", f"{' x '.join(map(str, lengths))} = {count} points",
@@ -94,16 +95,18 @@ class SweepGrid:
         """
         base = self.template
         runs, skipped = [], []
-        names = [name for name, _ in self.sides]
-        for mu_i, mu_e, *side_values in itertools.product(self.mu_i, self.mu_e, *(v for _, v in self.sides)):
-            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **dict(zip(names, side_values)))
+        names = [name for name, _ in self.asymmetry]
+        for mu_i, mu_e, *extra in itertools.product(self.mu_i, self.mu_e, *(v for _, v in self.asymmetry)):
+            extra = dict(zip(names, extra))
+            offset = extra.pop("offset", 0.0)
+            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **extra)
             for psi, phi in itertools.product(self.psi, self.phi):   # friction outermost, then Ψ̃, then Φ̃
                 reason = _skip_reason(phi, psi, base.loading.eps_max)
                 if reason:
                     skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
                     continue
                 opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
-                runs.append(base.with_changes(opening=opening, friction=friction))
+                runs.append(base.with_changes(opening=opening, friction=friction, offset=offset))
         return tuple(runs), tuple(dict.fromkeys(skipped))
 
 
@@ -122,6 +125,8 @@ def options_record(params: RunParams, versions: dict) -> dict:
     for key in ("phi", "psi", "phi_rad", "psi_rad", "half_length_L", "mouth_half_width_W"):
         record.pop(key)
     record["friction"] = {"kinetic_ratio": record["friction"]["kinetic_ratio"]}
+    # the offset is a coordinate of the point (an asymmetry axis), as the per-side friction is
+    record["obstacles"] = [{k: v for k, v in o.items() if k != "offset"} for o in record["obstacles"]]
     record["versions"] = {k: versions[k] for k in ("mjsnap", "mujoco")}
     return record
 

@@ -133,7 +133,31 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_friction(friction)
     add_side_friction(friction)
     add_kinetic(friction)
+    add_offset(geometry)
     add_numerics(parser)
+
+
+def add_offset(group, *, axes: bool = False) -> None:
+    """``--offset`` (units of R) and ``--offset-mm``: the shell's axis to the right of the hole's."""
+    if axes:
+        group.add_argument("--offset", metavar="SPEC", help="the shell's axis to the right of the hole's, "
+                           "over R, as an axis of its own (default 0: aligned)")
+        return
+    group.add_argument("--offset", type=number, metavar="X", help="the shell's axis this far to the right of the "
+                       "hole's, over R (default 0: aligned)")
+    group.add_argument("--offset-mm", type=number, metavar="MM", help="the same in mm")
+
+
+def offset(args: argparse.Namespace, radius_m: float) -> float:
+    """The offset over R from ``--offset`` or ``--offset-mm`` (not both)."""
+    over_r, mm = getattr(args, "offset", None), getattr(args, "offset_mm", None)
+    if over_r is not None and mm is not None:
+        raise InputError("offset", f"offset={over_r} offset_mm={mm}", "either --offset or --offset-mm")
+    if mm is not None:
+        if not math.isfinite(mm):
+            raise InputError("offset_mm", mm, "a finite offset in mm")
+        return mm * 1e-3 / radius_m
+    return 0.0 if over_r is None else over_r
 
 
 def add_output(parser: argparse.ArgumentParser, *, json_help: str = "print one JSON object",
@@ -221,6 +245,8 @@ def arch_params(args: argparse.Namespace):
 
     if args.phi is None:
         raise InputError("phi", None, "--phi (the arch's half opening angle over π), e.g. --phi 0.9")
+    if getattr(args, "offset", None) or getattr(args, "offset_mm", None):
+        raise InputError("offset", args.offset or args.offset_mm, "no --offset with --scenario arch (it has no hole to miss)")
     return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i,
                           kinetic_ratio=friction(args).kinetic_ratio, eps_max=args.eps_max, speed=args.speed,
                           segments=args.segments, timestep=args.timestep, material=material(args))
@@ -232,7 +258,9 @@ def run_params(args: argparse.Namespace):
     if check_scenario(args) == "arch":
         return arch_params(args)
 
-    scenario = {"material": material(args), "friction": friction(args), "loading": loading(args)}
+    strip = material(args)
+    scenario = {"material": strip, "friction": friction(args), "loading": loading(args),
+                "offset": offset(args, strip.radius)}
     engine = numerics(args)
     angles, si = (args.phi, args.psi), (args.length_mm, args.mouth_mm)
     if all(a is not None for a in angles) and all(v is None for v in si):

@@ -58,6 +58,11 @@ def _print_run(record: dict, out: TextIO) -> None:
     peak = record["peak_force"]
     if peak is not None:
         out.write(f"  slip events: {len(events)}; peak force {peak:.4g} B/R² = {record['peak_force_N']:.4g} N\n")
+    sides = record.get("sides")
+    if sides is not None:   # a set-up that is not mirror-symmetric
+        out.write(f"  tips: left {sides['tip_left']}, right {sides['tip_right']}; corners: left {sides['corner_left']}, "
+                  f"right {sides['corner_right']}; chord turned {sides['rotation_deg']:.3g}°"
+                  + (" (rolling)" if sides["rolling"] else "") + ("; asymmetric" if sides["asymmetric"] else "") + "\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

@@ -22,6 +22,7 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     grid.add_argument("--mu-i", default="0.2", metavar="SPEC", help="indenter friction values (default 0.2)")
     grid.add_argument("--mu-e", default="0.2", metavar="SPEC", help="corner friction values (default 0.2)")
     a.add_side_friction(grid, axes=True)
+    a.add_offset(grid, axes=True)
     a.add_material(parser)
     a.add_kinetic(parser.add_argument_group("friction"))
     a.add_numerics(parser)
@@ -57,12 +58,13 @@ def _grid(args: argparse.Namespace):
     template = RunParams.of(Opening.from_over_pi(0.99, 0.01, warn=False), material=a.material(args),
                             friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0], sides=False), loading=loading,
                             numerics=a.numerics(args))
-    sides = tuple((name, parse_axis(getattr(args, name), name)) for name in SIDE_OVERRIDES
-                  if getattr(args, name) is not None)
-    for name, values in sides:
+    asymmetry = tuple((name, parse_axis(getattr(args, name), name)) for name in (*SIDE_OVERRIDES, "offset")
+                      if getattr(args, name) is not None)
+    for name, values in asymmetry:
         for value in values:
-            Friction(**{name: value})
-    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, sides)
+            if name != "offset":   # an offset's range depends on the point: the grid checks it there
+                Friction(**{name: value})
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, asymmetry)
     if not grid.points()[0]:
         raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
                          "at least one point with psi < phi and eps_max below its tip height")
@@ -204,17 +206,22 @@ def _cell(value) -> str:
 # ----------------------------------------------------------------------------- compare
 
 def asymmetry_figure(results):
-    """The asymmetry map of the runs with unequal tip friction (each side's outcome from its slip events)."""
+    """The asymmetry map of the runs that are not mirror-symmetric (each side's outcome from its slip events):
+    over the two tips' μ_i, or over (offset, Δμ_i) when the offset varies."""
     from .. import plots
+    from ..plots.asymmetry import FRICTION_AXES, OFFSET_AXES
 
+    by_offset = len({r.params.scenario.offset for r in results}) > 1
     points = []
     for result in results:
         # a database keeps no shapes: its runs' rotation is in the export (outcome_rotation_deg), not here
         friction, outcome = result.params.friction, result.sides
-        points.append((friction.side("i", "left"), friction.side("i", "right"), outcome["tip_left"],
-                       outcome["tip_right"], outcome["rolling"]))
+        left, right = friction.side("i", "left"), friction.side("i", "right")
+        x, y = (result.params.scenario.offset, right - left) if by_offset else (left, right)
+        points.append((x, y, outcome["tip_left"], outcome["tip_right"], outcome["rolling"]))
     op = results[0].params.opening
-    return plots.asymmetry_figure(points, title=rf"$\Phi/\pi={op.phi_over_pi:g}$, $\Psi/\pi={op.psi_over_pi:g}$")
+    return plots.asymmetry_figure(points, title=rf"$\Phi/\pi={op.phi_over_pi:g}$, $\Psi/\pi={op.psi_over_pi:g}$",
+                                  axes=OFFSET_AXES if by_offset else FRICTION_AXES)
 
 
 def comparison_figure(comparison, title: str = ""):
@@ -248,7 +255,7 @@ def cmd_compare(args: argparse.Namespace, out: TextIO) -> int:
         written = [write_json(folder / "comparison.json", record),
                    save_figure(folder / f"phase_sim_vs_theory.{args.format}",
                                comparison_figure(comparison, "simulated modes over the linear theory"))]
-        if any(not r.params.friction.symmetric for r in stored.results):   # a map over the tips' friction
+        if any(not r.params.scenario.symmetric for r in stored.results):   # a map of the asymmetric outcomes
             written.append(save_figure(folder / f"asymmetry.{args.format}", asymmetry_figure(stored.results)))
     if args.json:
         a.print_json(record, out)

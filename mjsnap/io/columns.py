@@ -48,6 +48,7 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "speed": ("R/√(ρA R⁴/B)", "indenter speed"),
     "eps_max": ("1", "indentation at which the run stops"),
     "sample": ("1", "index of the sample along the point's curve"),
+    "offset": ("R", "the shell's axis to the right of the hole's (0: aligned)"),
     "mu_i_left": ("1", "static friction at the left tip"),
     "mu_i_right": ("1", "static friction at the right tip"),
     "mu_e_left": ("1", "static friction at the left corner"),

@@ -43,11 +43,12 @@ def export_table(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[
 
 
 def _side_columns(summaries: list[dict]) -> dict[str, list]:
-    """Each side's μ (the shared one where no override was given) and each side's outcome."""
+    """Each side's μ (the shared one where no override was given), the offset and each side's outcome."""
     columns: dict[str, list] = {}
     for name in SIDE_OVERRIDES:
         shared = "mu_i" if name.startswith("mu_i") else "mu_e"
         columns[name] = [r["params"]["friction"].get(name, r["params"]["friction"][shared]) for r in summaries]
+    columns["offset"] = [sum(o.get("offset", 0.0) for o in r["params"]["obstacles"]) for r in summaries]
     from ..analysis.sides import slip_outcomes
 
     # a symmetric point's summary has no "sides": its outcomes from its slip events (no shapes, so no rotation)

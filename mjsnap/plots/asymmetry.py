@@ -1,4 +1,4 @@
-"""The asymmetry map: which tip slides, over the two tips' friction coefficients."""
+"""The asymmetry map: which tip slides, over the two tips' friction coefficients, or over (offset, Δμ_i)."""
 
 from __future__ import annotations
 
@@ -10,9 +10,16 @@ _CATEGORIES = {(False, False): ("both tips held", "#f0a0a0"), (True, False): ("l
                (False, True): ("right tip slides, left held", "#f2c36b"), (True, True): ("both tips slide", "#9fd89f")}
 
 
-def asymmetry_figure(points, *, title: str = "") -> Figure:
-    """``points``: (μ_i left, μ_i right, left outcome, right outcome, rolling) per run; outcomes are
-    ``inward``, ``outward`` or ``held``.  Rolling runs are ringed."""
+#: The two maps: (x label, y label, the diagonal means equal friction).
+FRICTION_AXES = (r"$\mu_i$ at the left tip", r"$\mu_i$ at the right tip", True)
+OFFSET_AXES = (r"offset of the shell's axis / $R$", r"$\mu_i^{\mathrm{right}} - \mu_i^{\mathrm{left}}$", False)
+
+
+def asymmetry_figure(points, *, title: str = "", axes=FRICTION_AXES) -> Figure:
+    """``points``: (x, y, left outcome, right outcome, rolling) per run, over ``axes`` (``FRICTION_AXES``:
+    the two tips' μ_i; ``OFFSET_AXES``: the offset and Δμ_i); outcomes are ``inward``, ``outward`` or
+    ``held``.  Rolling runs are ringed."""
+    xlabel, ylabel, diagonal = axes
     fig = Figure(figsize=(8.4, 5.0), layout="constrained")
     ax = fig.add_subplot()
     for left, right, left_outcome, right_outcome, rolling in points:
@@ -23,16 +30,23 @@ def asymmetry_figure(points, *, title: str = "") -> Figure:
                     fontsize=8, zorder=3)
         if rolling:
             ax.scatter([left], [right], s=520, marker="o", facecolors="none", edgecolors="k", linewidths=1.2, zorder=4)
-    values = [p[0] for p in points] + [p[1] for p in points]
-    if values:
+    if diagonal and points:
+        values = [p[0] for p in points] + [p[1] for p in points]
         low, high = min(values), max(values)
         pad = 0.08 * (high - low or 1.0)
         ax.plot([low - pad, high + pad], [low - pad, high + pad], color="0.5", linestyle="--", linewidth=0.8, zorder=1)
         ax.set_xlim(low - pad, high + pad)
         ax.set_ylim(low - pad, high + pad)
-    ax.set_aspect("equal")
-    ax.set_xlabel(r"$\mu_i$ at the left tip")
-    ax.set_ylabel(r"$\mu_i$ at the right tip")
+        ax.set_aspect("equal")
+    elif points:
+        for index, set_limits in ((0, ax.set_xlim), (1, ax.set_ylim)):
+            low, high = min(p[index] for p in points), max(p[index] for p in points)
+            pad = 0.12 * (high - low or 1.0)
+            set_limits(low - pad, high + pad)
+        ax.axhline(0, color="0.5", linestyle="--", linewidth=0.8, zorder=1)
+        ax.axvline(0, color="0.5", linestyle=":", linewidth=0.8, zorder=1)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
     if title:
         ax.set_title(title, fontsize=10)
     handles = [Line2D([], [], marker="s", color=c, markeredgecolor="k", linestyle="none", markersize=10, label=lab)
@@ -40,6 +54,7 @@ def asymmetry_figure(points, *, title: str = "") -> Figure:
     handles += [Line2D([], [], marker="o", markerfacecolor="none", markeredgecolor="k", linestyle="none",
                        markersize=12, label="the shell rolls (> 1°)"),
                 Line2D([], [], color="0.5", linestyle="--", label="equal friction"),
+                *([] if diagonal else [Line2D([], [], color="0.5", linestyle=":", label="aligned")]),
                 Line2D([], [], linestyle="none", label="symbols: left, right tip (→ out, ← in, · held)")]
     fig.legend(handles=handles, loc="outside right upper", fontsize=7, frameon=False)
     return fig

@@ -112,6 +112,10 @@ class ShellSurface(Protocol):
         """Distance from the unloaded arc's centre to the shell's outer surface at material point s = τ."""
         ...
 
+    def touch_height(self, x: float, radius: float) -> float:
+        """y of the centre of a pin of ``radius`` at ``x`` that touches the unloaded shell from below."""
+        ...
+
 
 class Obstacle(abc.ABC):
     """A rigid obstacle.  A new obstacle is one subclass that provides, in this order:
@@ -180,36 +184,52 @@ class HoleCorners(Obstacle):
     Each pin touches the shell's outer surface at the material points s = ±Ψ of the
     unloaded shell; the centre of the unloaded arc is cos Ψ above the corners.  The
     shell has snapped in when both tips are below the corners.
+
+    ``offset`` (units of R) moves the shell's axis that far to the right of the hole's axis
+    (issue 16, part 2): the mouth keeps its width, and sits at the height where the corner
+    nearer the shell's axis touches the unloaded shell; the other corner is a gap below it
+    and meets the shell once it moves.  With an offset of 0 the placement is the symmetric one.
     """
 
     psi: float
     radius: float = 0.005
+    offset: float = 0.0
 
     @property
     def roles(self) -> tuple[ContactRole, ...]:
         return EDGE_LEFT, EDGE_RIGHT
 
     def corner(self, surface: ShellSurface) -> tuple[float, float]:
-        """The right pin's centre: one pin radius beyond the shell's outer surface at s = Ψ."""
+        """The right pin's centre without offset: one pin radius beyond the shell's outer surface at s = Ψ."""
         reach = surface.outer_reach(self.psi) + self.radius
         return reach * math.sin(self.psi), math.cos(self.psi) - reach * math.cos(self.psi)
 
+    def centres(self, surface: ShellSurface) -> tuple[tuple[float, float], tuple[float, float]]:
+        """The left and the right pin's centres, in the shell's frame."""
+        half_width, y = self.corner(surface)
+        if self.offset == 0.0:
+            return (-half_width, y), (half_width, y)
+        left, right = -half_width - self.offset, half_width - self.offset
+        nearer = right if abs(right) < abs(left) else left
+        y = surface.touch_height(nearer, self.radius)
+        return (left, y), (right, y)
+
     def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]:
-        x, y = self.corner(surface)
-        return tuple(Circle(f"pin_{role.side.name.lower()}", role, (role.side * x, y), self.radius)
-                     for role in self.roles)
+        return tuple(Circle(f"pin_{role.side.name.lower()}", role, centre, self.radius)
+                     for role, centre in zip(self.roles, self.centres(surface)))
 
     def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
-        x, y = self.corner(surface)
-        return tuple(Wall(((side * x, y), (side * extent, y), (side * extent, y - 0.4), (side * x, y - 0.4)))
-                     for side in (-1, 1))
+        centres = self.centres(surface)
+        y = centres[0][1]
+        return tuple(Wall(((x, y), (side * extent - self.offset, y), (side * extent - self.offset, y - 0.4), (x, y - 0.4)))
+                     for side, (x, _) in zip((-1, 1), centres))
 
     def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
-        y = self.corner(surface)[1]
+        y = self.centres(surface)[0][1]
         return bool(vertices[0][1] < y and vertices[-1][1] < y)
 
     def to_dict(self) -> dict:
-        return {"kind": "hole-corners", "radius": self.radius}
+        return {"kind": "hole-corners", "radius": self.radius} | ({"offset": self.offset} if self.offset else {})
 
 
 class PointIndenter(HoleCorners):

@@ -30,6 +30,30 @@ def arch_scenario(phi_over_pi: float, mu: float, *, kinetic_ratio: float | None 
                     loading or DisplacementRamp(), setup="arch")
 
 
+def max_offset(opening: Opening, reach: float) -> float:
+    """The largest |offset| (units of R) that leaves both corners under the unloaded shell.
+
+    On the unloaded arc (its outer surface grown by the pin, ``reach`` = t/2R + pin radius beyond
+    the centreline): the mouth keeps its half width (1 + reach) sin Ψ, the nearer corner touches,
+    and the farther one must lie at an angle below Φ from the arc's centre, and no farther out than
+    the arc reaches sideways.  Bisection: the far corner's angle grows with the offset.
+    """
+    radius = 1.0 + reach
+    half_width = radius * math.sin(opening.psi)
+
+    def far_angle(offset: float) -> float:
+        nearer = half_width - offset
+        return math.atan2(half_width + offset, math.sqrt(max(radius**2 - nearer**2, 0.0)))
+
+    if far_angle(0.0) >= opening.phi:
+        return 0.0
+    low, high = 0.0, radius * math.sin(min(opening.phi, 0.5 * math.pi)) - half_width
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if far_angle(middle) < opening.phi else (low, middle)
+    return low
+
+
 @dataclass(frozen=True)
 class Scenario:
     """The shell in the hole: opening, material, friction, the loading, and the hole's corner radius (units of R).
@@ -46,19 +70,32 @@ class Scenario:
     #: ``hole`` (the paper's set-up) or ``arch`` (the shell on a flat frictional substrate, pushed at its middle:
     #: ``arch_scenario``).
     setup: str = "hole"
+    #: How far the shell's axis is to the right of the hole's (units of R): a misaligned shell.
+    offset: float = 0.0
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.corner_radius) and self.corner_radius > 0):
             raise InputError("corner_radius", self.corner_radius, "corner_radius > 0")
         if self.setup not in SETUPS:
             raise InputError("scenario", self.setup, f"one of {', '.join(SETUPS)}")
+        if self.offset != 0.0 and self.setup != "hole":
+            raise InputError("offset", self.offset, f"offset = 0 with scenario {self.setup} (it has no hole to miss)")
+        bound = max_offset(self.opening, self.material.half_thickness + self.corner_radius)
+        if not (math.isfinite(self.offset) and abs(self.offset) < bound):
+            raise InputError("offset", self.offset, f"|offset| < {bound:.4g} (R) at phi = {self.opening.phi_over_pi:.4g}, "
+                             f"psi = {self.opening.psi_over_pi:.4g}: both corners under the shell")
         validate_eps_max(self.loading.eps_max, self.opening)
+
+    @property
+    def symmetric(self) -> bool:
+        """Mirror-symmetric: aligned, and the same friction on both sides."""
+        return self.offset == 0.0 and self.friction.symmetric
 
     @property
     def obstacles(self) -> tuple[Obstacle, ...]:
         if self.setup == "arch":
             return FlatIndenter(), PointIndenter(self.opening.psi, self.corner_radius)
-        return FlatIndenter(), HoleCorners(self.opening.psi, self.corner_radius)
+        return FlatIndenter(), HoleCorners(self.opening.psi, self.corner_radius, self.offset)
 
     @property
     def roles(self) -> tuple[ContactRole, ...]:

@@ -76,6 +76,36 @@ class ModelLayout:
         offset = s - float(self.link_starts[k]) - half
         return math.cos(half) / math.cos(offset) + self.capsule_radius
 
+    def touch_height(self, x: float, radius: float) -> float:
+        """y of a pin's centre at ``x`` that touches the unloaded chain from below.
+
+        The pin's centre can come no nearer than ``capsule_radius + radius`` to the centreline
+        polygon: each link's capsule grown by the pin's radius is a stadium (a band along the chord
+        and a disc at each end), and the pin rising at ``x`` stops at the lowest of their lower
+        boundaries there.
+        """
+        reach = self.capsule_radius + radius
+        s = np.cumsum(self.link_angles)
+        s = np.concatenate([-s[::-1], [0.0], s])
+        px, py = np.sin(s), math.cos(self.psi) - np.cos(s)     # the unloaded vertices, on the arc
+        candidates = []
+        dx = x - px
+        disc = np.abs(dx) <= reach
+        candidates.extend(py[disc] - np.sqrt(reach**2 - dx[disc] ** 2))
+        ax, ay, bx, by = px[:-1], py[:-1], px[1:], py[1:]
+        length = np.hypot(bx - ax, by - ay)
+        nx, ny = (ay - by) / length, (bx - ax) / length
+        down = np.where(ny > 0, -1.0, 1.0)                      # each chord's downward normal
+        nx, ny = nx * down, ny * down
+        ox, oy = ax + reach * nx, ay + reach * ny               # the band's lower edge starts here
+        run = bx - ax
+        along = np.divide(x - ox, run, out=np.full_like(run, -1.0), where=np.abs(run) > 0)
+        band = (along >= 0) & (along <= 1)
+        candidates.extend(oy[band] + along[band] * (by - ay)[band])
+        if not candidates:
+            raise ValueError(f"x = {x:g} is not under the shell")
+        return float(min(candidates))
+
     @property
     def tip_angle(self) -> float:
         return float(sum(self.link_angles))
