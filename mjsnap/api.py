@@ -10,6 +10,7 @@ Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -98,14 +99,16 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
 
 
 def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
-               kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
+               kinetic_ratio: float | None = 0.8, eps_max: float | None = None, speed: float | None = None,
                segments: int | None = None, timestep: float | None = None, material: Material | None = None,
-               scenario: str = "hole", sides: dict | None = None, offset: float = 0.0):
+               scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
+               cavity_radius: float | None = None, corner_radius: float = 0.005):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
     friction, e.g. ``{"mu_i_left": 0.1, "mu_i_right": 0.3}``.  ``offset``: the shell's axis that far
-    (units of R) to the right of the hole's.
+    (units of R) to the right of the hole's.  ``until``: "eps_max" (default), "snap" or "extract" (the
+    cavity of ``cavity_radius``, R by default; ``eps_max`` then defaults to the plate's depth).
     """
     from .scenario import SETUPS, arch_scenario
 
@@ -119,6 +122,8 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
         from .engines.mujoco.numerics import Numerics
         from .params import RunParams
 
+        if until != "eps_max" or cavity_radius is not None:
+            raise InputError("until", until, "until='eps_max' and no cavity with scenario='arch' (it has no hole)")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed))
         return RunParams(built, Numerics(**_numerics(segments, timestep)))
@@ -126,7 +131,7 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
         raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
-                   offset=offset)
+                   offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
 
 
 def _numerics(segments, timestep) -> dict:
@@ -134,11 +139,11 @@ def _numerics(segments, timestep) -> dict:
 
 
 def _loading(eps_max, speed) -> DisplacementRamp:
-    return DisplacementRamp(eps_max=eps_max, **({} if speed is None else {"speed": speed}))
+    return DisplacementRamp(**({} if eps_max is None else {"eps_max": eps_max}), **({} if speed is None else {"speed": speed}))
 
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
-            offset: float = 0.0):
+            offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -146,10 +151,13 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
     if unknown:
         raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
-    return RunParams.of(opening, material=material or Material(),
-                        friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
-                        loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
-                        offset=offset)
+    params = RunParams.of(opening, material=material or Material(),
+                          friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
+                          loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
+                          offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
+    if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
+        params = params.with_changes(loading=dataclasses.replace(params.loading, eps_max=params.scenario.plate_eps))
+    return params
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -166,10 +174,11 @@ def arch(*, phi: Angle, mu: float = 0.2):
 
 
 def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
-        kinetic_ratio: float | None = 0.8, eps_max: float = 0.3, speed: float | None = None,
+        kinetic_ratio: float | None = 0.8, eps_max: float | None = None, speed: float | None = None,
         segments: int | None = None, timestep: float | None = None, material: Material | None = None,
         out: str | Path | None = None, mcap: str | Path | None = None, frame_interval: float = 0.1,
-        scenario: str = "hole", sides: dict | None = None, offset: float = 0.0) -> RunResult:
+        scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
+        cavity_radius: float | None = None, corner_radius: float = 0.005) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -178,8 +187,8 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
         Half opening angles over π, or with a unit.
     mu_i, mu_e : float
         Static friction at the indenter and the corners; ``kinetic_ratio`` (0, 1] while sliding, None for none.
-    eps_max : float
-        Largest indentation Δ_y/R (below the tips' height).
+    eps_max : float, optional
+        Largest indentation Δ_y/R (below the tips' height; default 0.3, or the plate's depth with ``until``).
     speed, segments, timestep : optional
         Numerics; the defaults are converged (benchmarks/convergence.py).
     material : Material, optional
@@ -194,6 +203,11 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
         Per-side friction: ``{"mu_i_left": 0.1, "mu_i_right": 0.3}`` (also ``mu_e_left``, ``mu_e_right``).
     offset : float
         The shell's axis this far to the right of the hole's, in units of R (a misaligned shell).
+    until : str
+        ``"eps_max"`` (default); ``"snap"``: push until the shell snaps into the hole's cavity, then let it come
+        to rest (``result.to_dict()["insertion"]``); ``"extract"``: that, then pull it out by a hook at its middle.
+    cavity_radius, corner_radius : float, optional
+        The cavity below the mouth (over R; R by default with ``until``) and the corners' radius (over R).
 
     Returns
     -------
@@ -206,7 +220,8 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
 
     params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
-                        sides=sides, offset=offset)
+                        sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
+                        corner_radius=corner_radius)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval))
 
 

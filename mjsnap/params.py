@@ -89,15 +89,16 @@ class RunParams:
             "friction": self.friction.to_dict(), "loading": self.loading.to_dict(),
             "obstacles": [o.to_dict() for o in self.scenario.obstacles],
             "numerics": asdict(self.numerics),
-        } | ({"setup": self.scenario.setup} if self.scenario.setup != "hole" else {})   # hole records as before
+        } | ({"setup": self.scenario.setup} if self.scenario.setup != "hole" else {}) \
+          | ({"until": self.scenario.until} if self.scenario.until != "eps_max" else {})   # as before, if unused
 
     @classmethod
     def from_dict(cls, record: dict) -> "RunParams":
         """The inverse of ``to_dict`` (for results read back from files and databases)."""
         loading = {k: v for k, v in record["loading"].items() if k != "protocol"}
-        corners = next(o for o in record["obstacles"] if o["kind"] in ("hole-corners", "point-indenter"))
+        corners = next(o for o in record["obstacles"] if o["kind"] in ("hole-corners", "hole-cavity", "point-indenter"))
         opening = Opening.from_over_pi(record["phi"], record["psi"], warn=False)
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
-                            corners.get("offset", 0.0)),
+                            corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max")),
                    Numerics(**record["numerics"]))

@@ -19,6 +19,9 @@ from .engines.recording import EngineRun, Frame
 from .params import RunParams
 from .scenario import Scene
 
+#: The theory of a run until the snap goes to this indentation: the paper's (Fig. 2 ends at 0.3).
+THEORY_EPS_MAX = 0.3
+
 
 class Sink(Protocol):
     """An output of a run.  Used as a context manager around it, so a failed run leaves nothing half-written.
@@ -44,9 +47,14 @@ def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
     friction = params.friction
     # The symmetric theories hold up to the first slip, which is on the weaker side; past it, only the
     # symmetric shell's quasi-static path is known.
-    theory = TheoryAtPoint.of(params.opening, friction.weakest, params.loading.eps_max, sliding=params.scenario.symmetric)
+    # A run until the snap goes far past where the corners-only theories mean anything (the cavity): its theory
+    # is the pinned one up to the first slip, to the paper's indentation.
+    scenario = params.scenario
+    eps_max = params.loading.eps_max if scenario.until == "eps_max" else min(params.loading.eps_max, THEORY_EPS_MAX)
+    theory = TheoryAtPoint.of(params.opening, friction.weakest, eps_max,
+                              sliding=scenario.symmetric and scenario.until == "eps_max")
     return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
-                     engine_run.steps, engine_run.wall_time, engine_run.model_text)
+                     engine_run.steps, engine_run.wall_time, engine_run.model_text, engine_run.insertion)
 
 
 def scene(params: RunParams) -> Scene:

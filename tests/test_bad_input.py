@@ -165,6 +165,13 @@ BAD = [
     (["run", *GEOMETRY, "--offset", "0.1", "--offset-mm", "1", "--out", "{tmp}/out"], "offset", "offset_mm=1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--offset", "0.1", "--out", "{tmp}/out"], "offset", "0.1"),
     (["sweep", *GRID, "--offset", "0,0.7", "--db", "{tmp}/new.db"], "offset", "0.7"),
+    # the cavity and the run until the snap
+    (["run", *GEOMETRY, "--until", "sideways", "--out", "{tmp}/out"], "until", "sideways"),
+    (["run", "--phi", "0.6", "--psi", "0.35", "--cavity-radius", "0.5", "--out", "{tmp}/out"], "cavity_radius", "0.5"),
+    (["run", *GEOMETRY, "--cavity-radius", "nan", "--out", "{tmp}/out"], "cavity_radius", "nan"),
+    (["run", *GEOMETRY, "--corner-radius", "-1", "--out", "{tmp}/out"], "corner_radius", "-1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--until", "snap", "--out", "{tmp}/out"], "until", "snap"),
+    (["run", *GEOMETRY, "--until", "snap", "--eps-max", "2", "--out", "{tmp}/out"], "eps_max", "2"),
 ]
 
 #: A damaged copy of the valid database per case: (file name, the SQL that damages it).

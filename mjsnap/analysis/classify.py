@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..engines.recording import Curve, RunStatus
-from ..scenario import MODE_OF_SLIP, Direction, Mode, Slip
+from ..scenario import MODE_OF_SLIP, ContactKind, Direction, Mode, Slip
 
 #: Consecutive slipping records that make a slip event.
 MIN_SLIP_SAMPLES = 2
@@ -85,6 +85,8 @@ def slip_events(curve: Curve, detected_from: float = 0.0) -> tuple[SlipEvent, ..
     first_detectable = float(detectable[0]) if len(detectable) else float("inf")
     events = []
     for slot, role in enumerate(curve.roles):
+        if role.kind is ContactKind.WALL:   # the shell sliding in the cavity starts no mode: not a slip event
+            continue
         sliding = curve.slipping[:, slot]
         k = 0
         while k < len(sliding):

@@ -12,11 +12,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..engines.recording import Curve, RunStatus
+from ..engines.recording import Curve, Insertion, RunStatus
 from ..io.versions import versions
 from ..params import RunParams
 from ..scenario import Direction, Mode, Slip
 from .classify import Classification, SlipEvent
+from .insertion import insertion_summary
 from .sides import side_outcomes
 from .theory import TheoryAtPoint, _finite
 
@@ -61,6 +62,8 @@ class RunResult:
     steps: int
     wall_time: float = field(default=0.0, compare=False)
     model_text: str = field(default="", compare=False)
+    #: What came after the push of a run until the snap (``Scenario.until``): settling and extraction.
+    insertion: Insertion | None = field(default=None, compare=False)
 
     # ------------------------------------------------------------------ the outcome
 
@@ -126,7 +129,8 @@ class RunResult:
             "steps": self.steps,
             "versions": versions(),
             "units": _UNITS,
-        } | ({"sides": self.sides} if not self.params.scenario.symmetric else {})   # symmetric records as before
+        } | ({"sides": self.sides} if not self.params.scenario.symmetric else {}) \
+          | ({"insertion": insertion_summary(self.curve, self.insertion)} if self.insertion is not None else {})
 
     @property
     def sides(self) -> dict:

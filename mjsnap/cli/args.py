@@ -113,8 +113,9 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
     engine, loading = Numerics(), DisplacementRamp()
     numerics.add_argument("--segments", type=integer, default=engine.segments, metavar="N",
                           help=f"capsules in the chain, even (default {engine.segments})")
-    numerics.add_argument("--eps-max", type=number, default=loading.eps_max, metavar="EPS",
-                          help=f"stop at this indentation Δy/R (default {loading.eps_max:g})")
+    numerics.add_argument("--eps-max", type=number, metavar="EPS",
+                          help=f"stop at this indentation Δy/R (default {loading.eps_max:g}; with --until, the "
+                               "indenter goes no deeper: by default to one strip thickness above the plate)")
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, default=loading.speed, metavar="V",
@@ -134,7 +135,28 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     add_side_friction(friction)
     add_kinetic(friction)
     add_offset(geometry)
+    add_insertion(parser)
     add_numerics(parser)
+
+
+def add_insertion(parser: argparse.ArgumentParser) -> None:
+    from ..scenario.scenario import UNTIL
+
+    group = parser.add_argument_group("insertion into the hole's cavity")
+    group.add_argument("--until", choices=UNTIL, default="eps_max",
+                       help="eps_max: stop at --eps-max (default, the paper's protocol); snap: push until the shell "
+                            "snaps into the cavity (or is squashed, or the indenter reaches the plate), withdraw, "
+                            "let it come to rest; extract: that, then pull it out by a hook at its middle")
+    group.add_argument("--cavity-radius", type=number, metavar="RH",
+                       help="the hole's round cavity below the mouth, radius over R (default: none; 1 with --until)")
+    group.add_argument("--corner-radius", type=number, default=0.005, metavar="RC",
+                       help="radius of the hole's corners over R (default 0.005)")
+
+
+def insertion(args: argparse.Namespace) -> dict:
+    """The scenario's insertion fields from the arguments."""
+    return {"until": getattr(args, "until", "eps_max"), "cavity_radius": getattr(args, "cavity_radius", None),
+            "corner_radius": getattr(args, "corner_radius", 0.005)}
 
 
 def add_offset(group, *, axes: bool = False) -> None:
@@ -234,10 +256,17 @@ def numerics(args: argparse.Namespace):
     return Numerics(segments=args.segments, timestep=args.timestep)
 
 
+def eps_max(args: argparse.Namespace) -> float:
+    """``--eps-max``, or its default (runs until the snap choose their own: ``to_plate``)."""
+    from ..scenario import DisplacementRamp
+
+    return DisplacementRamp().eps_max if args.eps_max is None else args.eps_max
+
+
 def loading(args: argparse.Namespace):
     from ..scenario import DisplacementRamp
 
-    return DisplacementRamp(speed=args.speed, eps_max=args.eps_max)
+    return DisplacementRamp(speed=args.speed, **({} if args.eps_max is None else {"eps_max": args.eps_max}))
 
 
 def arch_params(args: argparse.Namespace):
@@ -247,8 +276,10 @@ def arch_params(args: argparse.Namespace):
         raise InputError("phi", None, "--phi (the arch's half opening angle over π), e.g. --phi 0.9")
     if getattr(args, "offset", None) or getattr(args, "offset_mm", None):
         raise InputError("offset", args.offset or args.offset_mm, "no --offset with --scenario arch (it has no hole to miss)")
+    if getattr(args, "until", "eps_max") != "eps_max" or getattr(args, "cavity_radius", None) is not None:
+        raise InputError("until", args.until, "--until eps_max and no --cavity-radius with --scenario arch (it has no hole)")
     return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i,
-                          kinetic_ratio=friction(args).kinetic_ratio, eps_max=args.eps_max, speed=args.speed,
+                          kinetic_ratio=friction(args).kinetic_ratio, eps_max=eps_max(args), speed=args.speed,
                           segments=args.segments, timestep=args.timestep, material=material(args))
 
 
@@ -260,19 +291,28 @@ def run_params(args: argparse.Namespace):
 
     strip = material(args)
     scenario = {"material": strip, "friction": friction(args), "loading": loading(args),
-                "offset": offset(args, strip.radius)}
+                "offset": offset(args, strip.radius), **insertion(args)}
     engine = numerics(args)
     angles, si = (args.phi, args.psi), (args.length_mm, args.mouth_mm)
     if all(a is not None for a in angles) and all(v is None for v in si):
-        return RunParams.of(opening(args), numerics=engine, **scenario)
+        return to_plate(RunParams.of(opening(args), numerics=engine, **scenario), args.eps_max)
     if all(v is not None for v in si) and all(a is None for a in angles):
         for name, value in (("length_mm", args.length_mm), ("mouth_mm", args.mouth_mm)):
             if not (math.isfinite(value) and value > 0):
                 raise InputError(name, value, f"{name} > 0")
-        return RunParams.from_si(length=args.length_mm * 1e-3, mouth_half_width=args.mouth_mm * 1e-3,
-                                 numerics=engine, **scenario)
+        return to_plate(RunParams.from_si(length=args.length_mm * 1e-3, mouth_half_width=args.mouth_mm * 1e-3,
+                                          numerics=engine, **scenario), args.eps_max)
     raise InputError("geometry", f"phi={args.phi} psi={args.psi} length_mm={args.length_mm} mouth_mm={args.mouth_mm}",
                      "either --phi and --psi, or --length-mm and --mouth-mm")
+
+
+def to_plate(params, eps_max: float | None):
+    """A run until the snap goes, unless ``eps_max`` was given, as deep as the plate lets the indenter."""
+    if params.scenario.until == "eps_max" or eps_max is not None:
+        return params
+    from dataclasses import replace
+
+    return params.with_changes(loading=replace(params.loading, eps_max=params.scenario.plate_eps))
 
 
 def progress_bar(total: float, label: str, show: bool, unit: str = "ε"):

@@ -63,6 +63,17 @@ def _print_run(record: dict, out: TextIO) -> None:
         out.write(f"  tips: left {sides['tip_left']}, right {sides['tip_right']}; corners: left {sides['corner_left']}, "
                   f"right {sides['corner_right']}; chord turned {sides['rotation_deg']:.3g}°"
                   + (" (rolling)" if sides["rolling"] else "") + ("; asymmetric" if sides["asymmetric"] else "") + "\n")
+    inserted = record.get("insertion")
+    if inserted is not None:   # a run until the snap
+        out.write(f"  insertion: peak {inserted['peak_force']:.4g} B/R² at ε = {inserted['peak_eps']:.4g}, "
+                  f"work {inserted['work']:.4g} B/R"
+                  + (f", snapped in at ε = {inserted['snap_eps']:.4g}" if inserted["snap_eps"] is not None else "")
+                  + "\n")
+        pulled = inserted.get("extraction")
+        if pulled is not None and pulled["peak_force"] is not None:
+            ratio = f" ({pulled['ratio']:.3g}× the insertion's)" if pulled["ratio"] is not None else ""
+            out.write(f"  extraction: peak {pulled['peak_force']:.4g} B/R²{ratio} at {pulled['peak_travel']:.3g} R of "
+                      f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

@@ -68,13 +68,13 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import elastica, theory
 
-    prediction = elastica(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, eps_max=args.eps_max,
+    prediction = elastica(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, eps_max=a.eps_max(args),
                           points=args.points)
     linear = theory(phi=args.phi, psi=args.psi)
     path, onset = prediction.path, prediction.onset
     opening = path.opening
     result = {"phi": opening.phi_over_pi, "psi": opening.psi_over_pi, "phi_rad": opening.phi, "psi_rad": opening.psi,
-              **prediction.to_dict(), "eps_max": args.eps_max,
+              **prediction.to_dict(), "eps_max": a.eps_max(args),
               "linear": {"force_slope": linear.force_slope, "eta_i": linear.eta_i, "eta_e": linear.eta_e}}
     if args.json:
         a.print_json(result, out)
@@ -96,7 +96,7 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import quasistatic
 
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
-                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=args.eps_max,
+                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=a.eps_max(args),
                        points=args.points)
     op = path.opening
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
@@ -154,8 +154,8 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
 
     if args.resolution < 4:
         raise InputError("resolution", args.resolution, "resolution >= 4")
-    if not 0.0 < args.eps_max <= 0.5:
-        raise InputError("eps_max", args.eps_max, "0 < eps_max <= 0.5")
+    if not 0.0 < a.eps_max(args) <= 0.5:
+        raise InputError("eps_max", a.eps_max(args), "0 < eps_max <= 0.5")
     directory = writable_folder(args.out)
     fine_psi, fine_phi = np.linspace(*PAPER_PSI_RANGE, 251), np.linspace(*PAPER_PHI_RANGE, 251)
     figures = {}
@@ -169,7 +169,7 @@ def cmd_figures(args: argparse.Namespace, out: TextIO) -> int:
     if not args.no_elastica:
         n = args.resolution
         nonlinear = elastica_phase_map(
-            np.linspace(*PAPER_PSI_RANGE, n), np.linspace(*PAPER_PHI_RANGE, n), 0.2, 0.2, args.eps_max,
+            np.linspace(*PAPER_PSI_RANGE, n), np.linspace(*PAPER_PHI_RANGE, n), 0.2, 0.2, a.eps_max(args),
             progress=lambda cells: tqdm(cells, desc="elastica phase map", unit="pt", file=sys.stderr,
                                         disable=not a.show_progress(args)))
         figures["phase_elastica_vs_linear"] = plots.elastica_phase_figure(nonlinear, base)

@@ -17,6 +17,8 @@ from ..scenario import ContactRole
 class RunStatus(enum.StrEnum):
     COMPLETED = "completed"
     SNAPPED_IN = "snapped_in"
+    #: Pushed until the snap, the shell was pressed onto the plate instead (``Obstacle.squashed``).
+    SQUASHED = "squashed"
     DIVERGED = "diverged"
 
 
@@ -107,6 +109,40 @@ class Frame:
 
 
 @dataclass(frozen=True)
+class Extraction:
+    """The pull-out by the hook at the shell's middle: ``travel`` up (R) and the ``force`` it pulls with
+    (B/R², up on the shell), one sample per record spacing of travel, with the shell's ``vertices``
+    (n, N+1, 2) then; ``extracted``: the whole shell came out."""
+
+    travel: np.ndarray
+    force: np.ndarray
+    vertices: np.ndarray
+    extracted: bool
+    message: str
+
+
+@dataclass(frozen=True)
+class Insertion:
+    """A run until the snap (``Scenario.until``): what came after the push.
+
+    ``snap_eps``: the indentation at which the shell snapped in: where both tips passed the mouth
+    during the push (``during_push``), or the deepest the indenter went, if it snapped in on release;
+    None if it did not snap in.
+    ``at_rest``: the shell then came to rest in the cavity, after ``settle_time`` (time units) with the
+    indenter withdrawn; ``final_vertices`` (N+1, 2) is its shape then.  ``energy``: the account at the
+    end of the settling (``engines.mujoco.energy``, B/R); ``extraction`` if the scenario pulls it out.
+    """
+
+    snap_eps: float | None
+    at_rest: bool
+    settle_time: float | None
+    final_vertices: np.ndarray | None
+    energy: dict
+    extraction: Extraction | None = None
+    during_push: bool = False
+
+
+@dataclass(frozen=True)
 class EngineRun:
     """One engine run: its recorded curve and status.  ``model_text`` is the engine's model (MJCF)."""
 
@@ -119,6 +155,8 @@ class EngineRun:
     #: No slip is detected before this ε (the contacts are forming): a slip in the first record after
     #: it began earlier, at an ε the run cannot tell (censored).
     slip_detected_from: float = 0.0
+    #: What came after the push, for a run until the snap.
+    insertion: Insertion | None = field(default=None, compare=False)
 
 
 class LoadCell:

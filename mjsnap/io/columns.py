@@ -22,7 +22,7 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "mu_i": ("1", "static friction coefficient at the indenter"),
     "mu_e": ("1", "static friction coefficient at the hole corners"),
     "mode": ("", "simulated mode: folding, pinning, unfolding or edge-outward (empty: the run diverged)"),
-    "status": ("", "completed, diverged or snapped_in"),
+    "status": ("", "completed, diverged, snapped_in or squashed"),
     "message": ("", "what ended the run"),
     "eps_first_slip": ("1", "ε = Δy/R at the first slip (empty: no slip, or censored)"),
     "first_slip_censored": ("1", "1 where the first slip began before slip detection did (ε ≤ 0.01)"),
@@ -70,6 +70,17 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "tip_left_y": ("R", "left tip position, y (the corners are at y = 0)"),
     "tip_right_x": ("R", "right tip position, x"),
     "tip_right_y": ("R", "right tip position, y"),
+    "insertion_peak_force": ("B/R²", "the largest indenter force on the way in"),
+    "insertion_peak_eps": ("1", "ε = Δy/R where the insertion force peaked"),
+    "insertion_work": ("B/R", "the indenter's work on the shell over the whole push (and its withdrawal)"),
+    "snap_eps": ("1", "ε = Δy/R at which the shell snapped in (empty: it did not)"),
+    "extraction_peak_force": ("B/R²", "the largest pull on the hook on the way out"),
+    "extraction_peak_travel": ("R", "the hook's travel where the pull peaked"),
+    "extraction_work": ("B/R", "the hook's work on the shell over the pull-out"),
+    "extracted": ("1", "1 where the whole shell came out of the hole, 0 where the hole held it"),
+    "extraction_ratio": ("1", "the extraction's peak force over the insertion's"),
+    "hook_travel": ("R", "how far the hook at the shell's middle has risen since it took hold"),
+    "hook_force": ("B/R²", "the hook's pull on the shell, up: the load cell's mean over the record interval"),
 }
 
 #: Per-contact columns ``<quantity>_<contact>``: (unit, meaning, with {contact}).

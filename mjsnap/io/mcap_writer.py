@@ -45,7 +45,7 @@ from foxglove.messages import (
 )
 
 from ..engines.recording import Frame
-from ..scenario import Circle, Scene, Slab
+from ..scenario import Circle, Rod, Scene, Slab
 from ..scenario.obstacles import DEPTH
 from .files import write_bytes
 
@@ -175,6 +175,12 @@ class McapSink:
             elif isinstance(p, Circle):
                 cylinders.append(CylinderPrimitive(pose=_pose(x, y, s), color=_colour(p.colour), size=Vector3(
                     x=2 * p.radius * s, y=2 * p.radius * s, z=2 * DEPTH * s)))
+            elif isinstance(p, Rod):   # a piece of the cavity's wall: a slab along the rod, turned about z
+                dx, dy = p.end[0] - p.start[0], p.end[1] - p.start[1]
+                half_turn = 0.5 * math.atan2(dy, dx)
+                turn = Quaternion(x=0.0, y=0.0, z=math.sin(half_turn), w=math.cos(half_turn))
+                cubes.append(CubePrimitive(pose=_pose(x, y, s, turn), color=_colour(p.colour), size=Vector3(
+                    x=math.hypot(dx, dy) * s, y=2 * p.radius * s, z=2 * DEPTH * s)))
         return {"cubes": cubes, "cylinders": cylinders}
 
     def frame(self, frame: Frame) -> None:

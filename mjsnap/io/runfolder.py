@@ -4,7 +4,8 @@ Files written (each atomically):
 - ``summary.json``: the reproducible record (``RunResult.to_dict``) plus ``timing``;
 - ``curve.csv``: the force curve and the per-contact records, with its column dictionary
   ``curve.columns.json`` (name, unit, meaning);
-- ``force.png`` and ``shapes.png``.
+- ``force.png`` and ``shapes.png``; for a run until the snap ``insertion.png``, and ``extraction.csv``
+  (with its dictionary) if the shell was pulled out.
 ``run.mcap`` is its own sink (``mcap_writer.McapSink``).
 
 ``StagedFolder`` is where the command line points both sinks: the files of one run are
@@ -63,6 +64,14 @@ class RunFolder:
             save_figure(self.folder / "force.png", plots.run_force_figure(result)),
             save_figure(self.folder / "shapes.png", plots.run_shapes_figure(result, self.scene)),
         ]
+        if result.insertion is not None:   # a run until the snap
+            self.written.append(save_figure(self.folder / "insertion.png", plots.insertion_figure(result)))
+            extraction = result.insertion.extraction
+            if extraction is not None:
+                columns = {"hook_travel": extraction.travel, "hook_force": extraction.force}
+                self.written += [write_text(self.folder / "extraction.csv", csv_text(columns, format_value)),
+                                 *write_dictionary(self.folder / "extraction.csv", columns,
+                                                   title="the hook's pull-out of the shell")]
 
 
 LOCK_NAME = ".mjsnap-run.lock"

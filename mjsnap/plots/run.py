@@ -81,7 +81,8 @@ def _draw_slips(ax, eps, force, events) -> None:
         ax.plot([], [], color="0.3", linewidth=1.0, label=f"ticks: all {len(events)} slip events")
 
 
-def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title: str = "", count: int = 6) -> Figure:
+def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title: str = "", count: int = 6,
+                  at_rest: np.ndarray | None = None) -> Figure:
     """Shell centrelines at ``count`` ε over the obstacles (the paper's Fig. 1b-d); lengths in units of R.
 
     Fixed primitives are drawn as they are, moving ones by their face at each ε (dashed), and the
@@ -118,6 +119,8 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
             ax.add_patch(Rectangle((x - hx, y - hy), 2 * hx, 2 * hy, color="0.3"))
     for wall in scene.scenery:
         ax.add_patch(Polygon(wall.outline, closed=True, color=wall.colour[:3], zorder=0))
+    if at_rest is not None:   # a run until the snap: where the shell came to rest once the indenter withdrew
+        ax.plot(at_rest[:, 0], at_rest[:, 1], color="k", linestyle=":", linewidth=1.6, label="at rest, indenter withdrawn")
     ax.set_xlim(-1.05 * x_extent, 1.05 * x_extent)
     ax.autoscale_view(scalex=False)
     ax.set_aspect("equal")
@@ -152,4 +155,5 @@ def run_shapes_figure(result, scene: Scene) -> Figure:
     p = result.params
     mode = result.mode.value if result.mode else None
     title = rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$: {mode}"
-    return shapes_figure(result.curve.vertices, result.curve.eps, scene, title=title)
+    at_rest = result.insertion.final_vertices if result.insertion is not None else None
+    return shapes_figure(result.curve.vertices, result.curve.eps, scene, title=title, at_rest=at_rest)

@@ -15,7 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
-from .roles import EDGE_LEFT, EDGE_RIGHT, TIP_LEFT, TIP_RIGHT, ContactRole
+from .roles import EDGE_LEFT, EDGE_RIGHT, TIP_LEFT, TIP_RIGHT, WALL_LEFT, WALL_RIGHT, ContactRole
 
 #: Colours (r, g, b, a) of the obstacles, shared by the MJCF, the plots and the MCAP scene.
 STEEL = (0.3, 0.3, 0.35, 1.0)
@@ -55,6 +55,23 @@ class Slab:
 
 
 @dataclass(frozen=True)
+class Rod:
+    """A round rod of ``radius`` in the plane, from ``start`` to ``end`` (a capsule): a piece of a curved wall."""
+
+    name: str
+    role: ContactRole
+    start: tuple[float, float]
+    end: tuple[float, float]
+    radius: float
+    moving: bool = False
+    colour: tuple[float, float, float, float] = STEEL
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        return 0.5 * (self.start[0] + self.end[0]), 0.5 * (self.start[1] + self.end[1])
+
+
+@dataclass(frozen=True)
 class Wall:
     """Scenery only (never touched in the model): a filled polygon (k, 2), e.g. the plate around the hole."""
 
@@ -62,7 +79,7 @@ class Wall:
     colour: tuple[float, float, float, float] = WALL
 
 
-Primitive = Circle | Slab
+Primitive = Circle | Slab | Rod
 
 
 @dataclass(frozen=True)
@@ -128,7 +145,8 @@ class Obstacle(abc.ABC):
     3. ``scenery(surface, extent)``: what plots and MCAP draw of it beyond its
        primitives (for example the plate the hole is cut in); default nothing.
     4. ``snapped_in(vertices, surface)``: its snap-through test on the shell's
-       centreline polygon (k, 2); default never.
+       centreline polygon (k, 2); default never.  ``squashed(vertices, surface)``: whether the
+       shell is pressed onto what the model leaves out; default never.
 
     Obstacles are frozen dataclasses (so they hash and print as parameters) and
     ``to_dict()`` records them in results.
@@ -145,6 +163,10 @@ class Obstacle(abc.ABC):
         return ()
 
     def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        return False
+
+    def squashed(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        """Whether the shell is pressed onto a surface the model leaves out (so the run cannot go on)."""
         return False
 
     @abc.abstractmethod
@@ -230,6 +252,92 @@ class HoleCorners(Obstacle):
 
     def to_dict(self) -> dict:
         return {"kind": "hole-corners", "radius": self.radius} | ({"offset": self.offset} if self.offset else {})
+
+
+@dataclass(frozen=True)
+class HoleCavity(HoleCorners):
+    """The hole as a round cavity below its mouth (issue 16, part 3): the corners' pins, and a wall of
+    ``cavity_radius`` (units of R, to its inner surface) that runs from one corner around the bottom to
+    the other, made of ``wall_rods`` straight rods of the pins' radius.
+
+    The rods' centreline circle (radius cavity_radius + pin radius) passes through both pin centres, so
+    the wall's surface continues the pins'; its centre is on the hole's axis, below the mouth.  The wall
+    begins ``3 r`` along that circle from each pin centre (r the pin radius): a rod ending at the pin
+    centre would share the pin's surface and take part of the corner's contact.  That leaves a slit of
+    one pin radius between pin and wall, narrower than the strip.  A rod is the chord of its arc: its inner surface
+    sags (cavity_radius + r)(1 − cos(a/2)) at its middle (a = the rod's arc); ``wall_rods`` is chosen
+    for a sag of at most ``MAX_SAG``.
+
+    Snapped in: both tips below the corners and inside the cavity.  Squashed: a point of the shell
+    below the corners outside the cavity, that is, in the plate, which the model leaves out.
+    """
+
+    cavity_radius: float = 1.0
+
+    #: The wall's largest sag between rods (units of R): below the loaded contacts' penetration (1.6e-4 R).
+    MAX_SAG = 1e-4
+
+    @property
+    def roles(self) -> tuple[ContactRole, ...]:
+        return EDGE_LEFT, EDGE_RIGHT, WALL_LEFT, WALL_RIGHT
+
+    def circle(self, surface: ShellSurface) -> tuple[tuple[float, float], float]:
+        """The rods' centreline circle: its centre and radius."""
+        (left, y), (right, _) = self.centres(surface)
+        radius = self.cavity_radius + self.radius
+        half = 0.5 * (right - left)
+        if half >= radius:
+            raise ValueError(f"the mouth (half width {half:g}) is wider than the cavity ({radius:g})")
+        return (0.5 * (left + right), y - math.sqrt(radius**2 - half**2)), radius
+
+    def wall_angles(self, surface: ShellSurface) -> np.ndarray:
+        """The rods' end angles about the circle's centre, from the right corner around the bottom to the left one."""
+        (cx, cy), radius = self.circle(surface)
+        right = self.centres(surface)[1]
+        start = math.atan2(right[1] - cy, right[0] - cx) - 3.0 * self.radius / radius
+        span = math.pi + 2.0 * start
+        rods = max(8, math.ceil(span / (2.0 * math.acos(1.0 - self.MAX_SAG / radius))))
+        return start - np.linspace(0.0, span, rods + 1)
+
+    def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]:
+        (cx, cy), radius = self.circle(surface)
+        angles = self.wall_angles(surface)
+        ends = [(cx + radius * math.cos(a), cy + radius * math.sin(a)) for a in angles]
+        rods = []
+        for k, (start, end) in enumerate(zip(ends[:-1], ends[1:])):
+            role = WALL_RIGHT if start[0] + end[0] > 2 * cx else WALL_LEFT
+            rods.append(Rod(f"wall_{k}", role, start, end, self.radius))
+        return super().primitives(surface) + tuple(rods)
+
+    def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
+        """The plate with the cavity cut out: one polygon a side, down to 0.2 R below the cavity."""
+        (cx, cy), radius = self.circle(surface)
+        angles = self.wall_angles(surface)
+        bottom = cy - radius - 0.2
+        y = self.centres(surface)[0][1]
+        (left_pin, _), (right_pin, _) = self.centres(surface)
+        arc = [(right_pin, y)] + [(cx + radius * math.cos(a), cy + radius * math.sin(a)) for a in angles] + [(left_pin, y)]
+        middle = len(arc) // 2
+        right = tuple(arc[: middle + 1]) + ((arc[middle][0], bottom), (cx + extent, bottom), (cx + extent, y))
+        left = tuple(arc[middle:]) + ((cx - extent, y), (cx - extent, bottom), (arc[middle][0], bottom))
+        return Wall(left), Wall(right)
+
+    def _inside(self, points: np.ndarray, surface: ShellSurface) -> np.ndarray:
+        (cx, cy), radius = self.circle(surface)
+        return np.hypot(points[:, 0] - cx, points[:, 1] - cy) < radius
+
+    def snapped_in(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        y = self.centres(surface)[0][1]
+        tips = np.asarray(vertices)[[0, -1]]
+        return bool(np.all(tips[:, 1] < y) and np.all(self._inside(tips, surface)))
+
+    def squashed(self, vertices: np.ndarray, surface: ShellSurface) -> bool:
+        points = np.asarray(vertices)
+        below = points[:, 1] < self.centres(surface)[0][1] - self.radius
+        return bool(np.any(below & ~self._inside(points, surface)))
+
+    def to_dict(self) -> dict:
+        return super().to_dict() | {"kind": "hole-cavity", "cavity_radius": self.cavity_radius}
 
 
 class PointIndenter(HoleCorners):

@@ -19,10 +19,12 @@ from dataclasses import dataclass
 
 
 class ContactKind(enum.StrEnum):
-    """Which of the theory's two contacts a role is: the tip (η_i, μ_i) or the corner (η_e, μ_e)."""
+    """Which of the theory's two contacts a role is: the tip (η_i, μ_i) or the corner (η_e, μ_e); or the
+    hole's cavity wall below the mouth (μ_e: the hole's material), which no theory of the slip knows."""
 
     TIP = "tip"
     EDGE = "edge"
+    WALL = "wall"
 
 
 class Tangent(enum.StrEnum):
@@ -56,3 +58,5 @@ TIP_LEFT = ContactRole("tip-left", ContactKind.TIP, Side.LEFT, Tangent.AWAY_FROM
 TIP_RIGHT = ContactRole("tip-right", ContactKind.TIP, Side.RIGHT, Tangent.AWAY_FROM_AXIS)
 EDGE_LEFT = ContactRole("edge-left", ContactKind.EDGE, Side.LEFT, Tangent.TOWARD_TIP)
 EDGE_RIGHT = ContactRole("edge-right", ContactKind.EDGE, Side.RIGHT, Tangent.TOWARD_TIP)
+WALL_LEFT = ContactRole("wall-left", ContactKind.WALL, Side.LEFT, Tangent.TOWARD_TIP)
+WALL_RIGHT = ContactRole("wall-right", ContactKind.WALL, Side.RIGHT, Tangent.TOWARD_TIP)

@@ -8,11 +8,14 @@ from dataclasses import dataclass, field
 from ..errors import InputError
 from .friction import Friction
 from .loading import DisplacementRamp
-from .obstacles import FlatIndenter, HoleCorners, Obstacle, PointIndenter
+from .obstacles import FlatIndenter, HoleCavity, HoleCorners, Obstacle, PointIndenter
 from .roles import ContactRole
 from .shell import Material, Opening, validate_eps_max
 
 SETUPS = ("hole", "arch")
+#: How far a run goes: to the loading's eps_max (the paper's protocol); until the shell has snapped into the
+#: hole's cavity and come to rest (or is squashed); or that, and then pulled out again by a hook.
+UNTIL = ("eps_max", "snap", "extract")
 #: The arch's indenter: two pins at s = ±0.01π (1.8°), 2 R sin(0.01π) = 0.063 R apart: a small round indenter.
 #: They hold (μ = 1000): the arch's crown does not slide on its indenter.
 ARCH_INDENTER_PSI, ARCH_INDENTER_MU = 0.01, 1000.0
@@ -72,6 +75,11 @@ class Scenario:
     setup: str = "hole"
     #: How far the shell's axis is to the right of the hole's (units of R): a misaligned shell.
     offset: float = 0.0
+    #: The hole's round cavity below the mouth, its radius in units of R (None: the corners only; R with
+    #: ``until`` snap or extract).
+    cavity_radius: float | None = None
+    #: One of ``UNTIL``.  Past eps_max, the loading's eps_max is the deepest the indenter may go.
+    until: str = "eps_max"
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.corner_radius) and self.corner_radius > 0):
@@ -84,7 +92,28 @@ class Scenario:
         if not (math.isfinite(self.offset) and abs(self.offset) < bound):
             raise InputError("offset", self.offset, f"|offset| < {bound:.4g} (R) at phi = {self.opening.phi_over_pi:.4g}, "
                              f"psi = {self.opening.psi_over_pi:.4g}: both corners under the shell")
+        if self.until not in UNTIL:
+            raise InputError("until", self.until, f"one of {', '.join(UNTIL)}")
+        if self.until != "eps_max" and self.cavity_radius is None:
+            object.__setattr__(self, "cavity_radius", 1.0)   # the snap needs the cavity to catch the shell
+        if self.cavity_radius is not None:
+            self._check_cavity()
         validate_eps_max(self.loading.eps_max, self.opening)
+
+    def _check_cavity(self) -> None:
+        if self.setup != "hole":
+            raise InputError("cavity_radius", self.cavity_radius, f"no cavity with scenario {self.setup}")
+        # the mouth's half width, to the pins' centres, on the unloaded arc (the engine's chain is within 1e-3)
+        mouth = (1.0 + self.material.half_thickness + self.corner_radius) * math.sin(self.opening.psi)
+        if not (math.isfinite(self.cavity_radius) and mouth < self.cavity_radius <= 10.0):
+            raise InputError("cavity_radius", self.cavity_radius, f"{mouth:.4g} < cavity_radius <= 10 (R): wider than "
+                             f"the mouth at psi = {self.opening.psi_over_pi:.4g}")
+
+    @property
+    def plate_eps(self) -> float:
+        """The indentation at which the indenter's face is one strip thickness above the plate (the corners'
+        height): the shell is then squashed between them, and a run until the snap goes no deeper."""
+        return self.opening.tip_height - self.material.thickness / self.material.radius - self.corner_radius
 
     @property
     def symmetric(self) -> bool:
@@ -95,6 +124,8 @@ class Scenario:
     def obstacles(self) -> tuple[Obstacle, ...]:
         if self.setup == "arch":
             return FlatIndenter(), PointIndenter(self.opening.psi, self.corner_radius)
+        if self.cavity_radius is not None:
+            return FlatIndenter(), HoleCavity(self.opening.psi, self.corner_radius, self.offset, self.cavity_radius)
         return FlatIndenter(), HoleCorners(self.opening.psi, self.corner_radius, self.offset)
 
     @property

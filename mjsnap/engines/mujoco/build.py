@@ -19,12 +19,34 @@ from __future__ import annotations
 import math
 
 from ...params import RunParams
-from ...scenario import Circle, Primitive, Slab
+from ...scenario import Circle, Primitive, Rod, Slab
 from ...scenario.obstacles import DEPTH
 from .layout import ModelLayout
 
 #: The mocap body that carries the moving primitives (the indenter).
 MOVING_BODY = "indenter"
+#: The mocap body that pulls the shell out of the cavity by its middle (``until`` extract), and its constraint.
+HOOK_BODY, HOOK = "hook", "hook"
+
+
+def _collision_bits(params: RunParams) -> tuple[int, int]:
+    """The shell's contype and conaffinity.  Obstacles are (0, 1): the shell touches them, never they each other.
+
+    With a cavity the shell touches itself too (bit 2), frictionless: a long shell curls past its own ends
+    on its way in, and without this its two ends pass through each other.
+    """
+    return (3, 2) if params.scenario.cavity_radius is not None else (1, 0)
+
+
+def _hook(lay: ModelLayout, params: RunParams, bottom_y: float) -> tuple[str, str]:
+    """The hook's mocap body at the middle vertex, and its (inactive) connect to the root link: (body, equality)."""
+    if params.scenario.until != "extract":
+        return "", ""
+    body = f'    <body name="{HOOK_BODY}" mocap="true" pos="{_v(0, bottom_y, 0)}"/>\n'
+    timeconst = 2.0 * params.numerics.timestep
+    equality = (f'  <equality>\n    <connect name="{HOOK}" body1="{lay.link_name("r", 0)}" body2="{HOOK_BODY}" '
+                f'anchor="0 0 0" active="false" solref="{_f(timeconst)} 1"/>\n  </equality>\n')
+    return body, equality
 
 
 def _f(x: float) -> str:
@@ -72,6 +94,10 @@ def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float
         x, y = primitive.centre
         return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
                 f'{indent}      fromto="{_v(x, y, -DEPTH, x, y, DEPTH)}" {friction} {colour}/>\n')
+    if isinstance(primitive, Rod):
+        (ax, ay), (bx, by) = primitive.start, primitive.end
+        return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
+                f'{indent}      fromto="{_v(ax, ay, 0, bx, by, 0)}" {friction} {colour}/>\n')
     if isinstance(primitive, Slab):
         x, y = primitive.centre
         hx, hy = primitive.half_size
@@ -102,6 +128,8 @@ def build_mjcf(params: RunParams) -> str:
     bottom_y = math.cos(op.psi) - 1.0
     contact_timeconst = 2.0 * num.timestep
     middle = lay.link_angles[0]
+    contype, conaffinity = _collision_bits(params)
+    hook_body, hook_equality = _hook(lay, params, bottom_y)
     left_start = (
         f'      <body name="{lay.link_name("l", 0)}" pos="0 0 0" euler="{_v(0, 0, math.pi - middle)}">\n'
         + _hinge(lay, "l", 0, "        ")
@@ -116,7 +144,7 @@ def build_mjcf(params: RunParams) -> str:
   <size memory="4M"/>
   <default>
     <default class="shell">
-      <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="1" conaffinity="0" condim="3"
+      <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="{contype}" conaffinity="{conaffinity}" condim="3"
             friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
     </default>
     <default class="bend">
@@ -129,11 +157,12 @@ def build_mjcf(params: RunParams) -> str:
     </default>
   </default>
   <worldbody>
-{_obstacles(lay, params)}    <body name="{lay.link_name("r", 0)}" pos="{_v(0, bottom_y, 0)}" euler="{_v(0, 0, 0.5 * middle)}">
+{_obstacles(lay, params)}{hook_body}    <body name="{lay.link_name("r", 0)}" pos="{_v(0, bottom_y, 0)}" \
+euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
       <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
 {_link_geom(lay, lay.link_name("r", 0), 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
   </worldbody>
-</mujoco>
+{hook_equality}</mujoco>
 """

@@ -23,27 +23,32 @@ from .layout import ModelLayout
 class ContactIndex:
     """Lookups from geom ids to contact roles and links, built once per model.
 
-    Slots index the roles in order; each role is made by exactly one primitive.
+    Slots index the roles in order.  A role is made by one primitive or by several (the cavity's
+    wall is many rods): its contacts are summed into its slot.
     """
 
     roles: tuple[ContactRole, ...]
     obstacle_slot: dict[int, int]      # obstacle geom id -> slot (index into roles)
     # shell geom id -> (body id, side sign, s of inner vertex, arc, chord)
     link_of_geom: dict[int, tuple[int, float, float, float, float]]
-    obstacle_geoms: np.ndarray         # geom ids in slot order
-    static_mu: np.ndarray              # (k,) static friction of each obstacle primitive
+    obstacle_geoms: np.ndarray         # every obstacle geom id, slot by slot
+    geom_slot: np.ndarray              # the slot of each of obstacle_geoms
+    static_mu: np.ndarray              # static friction of each of obstacle_geoms
+    slot_geom: np.ndarray              # per slot: one of its geoms (they share a coefficient), to read μ now
     toward_tip: tuple[bool, ...]       # per slot: the tangent runs along the shell (else away from the axis)
     moving: tuple[bool, ...]           # per slot: the obstacle moves with the loading
 
     @classmethod
     def of(cls, model: mujoco.MjModel, layout: ModelLayout, roles: tuple[ContactRole, ...]) -> "ContactIndex":
-        primitive_of = {p.role: p for p in layout.primitives}
-        slots = {}
-        geoms = []
+        slots, geoms, geom_slot, first = {}, [], [], []
         for slot, role in enumerate(roles):
-            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, primitive_of[role].name)
-            slots[gid] = slot
-            geoms.append(gid)
+            made_by = [p for p in layout.primitives if p.role == role]
+            ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, p.name) for p in made_by]
+            slots.update((gid, slot) for gid in ids)
+            geoms += ids
+            geom_slot += [slot] * len(ids)
+            first.append(ids[0])
+        moving = tuple(next(p for p in layout.primitives if p.role == role).moving for role in roles)
         links = {}
         starts, chords = layout.link_starts, layout.chords
         for side, sign in (("r", 1.0), ("l", -1.0)):
@@ -52,8 +57,8 @@ class ContactIndex:
                 gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
                 links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
         geoms = np.array(geoms)
-        return cls(roles, slots, links, geoms, model.geom_friction[geoms, 0].copy(),
-                   tuple(r.tangent is Tangent.TOWARD_TIP for r in roles), tuple(primitive_of[r].moving for r in roles))
+        return cls(roles, slots, links, geoms, np.array(geom_slot), model.geom_friction[geoms, 0].copy(),
+                   np.array(first), tuple(r.tangent is Tangent.TOWARD_TIP for r in roles), moving)
 
 
 @dataclass(frozen=True)

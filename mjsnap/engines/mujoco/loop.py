@@ -21,6 +21,7 @@ from ...scenario import ContactKind
 from ..recording import CurveRecorder, EngineRun, Frame, LoadCell, RunStatus
 from .build import MOVING_BODY, build_mjcf
 from .contacts import ContactIndex, ContactSnapshot, measure
+from .energy import EnergyAccount
 from .layout import ModelLayout
 from .messages import caught_warnings
 
@@ -31,7 +32,8 @@ CONTROL_INTERVAL = 10
 #: speed, p95 6.5 %; corners exactly 0) and below the slowest real slide: a corner on its cone at small Psi
 #: slides out of the hole at only 0.6-1 % of the indenter speed, which a 5 % threshold missed
 #: (tests/test_simulate.py::test_slow_corner_slide_is_slip).
-SLIP_SPEED_FRACTION = {ContactKind.TIP: 0.05, ContactKind.EDGE: 0.002}
+#: The cavity's wall is the corner's kind of contact (a fixed capsule on the shell's): the corner's threshold.
+SLIP_SPEED_FRACTION = {ContactKind.TIP: 0.05, ContactKind.EDGE: 0.002, ContactKind.WALL: 0.002}
 #: ... and its |F_t| is at least this fraction of μ F_n with the coefficient in force.
 CONE_FRACTION = 0.99
 #: No slip is detected before this ε: while the contacts form, the shell's inertia
@@ -110,79 +112,142 @@ def simulate(params: RunParams, *, progress: Callable[[float], None] | None = No
     return run
 
 
-def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> EngineRun:
-    started = time.perf_counter()
-    num, load = params.numerics, params.loading
-    m = _Model(params)
-    model, data, index, layout = m.model, m.data, m.index, m.layout
-    obstacles = params.scenario.obstacles
-    kinetic = params.friction.kinetic_ratio or 1.0
-    slip_speed = np.array([SLIP_SPEED_FRACTION[r.kind] for r in m.roles]) * load.nominal_speed
-    total_steps = int(math.ceil(load.time_to(load.eps_max) / num.timestep))
-    recorder = CurveRecorder(m.roles)
-    status, message = RunStatus.COMPLETED, f"reached eps_max = {load.eps_max:g}"
-    mujoco.mj_forward(model, data)
-    snapshot: ContactSnapshot | None = None
-    slipping = np.zeros(len(m.roles), dtype=bool)
-    next_record = 0.0
-    next_frame = 0.0
-    load_cell = LoadCell(0.5 * num.record_spacing)
-    # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
-    # halfway through the strip means the contact solver has lost the shell.
-    penetration_limit = PENETRATION_FRACTION * layout.capsule_radius
-    # the scenario's μ per slot: MuJoCo stores μ = 0 as its floor 1e-5, which is no cone to measure against
-    declared_mu = np.array([params.friction.static(role) for role in index.roles])
+class _Session:
+    """One run's model and what its control steps keep between them: the friction state, the recorder,
+    the load cell and the energy account.  The phases (push, settle, extract) drive it."""
 
-    step = 0
+    def __init__(self, params: RunParams, progress, on_frame, frame_interval: float) -> None:
+        self.params = params
+        self.m = _Model(params)
+        num, load = params.numerics, params.loading
+        self.kinetic = params.friction.kinetic_ratio or 1.0
+        self.slip_speed = np.array([SLIP_SPEED_FRACTION[r.kind] for r in self.m.roles]) * load.nominal_speed
+        self.recorder = CurveRecorder(self.m.roles)
+        self.load_cell = LoadCell(0.5 * num.record_spacing)
+        # A sound run's deepest contact is 1.6e-4 R at every point and thickness tried (README); a contact
+        # halfway through the strip means the contact solver has lost the shell.
+        self.penetration_limit = PENETRATION_FRACTION * self.m.layout.capsule_radius
+        # the scenario's μ per slot: MuJoCo stores μ = 0 as its floor 1e-5, which is no cone to measure against
+        self.declared_mu = np.array([params.friction.static(role) for role in self.m.index.roles])
+        self.progress, self.on_frame, self.frame_interval = progress, on_frame, frame_interval
+        self.snapshot: ContactSnapshot | None = None
+        self.slipping = np.zeros(len(self.m.roles), dtype=bool)
+        self.vertices: np.ndarray | None = None
+        self.next_record = 0.0
+        self.next_frame = 0.0
+        self.step = 0
+        self.energy = EnergyAccount()
+        mujoco.mj_forward(self.m.model, self.m.data)
+
+    def control(self, eps: float, speed: float, due: bool) -> str | None:
+        """A control step of the push: contacts, friction and frame, and the load cell's sample at ``eps``;
+        the divergence reason if the run has diverged."""
+        m, data = self.m, self.m.data
+        reason = _diverged(data, self.penetration_limit)  # NaN and MuJoCo's warnings persist: a check per interval suffices
+        if reason is not None:
+            return reason
+        snapshot = self.snapshot = measure(m.model, data, m.index, speed)
+        if due:
+            self.load_cell.expect(len(self.recorder), eps)
+        self.recorder.set_force(self.load_cell.sample(eps, snapshot.indenter_force))
+        self.switch_friction(eps, SETTLE_EPS)
+        return None
+
+    def contacts(self, eps: float, speed: float) -> str | None:
+        """A control step after the push (no load cell); the divergence reason if the run has diverged."""
+        reason = _diverged(self.m.data, self.penetration_limit)
+        if reason is not None:
+            return reason
+        self.snapshot = measure(self.m.model, self.m.data, self.m.index, speed)
+        self.switch_friction(eps, -math.inf)
+        return None
+
+    def switch_friction(self, eps: float, detect_from: float) -> None:
+        """Static or kinetic friction at each contact by whether it slides; the shape; a frame if one is due."""
+        m, data, snapshot = self.m, self.m.data, self.snapshot
+        friction = m.model.geom_friction
+        self.slipping = _sliding(snapshot, friction[m.index.slot_geom, 0], self.slip_speed) & (eps >= detect_from)
+        friction[m.index.obstacle_geoms, 0] = np.where(self.slipping[m.index.geom_slot], self.kinetic, 1.0) * m.index.static_mu
+        self.vertices = _vertices(data, m.chain, m.tip_chord)
+        if self.on_frame is not None and data.time >= self.next_frame - 1e-12:
+            self.next_frame += self.frame_interval
+            self.on_frame(Frame(data.time, eps, snapshot.indenter_force, self.vertices, m.start_y - data.mocap_pos[m.mocap][1],
+                                snapshot.active, snapshot.position, snapshot.normal_force, snapshot.tangential_force,
+                                snapshot.normal, snapshot.tangent, self.slipping.copy()))
+
+    def record(self, eps: float) -> None:
+        """A sample of the curve at ``eps``, from the last control step."""
+        snapshot, data = self.snapshot, self.m.data
+        self.next_record += self.params.numerics.record_spacing
+        # F_t/(μ F_n) where it means something: a contact that touches, with a cone (μ > 0); else NaN.
+        cone = self.declared_mu * snapshot.normal_force
+        defined = snapshot.active & (cone > 0)
+        ratio = np.divide(snapshot.tangential_force, cone, out=np.full(cone.shape, np.nan), where=defined)
+        vertices = self.vertices
+        self.recorder.add(
+            eps=eps, time=data.time, force=np.nan, force_min=np.nan, force_max=np.nan,   # the load cell fills these
+            tip_left=vertices[0], tip_right=vertices[-1], vertices=vertices,
+            active=snapshot.active, position=snapshot.position, arclength=snapshot.arclength,
+            normal_force=snapshot.normal_force, tangential_force=snapshot.tangential_force,
+            ratio=ratio,
+            tangential_velocity=snapshot.tangential_velocity, slipping=self.slipping,
+        )
+        if self.progress is not None:
+            self.progress(eps)
+
+    def finish(self, status: RunStatus, message: str, started: float, insertion=None) -> EngineRun:
+        self.recorder.set_force(self.load_cell.flush())
+        return EngineRun(self.recorder.freeze(), status, message, self.step, time.perf_counter() - started, self.m.xml,
+                         SETTLE_EPS, insertion)
+
+
+def _push(session: _Session) -> tuple[RunStatus, str]:
+    """Lower the indenter by the loading to eps_max, until the run diverges, the shell snaps in or is squashed."""
+    params, m = session.params, session.m
+    num, load = params.numerics, params.loading
+    model, data, layout = m.model, m.data, m.layout
+    obstacles = params.scenario.obstacles
+    total_steps = int(math.ceil(load.time_to(load.eps_max) / num.timestep))
+    status, message = RunStatus.COMPLETED, f"reached eps_max = {load.eps_max:g}"
     # Hot path: the indenter's travel is computed once per step (the next step's is this step's target:
     # MuJoCo advances time by the same addition), and the mocap row is a view written in place.
     dt, eps_max = num.timestep, load.eps_max
     mocap = data.mocap_pos[m.mocap]
     travel = load.travel(data.time)
+    account = session.energy
     while True:
+        step = session.step
         eps = min(travel, eps_max)
-        due = eps >= next_record - 1e-12 or step >= total_steps
+        due = eps >= session.next_record - 1e-12 or step >= total_steps
         if step % CONTROL_INTERVAL == 0 or due:
-            reason = _diverged(data, penetration_limit)  # NaN and MuJoCo's warnings persist: a check per interval suffices
+            reason = session.control(eps, load.speed_at(data.time), due)
             if reason is not None:
-                status, message = RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
-                break
-            snapshot = measure(model, data, index, load.speed_at(data.time))
-            if due:
-                load_cell.expect(len(recorder), eps)
-            recorder.set_force(load_cell.sample(eps, snapshot.indenter_force))
-            slipping = _sliding(snapshot, model.geom_friction[index.obstacle_geoms, 0], slip_speed) & (eps >= SETTLE_EPS)
-            model.geom_friction[index.obstacle_geoms, 0] = np.where(slipping, kinetic, 1.0) * index.static_mu
-            vertices = _vertices(data, m.chain, m.tip_chord)
-            if on_frame is not None and data.time >= next_frame - 1e-12:
-                next_frame += frame_interval
-                on_frame(Frame(data.time, eps, snapshot.indenter_force, vertices, m.start_y - data.mocap_pos[m.mocap][1],
-                               snapshot.active, snapshot.position, snapshot.normal_force, snapshot.tangential_force,
-                               snapshot.normal, snapshot.tangent, slipping.copy()))
+                return RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
+            account.indenter(travel, session.snapshot.indenter_force)
+            account.dissipation(model, data, session.snapshot)
         if due:
-            next_record += num.record_spacing
-            # F_t/(μ F_n) where it means something: a contact that touches, with a cone (μ > 0); else NaN.
-            cone = declared_mu * snapshot.normal_force
-            defined = snapshot.active & (cone > 0)
-            ratio = np.divide(snapshot.tangential_force, cone, out=np.full(cone.shape, np.nan), where=defined)
-            recorder.add(
-                eps=eps, time=data.time, force=np.nan, force_min=np.nan, force_max=np.nan,   # the load cell fills these
-                tip_left=vertices[0], tip_right=vertices[-1], vertices=vertices,
-                active=snapshot.active, position=snapshot.position, arclength=snapshot.arclength,
-                normal_force=snapshot.normal_force, tangential_force=snapshot.tangential_force,
-                ratio=ratio,
-                tangential_velocity=snapshot.tangential_velocity, slipping=slipping,
-            )
-            if progress is not None:
-                progress(eps)
-            if any(o.snapped_in(vertices, layout) for o in obstacles):
-                status, message = RunStatus.SNAPPED_IN, f"both tips passed the mouth at eps = {eps:.4g}"
-                break
+            session.record(eps)
+            if any(o.snapped_in(session.vertices, layout) for o in obstacles):
+                return RunStatus.SNAPPED_IN, f"both tips passed the mouth at eps = {eps:.4g}"
+            if any(o.squashed(session.vertices, layout) for o in obstacles):
+                return RunStatus.SQUASHED, f"squashed onto the plate at eps = {eps:.4g}"
         if step >= total_steps:
             break
         travel = load.travel(data.time + dt)
         mocap[1] = m.start_y - travel
         mujoco.mj_step(model, data)
-        step += 1
-    recorder.set_force(load_cell.flush())
-    return EngineRun(recorder.freeze(), status, message, step, time.perf_counter() - started, m.xml, SETTLE_EPS)
+        session.step += 1
+    if params.scenario.until != "eps_max":
+        message = f"the indenter reached eps = {eps_max:g} (one strip thickness above the plate) before the shell snapped in"
+    return status, message
+
+
+def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> EngineRun:
+    started = time.perf_counter()
+    session = _Session(params, progress, on_frame, frame_interval)
+    status, message = _push(session)
+    if params.scenario.until == "eps_max":
+        return session.finish(status, message, started)
+    from .insertion import after_push
+
+    return after_push(session, status, message, started)

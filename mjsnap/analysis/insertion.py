@@ -1,0 +1,55 @@
+"""The insertion record of a run until the snap (issue 16, part 3): what a snap-fit designer reads.
+
+Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R.
+- ``peak_force``, ``peak_eps``: the largest indenter force on the way in, and where;
+- ``work``: what the indenter did on the shell over the whole run (in, and back out of the way);
+- ``snap_eps``: where the shell snapped in (None if it did not); ``snapped_in``, ``at_rest``;
+- ``energy``: the account (``engines.mujoco.energy``): work = elastic + kinetic + dissipated + unaccounted;
+- ``extraction``: the hook's pull-out: its peak force and where, its work, whether the shell came out,
+  and ``ratio``, the extraction's peak over the insertion's.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..engines.recording import Curve, Extraction, Insertion
+
+
+def _number(value) -> float | None:
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]:
+    finite = np.isfinite(force)
+    if not finite.any():
+        return None, None
+    k = int(np.argmax(np.where(finite, force, -np.inf)))
+    return _number(force[k]), _number(x[k])
+
+
+def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
+    peak, where = _peak(extraction.travel, extraction.force)
+    finite = np.isfinite(extraction.force)
+    force, travel = extraction.force[finite], extraction.travel[finite]
+    work = float(np.sum(0.5 * (force[1:] + force[:-1]) * np.diff(travel)))   # trapezoid (numpy >= 1.26 has no trapezoid)
+    ratio = peak / insertion_peak if peak is not None and insertion_peak else None
+    return {"peak_force": peak, "peak_travel": where, "work": work, "extracted": extraction.extracted,
+            "message": extraction.message, "ratio": ratio}
+
+
+def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
+    """The record's ``insertion`` section."""
+    peak, where = _peak(curve.eps, curve.force)
+    energy = {k: float(v) for k, v in insertion.energy.items()}
+    record = {"peak_force": peak, "peak_eps": where, "work": energy["indenter_work"], "snap_eps": insertion.snap_eps,
+              "snapped_in": insertion.snap_eps is not None, "snap_during_push": insertion.during_push,
+              "at_rest": insertion.at_rest, "settle_time": insertion.settle_time, "energy": energy,
+              "units": {"force": "F_y R^2/B", "eps": "indenter displacement / R", "work": "B/R",
+                        "travel": "hook displacement / R", "time": "sqrt(rho A R^4 / B)"}}
+    if insertion.extraction is not None:
+        record["extraction"] = extraction_summary(insertion.extraction, peak)
+    return record

@@ -1,0 +1,92 @@
+"""The ``snapfit`` command: insertion to snap-in and extraction over the hole's Ψ and μ_e (issue 16, part 3)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+from typing import TextIO
+
+from ..errors import InputError
+from . import args as a
+
+
+def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
+    from ..batch.executors import make_executor
+    from ..batch.grid import parse_axis
+    from ..io.columns import write_dictionary
+    from ..io.files import csv_text, save_figure, writable_folder, write_json, write_text
+    from ..params import RunParams
+    from ..plots import extraction_ratio_figure
+    from ..scenario import Opening
+    from ..scenario.angles import parse_angle_over_pi
+    from ..studies.snapfit import COLUMNS, SnapFitPlan, ratio_points, snapfit_row
+
+    if args.jobs < 1:
+        raise InputError("jobs", args.jobs, "jobs >= 1")
+    psi, mu_e = parse_axis(args.psi, "psi"), parse_axis(args.mu_e, "mu_e")
+    template = RunParams.of(Opening.from_over_pi(parse_angle_over_pi(args.phi, "phi"), psi[0]), material=a.material(args),
+                            friction=a.friction(args, mu_e=mu_e[0], sides=False), until="extract",
+                            cavity_radius=args.cavity_radius, corner_radius=args.corner_radius,
+                            numerics=a.numerics(args))
+    points = SnapFitPlan(template, psi, mu_e).points()   # every point validated before any runs
+    folder = writable_folder(args.out, "out")
+    bar, update = a.progress_bar(len(points), "mjsnap snapfit", a.show_progress(args), unit="point")
+    executor = make_executor("local", jobs=min(args.jobs, len(points)))
+    rows = []
+    try:
+        for row in executor.results(snapfit_row, points):
+            rows.append(row)
+            update(1)
+    finally:
+        executor.close()
+        bar.close()
+    rows.sort(key=lambda r: (r["psi"], r["mu_e"]))
+    table = {name: [r[name] for r in rows] for name in COLUMNS}
+    written = [write_json(folder / "snapfit.json", {"points": rows}),   # first: the plain record of what was computed
+               write_text(folder / "snapfit.csv", csv_text(table, _cell)),
+               *write_dictionary(folder / "snapfit.csv", COLUMNS, title="insertion and extraction, point by point"),
+               save_figure(folder / f"extraction_ratio.{args.format}", extraction_ratio_figure(ratio_points(rows)))]
+    if args.json:
+        a.print_json({"written": [str(p) for p in written], "points": rows}, out)
+        return 0
+    for r in rows:
+        ratio = "" if r["extraction_ratio"] is None else f", extraction/insertion {r['extraction_ratio']:.3g}"
+        out.write(f"psi = {r['psi']:g}, mu_e = {r['mu_e']:g}: {r['status']}{ratio}\n")
+    a.print_written(written, out)
+    return 0
+
+
+def _cell(value) -> str:
+    from ..io.files import format_value
+
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return str(int(value))
+    return value if isinstance(value, str) else format_value(value)
+
+
+def add_commands(commands) -> None:
+    parser = commands.add_parser(
+        "snapfit", help="insertion to snap-in and extraction over the hole's Ψ and μ_e",
+        description=("Push the shell until it snaps into the hole's cavity, let it come to rest, pull it out by a "
+                     "hook at its middle, at every (Ψ, μ_e); write snapfit.csv and extraction_ratio.png (the "
+                     "extraction's peak force over the insertion's). About 20 s a point on one core."))
+    parser.add_argument("--phi", required=True, metavar="ANGLE", help="shell half opening angle Φ/π, e.g. 0.6")
+    parser.add_argument("--psi", default="0.3,0.35", metavar="SPEC", help="hole angles Ψ/π (default 0.3,0.35)")
+    parser.add_argument("--mu-i", type=a.number, default=0.2, metavar="MU", help="indenter friction (default 0.2)")
+    parser.add_argument("--mu-e", default="0.1,0.2,0.4", metavar="SPEC", help="hole friction values (default 0.1,0.2,0.4)")
+    a.add_kinetic(parser.add_argument_group("friction"))
+    parser.add_argument("--cavity-radius", type=a.number, default=1.0, metavar="RH",
+                        help="the cavity's radius over R (default 1)")
+    parser.add_argument("--corner-radius", type=a.number, default=0.005, metavar="RC",
+                        help="the corners' radius over R (default 0.005)")
+    a.add_material(parser)
+    parser.add_argument("--segments", type=a.integer, default=60, metavar="N", help="capsules in the chain (default 60)")
+    parser.add_argument("--timestep", type=a.number, default=2e-3, metavar="DT", help="time step (default 0.002)")
+    parser.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
+    parser.add_argument("--format", choices=("png", "pdf", "svg"), default="png", help="figure format (default png)")
+    parser.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
+                        help=f"worker processes (default {os.cpu_count()})")
+    a.add_output(parser, json_help="print the points and the files written as one JSON object", progress=True)
+    parser.set_defaults(handler=cmd_snapfit)

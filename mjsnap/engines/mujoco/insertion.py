@@ -1,0 +1,190 @@
+"""After the push of a run until the snap (``Scenario.until``): the indenter withdraws, the shell comes to
+rest in the hole's cavity, and (``until`` extract) a hook at the shell's middle pulls it out again.
+
+The protocol, in the simulator's units:
+- the indenter goes back up ``RETREAT`` at the loading's speed and stays there;
+- the shell is at rest when its kinetic energy has stayed below that of the whole shell moving at
+  ``REST_FRACTION`` of the loading speed for ``REST_WINDOW`` (longer than its slowest free oscillation,
+  so a turning point of a swing is not taken for rest); it is given ``SETTLE_TIME`` at most;
+- the indenter is lifted out of the way, and the hook is a connect constraint (a pin joint) between the
+  shell's middle vertex and a mocap body,
+  switched on where the middle vertex is at rest, then raised by the loading's ramp and speed; it stops
+  when the whole shell is above the plate (extracted), after ``EXTRACT_LIMIT``, or when the shell is held: it
+  no longer follows the hook (the middle vertex falls behind it by half the strip's thickness, the same bound
+  as the contacts' penetration), or the pull has pressed it through a corner that far.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from ..recording import EngineRun, Extraction, Insertion, LoadCell, RunStatus
+from .build import HOOK, HOOK_BODY
+from .loop import CONTROL_INTERVAL
+
+#: How far the indenter withdraws after the snap (R): clear of a shell that springs back up in the cavity.
+RETREAT = 0.2
+#: At rest: kinetic energy below ½ M (REST_FRACTION v)², M the shell's mass and v the loading speed; the tips'
+#: slip threshold is the same fraction of v (``SLIP_SPEED_FRACTION``): below it nothing is said to move.
+REST_FRACTION = 0.05
+#: ... for this long (time units): the shell's slowest free swing in the cavity has a period of about 6.
+REST_WINDOW = 10.0
+#: The longest wait for rest after the snap (time units).
+SETTLE_TIME = 150.0
+#: The hook gives up after this travel (R): a shell still in the hole by then is held by it.
+EXTRACT_LIMIT = 3.0
+
+
+def after_push(session, status: RunStatus, message: str, started: float) -> EngineRun:
+    """Settle (and extract) after a push that ended with ``status``; the run's EngineRun.
+
+    The push ends when both tips have passed the mouth (the snap, during the push) or when the indenter
+    reaches the plate; either way the indenter then withdraws, and the shell has snapped in if it comes to
+    rest with both tips inside the cavity (on release, if not during the push).
+    """
+    m = session.m
+    if status in (RunStatus.DIVERGED, RunStatus.SQUASHED):
+        return session.finish(status, message, started, Insertion(None, False, None, None,
+                                                                  session.energy.balance(m.model, m.data)))
+    deepest = float(session.recorder.rows["eps"][-1])
+    during_push = status is RunStatus.SNAPPED_IN
+    reason, settle_time = _settle(session)
+    energy = session.energy.balance(m.model, m.data)
+    if reason is not None:
+        return session.finish(RunStatus.DIVERGED, f"diverged after the push: {reason}", started,
+                              Insertion(None, False, None, None, energy))
+    final = session.vertices.copy()
+    if settle_time is None:
+        return session.finish(RunStatus.COMPLETED, f"{message}; the shell was still moving {SETTLE_TIME:g} time "
+                              "units after the indenter withdrew", started, Insertion(None, False, None, final, energy))
+    obstacles, layout = session.params.scenario.obstacles, m.layout
+    if not any(o.snapped_in(final, layout) for o in obstacles):
+        return session.finish(RunStatus.COMPLETED, f"{message}; at rest with a tip out of the mouth once the indenter "
+                              "withdrew", started, Insertion(None, True, settle_time, final, energy))
+    when = f"at eps = {deepest:.4g}" if during_push else f"when the indenter withdrew from eps = {deepest:.4g}"
+    message = f"snapped in {when}; at rest in the cavity {settle_time:.3g} time units after the indenter withdrew"
+    extraction = None
+    if session.params.scenario.until == "extract":
+        extraction = _extract(session)
+        message += f"; {extraction.message}"
+        if extraction.message.startswith("diverged"):
+            return session.finish(RunStatus.DIVERGED, message, started,
+                                  Insertion(deepest, True, settle_time, final, energy, extraction, during_push))
+    return session.finish(RunStatus.SNAPPED_IN, message, started,
+                          Insertion(deepest, True, settle_time, final, energy, extraction, during_push))
+
+
+def _kinetic(model: mujoco.MjModel, data: mujoco.MjData) -> float:
+    mujoco.mj_energyVel(model, data)
+    return float(data.energy[1])
+
+
+def _settle(session) -> tuple[str | None, float | None]:
+    """Withdraw the indenter and wait for rest: (divergence reason or None, time to rest or None)."""
+    m, load = session.m, session.params.loading
+    model, data = m.model, m.data
+    mocap = data.mocap_pos[m.mocap]
+    dt = session.params.numerics.timestep
+    start_travel = m.start_y - float(mocap[1])
+    retreat_time = RETREAT / load.speed
+    rest_energy = 0.5 * float(np.sum(model.body_mass)) * (REST_FRACTION * load.speed) ** 2
+    began, calm_since = data.time, None
+    while data.time - began < retreat_time + SETTLE_TIME:
+        elapsed = data.time - began
+        travel = start_travel - load.speed * min(elapsed, retreat_time)
+        if session.step % CONTROL_INTERVAL == 0:
+            reason = session.contacts(travel, -load.speed if elapsed < retreat_time else 0.0)
+            if reason is not None:
+                return reason, None
+            session.energy.indenter(travel, session.snapshot.indenter_force)
+            session.energy.dissipation(model, data, session.snapshot)
+            if elapsed >= retreat_time and _kinetic(model, data) < rest_energy:
+                calm_since = data.time if calm_since is None else calm_since
+                if data.time - calm_since >= REST_WINDOW:
+                    return None, calm_since - began - retreat_time
+            else:
+                calm_since = None
+        mocap[1] = m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time))
+        mujoco.mj_step(model, data)
+        session.step += 1
+    return None, None
+
+
+def hook_force(model: mujoco.MjModel, data: mujoco.MjData, equality: int) -> float:
+    """The hook's pull on the shell, up (B/R²): the connect constraint's force along y.
+
+    MuJoCo's connect rows are the three world axes of (point on body1 − point on body2); the row's
+    constraint force along y is the force on body1, the shell (a test checks it against the sum of the
+    contact forces on the shell while it is pulled slowly).
+    """
+    rows = np.nonzero((data.efc_type[:data.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY)
+                      & (data.efc_id[:data.nefc] == equality))[0]
+    return float(data.efc_force[rows[1]]) if len(rows) == 3 else 0.0
+
+
+def _extract(session) -> Extraction:
+    """Pull the resting shell out of the cavity by its middle vertex."""
+    m, params = session.m, session.params
+    load, num = params.loading, params.numerics
+    model, data = m.model, m.data
+    equality = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, HOOK)
+    hook = data.mocap_pos[int(model.body(HOOK_BODY).mocapid[0])]
+    root = m.chain[1][0]
+    # the indenter, withdrawn only RETREAT above the snap, is lifted out of the way (it does not touch the shell at
+    # rest: the shell is inside the cavity); a shell pulled up would otherwise be jammed against it
+    data.mocap_pos[m.mocap][1] = m.start_y + EXTRACT_LIMIT + 1.0
+    hook[:] = data.xpos[root]
+    start_y = float(hook[1])
+    data.eq_active[equality] = 1
+    plate_top = max(p.centre[1] + getattr(p, "radius", 0.0) for p in m.layout.primitives if not p.moving)
+    clear = plate_top + m.layout.capsule_radius
+    cell = LoadCell(0.5 * num.record_spacing)
+    travels: list[float] = []
+    shapes: list[np.ndarray] = []
+    forces: dict[int, float] = {}
+    began, next_record = data.time, 0.0
+    while True:
+        rise = load.travel(data.time - began)
+        if session.step % CONTROL_INTERVAL == 0:
+            stretch = float(np.hypot(*(data.xpos[root][:2] - hook[:2])))
+            if stretch > session.penetration_limit:
+                # the shell no longer follows the hook: it is held (the pull then only stretches the hook's constraint)
+                forces.update((i, mean) for i, mean, _, _ in cell.flush())
+                return _extraction(travels, shapes, forces, False, f"held: still in the hole after {rise:.3g} R of the "
+                                   f"hook's travel, where the shell stopped following the hook")
+            reason = session.contacts(rise, 0.0)
+            if reason is not None and reason.startswith("a contact penetrates"):
+                # the shell jams: the pull presses it through a corner before it comes out
+                forces.update((i, mean) for i, mean, _, _ in cell.flush())
+                return _extraction(travels, shapes, forces, False, f"held: still in the hole after {rise:.3g} R of the "
+                                   f"hook's travel, where {reason} (as far as the model goes)")
+            if reason is not None:
+                return _extraction(travels, shapes, forces, False, f"diverged while pulling out, at {rise:.3g} R: {reason}")
+            force = hook_force(model, data, equality)
+            session.energy.hook(rise, force)
+            session.energy.dissipation(model, data, session.snapshot)
+            if rise >= next_record - 1e-12:
+                cell.expect(len(travels), rise)
+                travels.append(rise)
+                shapes.append(session.vertices)
+                next_record += num.record_spacing
+            forces.update((i, mean) for i, mean, _, _ in cell.sample(rise, force))
+            if float(np.min(session.vertices[:, 1])) > clear:
+                forces.update((i, mean) for i, mean, _, _ in cell.flush())
+                return _extraction(travels, shapes, forces, True, f"pulled out after {rise:.3g} R of the hook's travel")
+            if rise > EXTRACT_LIMIT:
+                forces.update((i, mean) for i, mean, _, _ in cell.flush())
+                return _extraction(travels, shapes, forces, False,
+                                   f"still in the hole after {EXTRACT_LIMIT:g} R of the hook's travel")
+        hook[1] = start_y + load.travel(data.time + num.timestep - began)
+        mujoco.mj_step(model, data)
+        session.step += 1
+
+
+def _extraction(travels: list[float], shapes: list[np.ndarray], forces: dict[int, float], extracted: bool,
+                message: str) -> Extraction:
+    force = np.array([forces.get(i, math.nan) for i in range(len(travels))])
+    return Extraction(np.array(travels), force, np.array(shapes), extracted, message)

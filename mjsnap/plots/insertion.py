@@ -1,0 +1,68 @@
+"""The snap-fit's curves: the insertion force over the push, and the extraction force over the hook's travel."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+
+def insertion_figure(result) -> Figure:
+    """One run until the snap: F(ε) on the way in, the snap marked, and (if it was pulled out) F(travel) on the
+    way out, with the ratio of the two peaks."""
+    record = result.to_dict()["insertion"]
+    p = result.params
+    extraction = result.insertion.extraction
+    fig = Figure(figsize=(10.0 if extraction is not None else 6.4, 4.4), layout="constrained")
+    axes = fig.subplots(1, 2 if extraction is not None else 1, squeeze=False)[0]
+    curve = result.curve
+    ax = axes[0]
+    ax.plot(curve.eps, curve.force, color="C0", linewidth=1.2, label="insertion force")
+    if record["peak_force"] is not None:
+        ax.plot([record["peak_eps"]], [record["peak_force"]], "v", color="C0", markersize=7,
+                label=rf"peak {record['peak_force']:.3g} $B/R^2$ at $\varepsilon$ = {record['peak_eps']:.3g}")
+    if record["snap_eps"] is not None:
+        how = "passed the mouth" if record["snap_during_push"] else "indenter withdrawn, snapped in"
+        ax.axvline(record["snap_eps"], color="C3", linestyle="--", linewidth=1.0, label=f"{how} ($\\varepsilon$ = "
+                   f"{record['snap_eps']:.3g})")
+    ax.set_xlabel(r"$\varepsilon = \Delta_y / R$")
+    ax.set_ylabel(r"$F_y R^2 / B$")
+    ax.set_title(f"in: work {record['work']:.3g} $B/R$, {result.status.value.replace('_', ' ')}", fontsize=9)
+    ax.legend(fontsize=7, loc="best", frameon=False)
+    if extraction is not None:
+        out = record["extraction"]
+        ax = axes[1]
+        ax.plot(extraction.travel, extraction.force, color="C2", linewidth=1.2, label="pull on the hook")
+        if out["peak_force"] is not None:
+            ratio = f", {out['ratio']:.3g}× the insertion's" if out["ratio"] is not None else ""
+            ax.plot([out["peak_travel"]], [out["peak_force"]], "^", color="C2", markersize=7,
+                    label=rf"peak {out['peak_force']:.3g} $B/R^2${ratio}")
+        ax.axhline(0.0, color="0.6", linewidth=0.6)
+        ax.set_xlabel(r"hook travel / $R$")
+        ax.set_ylabel(r"$F_y R^2 / B$ (up, on the shell)")
+        ax.set_title("out: " + ("pulled out" if out["extracted"] else "held by the hole"), fontsize=9)
+        ax.legend(fontsize=7, loc="best", frameon=False)
+    fig.suptitle(rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$, "
+                 rf"$\mu_i={p.friction.mu_i:g}$, $\mu_e={p.friction.mu_e:g}$, cavity $R_h={p.scenario.cavity_radius:g}R$",
+                 fontsize=10)
+    return fig
+
+
+def extraction_ratio_figure(rows) -> Figure:
+    """``rows``: (Ψ/π, μ_e, ratio, extracted) per run: the extraction's peak over the insertion's against μ_e,
+    one line per Ψ; runs whose shell was held by the hole are hollow (their ratio is a lower bound)."""
+    fig = Figure(figsize=(6.4, 4.4), layout="constrained")
+    ax = fig.add_subplot()
+    for k, psi in enumerate(sorted({r[0] for r in rows})):
+        points = sorted((mu, ratio, out) for p, mu, ratio, out in rows if p == psi and ratio is not None)
+        if not points:
+            continue
+        mu, ratio, out = (np.array(v) for v in zip(*points))
+        ax.plot(mu, ratio, color=f"C{k}", linewidth=1.0, label=rf"$\Psi/\pi$ = {psi:g}")
+        ax.scatter(mu, ratio, color=[f"C{k}" if o else "white" for o in out], edgecolors=f"C{k}", zorder=3, s=36)
+    ax.axhline(1.0, color="0.5", linestyle="--", linewidth=0.8, label="out as hard as in")
+    ax.scatter([], [], color="white", edgecolors="k", label="held by the hole (ratio at least this)")
+    ax.set_xlabel(r"$\mu_e$ at the hole")
+    ax.set_ylabel("extraction peak / insertion peak")
+    ax.set_yscale("log")
+    fig.legend(loc="outside right upper", fontsize=7, frameon=False)
+    return fig

@@ -1,0 +1,57 @@
+"""The snap-fit study (issue 16, part 3): insertion to snap-in and extraction by a hook at the shell's middle,
+over the hole's opening Ψ and its friction μ_e at one shell, and how the extraction force compares with the
+insertion force.  Each point is one run until extract (``Scenario.until``); they run in parallel."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from ..params import RunParams
+
+#: The table's columns, one row per point (units of R, B/R², B/R; angles over π).
+COLUMNS = ("phi", "psi", "mu_i", "mu_e", "status", "insertion_peak_force", "insertion_peak_eps", "insertion_work",
+           "snap_eps", "extraction_peak_force", "extraction_peak_travel", "extraction_work", "extracted",
+           "extraction_ratio", "message")
+
+
+@dataclass(frozen=True)
+class SnapFitPlan:
+    """The grid: one shell (``template``'s), the hole's angles ``psi`` (over π) and its friction ``mu_e``."""
+
+    template: RunParams
+    psi: tuple[float, ...]
+    mu_e: tuple[float, ...]
+
+    def points(self) -> tuple[RunParams, ...]:
+        from ..scenario import Opening
+
+        runs = []
+        for psi in self.psi:
+            opening = Opening.from_over_pi(self.template.opening.phi_over_pi, psi, warn=False)
+            for mu_e in self.mu_e:
+                friction = replace(self.template.friction, mu_e=mu_e)
+                params = self.template.with_changes(opening=opening, friction=friction)
+                runs.append(params.with_changes(loading=replace(params.loading, eps_max=params.scenario.plate_eps)))
+        return tuple(runs)
+
+
+def snapfit_row(params: RunParams) -> dict:
+    """Run one point until extract and return its row (top level: it runs in a worker process)."""
+    from ..pipeline import run
+
+    result = run(params)
+    record = result.to_dict()
+    inserted = record.get("insertion") or {}
+    pulled = inserted.get("extraction") or {}
+    op, fr = params.opening, params.friction
+    return {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e, "status": record["status"],
+            "insertion_peak_force": inserted.get("peak_force"), "insertion_peak_eps": inserted.get("peak_eps"),
+            "insertion_work": inserted.get("work"), "snap_eps": inserted.get("snap_eps"),
+            "extraction_peak_force": pulled.get("peak_force"), "extraction_peak_travel": pulled.get("peak_travel"),
+            "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
+            "extraction_ratio": pulled.get("ratio"), "message": record["message"]}
+
+
+def ratio_points(rows) -> list[tuple]:
+    """(Ψ/π, μ_e, ratio, pulled out) for the extraction-ratio figure."""
+    return [(r["psi"], r["mu_e"], r["extraction_ratio"], bool(r["extracted"])) for r in rows]

@@ -1,0 +1,161 @@
+"""Full insertion into the hole's cavity, snapping in, and extraction (issue 16, part 3).
+
+References: the run without the cavity (before the shell touches it, the cavity must change nothing);
+the cavity's geometry (a shell that snaps in must end inside it, at rest); the energy (the indenter's
+work is at least what the shell holds at the end: the rest was dissipated, and friction's share goes
+with μ); the bending energy computed from the final shape by hand against MuJoCo's spring energy; and
+Hooke's law for the hook's force reading.
+"""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjsnap.engines.mujoco.insertion import hook_force
+from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run, scene
+from mjsnap.scenario import DisplacementRamp, Friction, HoleCavity, Opening, Scenario
+
+FOLDING = Opening.from_over_pi(0.6, 0.35)   # folds in (linear theory at μ = 0.2); Φ < π − Ψ: it fits the cavity
+
+
+def _until(until: str, opening: Opening = FOLDING, **scenario) -> RunParams:
+    deepest = Scenario(opening, until=until, **scenario).plate_eps
+    return RunParams.of(opening, until=until, loading=DisplacementRamp(eps_max=deepest), **scenario)
+
+
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.35)])
+def test_the_cavity_changes_nothing_before_the_shell_touches_it(phi, psi):
+    opening = Opening.from_over_pi(phi, psi)
+    plain, cavity = run(RunParams.of(opening)), run(RunParams.of(opening, cavity_radius=1.0))
+    walls = [k for k, role in enumerate(cavity.curve.roles) if role.kind == "wall"]
+    assert not cavity.curve.active[:, walls].any()        # it never touched the wall up to ε = 0.3 ...
+    assert np.array_equal(plain.curve.force, cavity.curve.force)          # ... and nothing changed, bit for bit
+    assert np.array_equal(plain.curve.vertices, cavity.curve.vertices)
+    assert plain.events == cavity.events
+
+
+def test_the_wall_is_a_circle_through_the_corners_within_its_sag():
+    params = RunParams.of(FOLDING, cavity_radius=1.0)
+    layout = ModelLayout.of(params)
+    cavity = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity))
+    (cx, cy), radius = cavity.circle(layout)
+    assert radius == pytest.approx(1.0 + params.scenario.corner_radius)
+    for x, y in cavity.centres(layout):
+        assert math.hypot(x - cx, y - cy) == pytest.approx(radius, abs=1e-12)
+    rods = [p for p in layout.primitives if p.role.kind == "wall"]
+    for rod in rods:
+        for x, y in (rod.start, rod.end):
+            assert math.hypot(x - cx, y - cy) == pytest.approx(radius, abs=1e-12)
+        middle = math.hypot(rod.centre[0] - cx, rod.centre[1] - cy)
+        assert 0 < radius - middle <= HoleCavity.MAX_SAG
+
+
+@pytest.fixture(scope="module")
+def snapped():
+    return run(_until("snap"))
+
+
+def test_a_folding_shell_snaps_in_and_comes_to_rest_inside_the_cavity(snapped):
+    record = snapped.to_dict()
+    assert snapped.status.value == "snapped_in" and record["mode"] == "folding"
+    inserted = record["insertion"]
+    assert inserted["snapped_in"] and inserted["at_rest"]
+    assert 0 < inserted["peak_eps"] < inserted["snap_eps"] <= snapped.params.loading.eps_max
+    assert inserted["peak_force"] == pytest.approx(float(np.max(snapped.curve.force)))
+    final = snapped.insertion.final_vertices
+    layout = ModelLayout.of(snapped.params)
+    cavity = next(o for o in snapped.params.scenario.obstacles if isinstance(o, HoleCavity))
+    (cx, cy), radius = cavity.circle(layout)
+    mouth = cavity.centres(layout)[0][1]
+    assert np.all(final[[0, -1], 1] < mouth)                                 # both tips below the mouth
+    assert np.all(np.hypot(final[:, 0] - cx, final[:, 1] - cy) < radius)     # and all of it in the cavity
+
+
+def _bending_energy(vertices: np.ndarray, layout: ModelLayout) -> float:
+    """Σ ½ k (Δθ − Δθ₀)² over the hinges, from the polygon's turning angles (the reset pose is the natural arc)."""
+    segments = np.diff(vertices, axis=0)
+    heading = np.unwrap(np.arctan2(segments[:, 1], segments[:, 0]))
+    turning = np.diff(heading)                              # left tip to right tip: N − 1 hinges
+    angles = np.asarray(layout.link_angles)
+    arcs = np.concatenate([angles[::-1], angles])           # the links from the left tip to the right tip
+    natural = 0.5 * (arcs[1:] + arcs[:-1])                  # the unloaded arc turns by the mean of two links
+    half = layout.segments // 2
+    stiffness = [layout.hinge_stiffness(k) for k in range(half - 1, 0, -1)] + [layout.hinge_stiffness(0)] + \
+                [layout.hinge_stiffness(k) for k in range(1, half)]
+    # down from the left tip, along the bottom and up to the right tip: it turns anticlockwise
+    return float(np.sum(0.5 * np.asarray(stiffness) * (turning - natural) ** 2))
+
+
+def test_the_work_of_insertion_pays_for_the_final_energy_the_rest_dissipated(snapped):
+    energy = snapped.to_dict()["insertion"]["energy"]
+    held = energy["elastic"] + energy["kinetic"]
+    assert energy["work"] > 0 and energy["work"] >= held                      # the second law
+    assert energy["friction_dissipated"] > 0 and energy["damping_dissipated"] > 0
+    # MuJoCo's spring energy is the bending energy of the final shape, computed here from its turning angles
+    layout = ModelLayout.of(snapped.params)
+    assert energy["elastic"] == pytest.approx(_bending_energy(snapped.insertion.final_vertices, layout), rel=1e-6)
+
+
+def test_friction_is_what_makes_the_insertion_cost_more():
+    """Without friction nothing is lost to it, the whole push costs less work, and the snap comes earlier."""
+    frictionless = run(_until("snap", friction=Friction(0.0, 0.0)))
+    with_friction = run(_until("snap"))
+    plain, rough = (r.to_dict()["insertion"] for r in (frictionless, with_friction))
+    assert plain["snapped_in"] and rough["snapped_in"]
+    assert plain["energy"]["friction_dissipated"] < 1e-3 * rough["energy"]["friction_dissipated"]
+    assert plain["work"] < rough["work"] and plain["snap_eps"] < rough["snap_eps"]
+    assert plain["work"] >= plain["energy"]["elastic"] + plain["energy"]["kinetic"]
+
+
+def test_the_hook_force_is_hookes_law_on_a_spring():
+    """A body on a spring of stiffness k along y, hooked and held d higher: the hook pulls up with k d."""
+    xml = """<mujoco><option timestep="0.002" gravity="0 0 0"/><worldbody>
+      <body name="hook" mocap="true" pos="0 0 0"/>
+      <body name="mass" pos="0 0 0"><joint name="y" type="slide" axis="0 1 0" stiffness="2" damping="1"/>
+        <geom type="sphere" size="0.05" mass="1" contype="0" conaffinity="0"/></body>
+      </worldbody><equality><connect name="hook" body1="mass" body2="hook" anchor="0 0 0" solref="0.004 1"/></equality>
+      </mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    data.mocap_pos[0] = (0.0, 0.1, 0.0)
+    for _ in range(5000):
+        mujoco.mj_step(model, data)
+    assert data.qpos[0] == pytest.approx(0.1, abs=1e-4)
+    assert hook_force(model, data, 0) == pytest.approx(2.0 * data.qpos[0], rel=1e-3)
+
+
+def test_the_snapped_shell_is_pulled_out_by_its_middle(tmp_path):
+    """``mjsnap snapfit`` at one point (in a worker process) against the same run through the Python API."""
+    import csv
+    import json
+
+    import mjsnap
+    from mjsnap.cli import main
+
+    assert main(["snapfit", "--phi", "0.6", "--psi", "0.35", "--mu-e", "0.2", "--jobs", "1", "--out",
+                 str(tmp_path / "out"), "--quiet"]) == 0
+    row = json.loads((tmp_path / "out" / "snapfit.json").read_text())["points"][0]
+    result = mjsnap.run(phi=0.6, psi=0.35, until="extract", out=tmp_path / "run")
+    record = result.to_dict()
+    pulled = record["insertion"]["extraction"]
+    assert record["status"] == "snapped_in" and pulled["extracted"]
+    assert pulled["peak_force"] > 0 and pulled["ratio"] == pytest.approx(
+        pulled["peak_force"] / record["insertion"]["peak_force"])
+    assert row["extraction_peak_force"] == pulled["peak_force"] and row["snap_eps"] == record["insertion"]["snap_eps"]
+    with open(tmp_path / "out" / "snapfit.csv", newline="") as handle:
+        assert float(next(csv.DictReader(handle))["extraction_ratio"]) == pytest.approx(pulled["ratio"])
+    for name in ("insertion.png", "extraction.csv", "extraction.columns.json"):
+        assert (tmp_path / "run" / name).stat().st_size > 0
+    assert (tmp_path / "out" / "extraction_ratio.png").stat().st_size > 10_000
+
+
+def test_scene_draws_the_cavity_as_a_plate_with_a_round_hole():
+    params = _until("snap")
+    placed = scene(params)
+    assert len(placed.scenery) == 2
+    rods = [p for p in placed.primitives if p.role.kind == "wall"]
+    assert len(rods) > 100 and all(p.radius == params.scenario.corner_radius for p in rods)
