@@ -1,4 +1,4 @@
-"""Whole-process times of the commands a user types, against a baseline checkout (issue 17).
+"""Whole-process times of the commands a user types, and simulate() alone, against a baseline checkout (issue 17).
 
     python benchmarks/bench_startup.py [--repeats 5] [--baseline 193b409]
 
@@ -24,6 +24,39 @@ COMMANDS = {
     "theory --json": ["theory", "--phi", "0.75", "--psi", "0.15", "--json"],
     "run --no-mcap --quiet": ["run", "--phi", "0.75", "--psi", "0.15", "--no-mcap", "--quiet", "--out", "{tmp}"],
 }
+
+
+#: simulate() of the default run at (0.75, 0.15), timed inside one process after a warm-up run; it runs in either
+#: tree (the baseline predates the layers: its simulate and Opening live elsewhere).
+SIMULATE = """
+import json, sys, time
+from mjsnap.params import RunParams
+try:
+    from mjsnap.engines.mujoco.loop import simulate
+    from mjsnap.scenario import Opening
+    params = RunParams.of(Opening.from_over_pi(0.75, 0.15))
+except ImportError:
+    from mjsnap.simulate import simulate
+    from mjsnap.theory.geometry import Opening
+    params = RunParams(Opening.from_over_pi(0.75, 0.15))
+simulate(params)
+times = []
+for _ in range(int(sys.argv[1])):
+    start = time.perf_counter()
+    steps = simulate(params).steps
+    times.append(time.perf_counter() - start)
+print(json.dumps({"times": times, "steps": steps}))
+"""
+
+
+def _simulate_times(source: Path, repeats: int) -> tuple[list[float], int]:
+    import json
+
+    env = {**os.environ, "PYTHONPATH": str(source)}
+    done = subprocess.run([sys.executable, "-c", SIMULATE, str(repeats)], check=True, env=env, capture_output=True,
+                          text=True)
+    record = json.loads(done.stdout)
+    return record["times"], record["steps"]
 
 
 def _time(source: Path, argv: list[str], repeats: int) -> list[float]:
@@ -55,6 +88,10 @@ def main() -> None:
                 a, b = statistics.median(now), statistics.median(then)
                 print(f"{name:<24} {a:8.3f} ({min(now):.3f}-{max(now):.3f}) {b:8.3f} ({min(then):.3f}-{max(then):.3f})"
                       f" {a / b:6.2f}")
+            (now, steps_now), (then, steps_then) = _simulate_times(ROOT, args.repeats), _simulate_times(baseline, args.repeats)
+            a, b = statistics.median(now), statistics.median(then)
+            print(f"{'simulate() in process':<24} {a:8.3f} ({min(now):.3f}-{max(now):.3f}) {b:8.3f} "
+                  f"({min(then):.3f}-{max(then):.3f}) {a / b:6.2f}   ({steps_now} against {steps_then} steps)")
         finally:
             subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(baseline)], capture_output=True)
 

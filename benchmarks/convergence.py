@@ -11,15 +11,18 @@ rather than a smooth error.)  Also the slip onset at (0.78, 0.20), μ_i = 0.2,
 margin η_i − μ_i is smallest, for the loading ramp: a ramp of 5 time units let the forming
 contacts' inertia push the tip onto its cone at ε = 0.01 there; 10 is converged.
 
-    python benchmarks/convergence.py            # about 1 min on one core
+    python benchmarks/convergence.py                    # about 1 min on one core
+    python benchmarks/convergence.py --timestep 0.004   # the same study around a candidate time step
 """
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 
 import numpy as np
 
+from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run as simulate
 from mjsnap.scenario import DisplacementRamp, Friction, Material, Opening
@@ -50,7 +53,10 @@ def curve(params: RunParams) -> tuple[np.ndarray, np.ndarray]:
 
 
 def main() -> None:
-    shipped = RunParams.of(Opening.from_over_pi(*POINTS[0]), friction=HELD)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--timestep", type=float, default=Numerics().timestep, help="the time step to study around")
+    numerics = Numerics(timestep=parser.parse_args().timestep)
+    shipped = RunParams.of(Opening.from_over_pi(*POINTS[0]), friction=HELD, numerics=numerics)
     n, load = shipped.numerics, shipped.loading
     print(f"shipped: N = {n.segments}, dt = {n.timestep:g}, speed = {load.speed:g}, ramp = {load.ramp_time:g}, "
           f"pin radius = {shipped.scenario.corner_radius:g}, armature = {n.armature:g}, "
@@ -70,7 +76,7 @@ def main() -> None:
             cells.append(f"{100 * change.max():6.2f} % ({100 * change[at_tips].max():5.2f} %)")
         print(f"{label:<28}" + "".join(f"{c:>22}" for c in cells))
     print("\nslip onset at (0.78, 0.20), mu_i = 0.2, mu_e = 5 (elastica, thin limit: 0.0771)")
-    onset_point = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0))
+    onset_point = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0), numerics=numerics)
     for label, params in {"shipped": onset_point, **variants(onset_point)}.items():
         first = simulate(params).first_event
         print(f"  {label:<28} first slip at eps {first.eps_text if first else 'none'}")
@@ -78,7 +84,7 @@ def main() -> None:
     near = Opening.from_over_pi(0.80, 0.15)
     for ramp in (load.ramp_time / 2, load.ramp_time, 2 * load.ramp_time):
         params = RunParams.of(near, material=Material(thickness=0.05e-3), friction=Friction(0.18, 5.0),
-                              loading=DisplacementRamp(ramp_time=ramp))
+                              loading=DisplacementRamp(ramp_time=ramp), numerics=numerics)
         first = simulate(params).first_event   # a slip before detection starts is censored: "≤ 0.01"
         print(f"  ramp {ramp:<5g} first slip at eps {first.eps_text if first else 'none'}")
 

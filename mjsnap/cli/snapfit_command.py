@@ -82,8 +82,13 @@ def add_commands(commands) -> None:
     parser.add_argument("--corner-radius", type=a.number, default=0.005, metavar="RC",
                         help="the corners' radius over R (default 0.005)")
     a.add_material(parser)
-    parser.add_argument("--segments", type=a.integer, default=60, metavar="N", help="capsules in the chain (default 60)")
-    parser.add_argument("--timestep", type=a.number, default=2e-3, metavar="DT", help="time step (default 0.002)")
+    from ..engines.mujoco.numerics import Numerics
+
+    engine = Numerics()
+    parser.add_argument("--segments", type=a.integer, default=engine.segments, metavar="N",
+                        help=f"capsules in the chain (default {engine.segments})")
+    parser.add_argument("--timestep", type=a.number, default=engine.timestep, metavar="DT",
+                        help=f"time step (default {engine.timestep:g})")
     parser.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     parser.add_argument("--format", choices=("png", "pdf", "svg"), default="png", help="figure format (default png)")
     parser.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",

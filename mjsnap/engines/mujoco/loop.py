@@ -48,12 +48,16 @@ def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], tip_chord: flo
     """Centreline vertices from the left tip to the right tip, (N+1, 2).
 
     Each link's body origin is its inner vertex; both middle links start at s = 0,
-    so the left middle link's origin is skipped.  The tips are the outer ends of the last links.
+    so the left middle link's origin is skipped.  The tips are the outer ends of the last links
+    (along each last link's x axis: its rotation matrix's first column, elements 0 and 3).
+    Indexed arrays, not a loop over bodies: this runs at every control step.
     """
     left, right = chain_bodies
-    inner = [data.xpos[b][:2] for b in reversed(left[1:])] + [data.xpos[b][:2] for b in right]
-    tips = [data.xpos[b][:2] + tip_chord * data.xmat[b].reshape(3, 3)[:2, 0] for b in (left[-1], right[-1])]
-    return np.array([tips[0], *inner, tips[1]])
+    out = np.empty((len(left) + len(right) + 1, 2))
+    out[1:-1] = data.xpos[left[:0:-1] + right, :2]
+    ends = [left[-1], right[-1]]
+    out[[0, -1]] = data.xpos[ends, :2] + tip_chord * data.xmat[ends][:, [0, 3]]
+    return out
 
 
 def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
