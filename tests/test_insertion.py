@@ -66,6 +66,7 @@ def test_a_folding_shell_snaps_in_and_comes_to_rest_inside_the_cavity(snapped):
     assert inserted["snapped_in"] and inserted["at_rest"]
     assert 0 < inserted["peak_eps"] < inserted["snap_eps"] <= snapped.params.loading.eps_max
     assert inserted["peak_force"] == pytest.approx(float(np.max(snapped.curve.force)))
+    assert RunParams.from_dict(record["params"]) == snapped.params        # the record says how to run it again
     final = snapped.insertion.final_vertices
     layout = ModelLayout.of(snapped.params)
     cavity = next(o for o in snapped.params.scenario.obstacles if isinstance(o, HoleCavity))
@@ -159,3 +160,22 @@ def test_scene_draws_the_cavity_as_a_plate_with_a_round_hole():
     assert len(placed.scenery) == 2
     rods = [p for p in placed.primitives if p.role.kind == "wall"]
     assert len(rods) > 100 and all(p.radius == params.scenario.corner_radius for p in rods)
+
+
+def test_a_cavity_run_logs_a_valid_mcap_with_its_wall(tmp_path):
+    """The wall's rods go into the scene; the file passes the mcap library's CRC checks and reads back."""
+    from mcap.reader import make_reader
+
+    from mjsnap.io.mcap_reader import read_run
+    from mjsnap.io.mcap_writer import McapSink
+
+    params = RunParams.of(FOLDING, cavity_radius=1.0, loading=DisplacementRamp(eps_max=0.03))
+    target = tmp_path / "run.mcap"
+    run(params, sinks=[McapSink(target)])
+    with target.open("rb") as stream:
+        reader = make_reader(stream, validate_crcs=True)
+        scenes = sum(1 for _, channel, _ in reader.iter_messages(topics=["/scene"]))
+    assert scenes > 0
+    back = read_run(target)
+    assert back.params["obstacles"][1]["kind"] == "hole-cavity" and back.params["obstacles"][1]["cavity_radius"] == 1.0
+    assert RunParams.from_dict(back.params) == params
