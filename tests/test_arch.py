@@ -70,3 +70,18 @@ def test_run_command_for_the_arch_writes_its_summary(tmp_path, capsys):
     summary = json.loads((folder / "summary.json").read_text())
     assert summary["mode"] == "inward" and summary["params"]["setup"] == "arch"
     assert main(["run", "--scenario", "arch", "--phi", "0.9", "--psi", "0.1", "--out", str(tmp_path / "x")]) == 2
+
+
+def test_the_arch_ends_meet_and_do_not_pass_through_each_other():
+    """Φ = 0.9π, μ = 0.1: the ends slide inward (Φ > Φ_c) until they meet at the middle (ε ≈ 0.24).  The shell
+    touches itself, so the ends then press on each other, one strip thickness apart (their round caps touch),
+    instead of passing through each other as they did without the self-contact.  (Pushed further, near
+    ε = 0.7, one end rides over the other and the shell leaves the substrate: README.)"""
+    params = RunParams(arch_scenario(0.9, 0.1, loading=DisplacementRamp(eps_max=0.6)))
+    curve = run(params).curve
+    gap = curve.tip_right[:, 0] - curve.tip_left[:, 0]
+    thickness = params.material.thickness / params.material.radius
+    met = gap < 1.1 * thickness
+    assert met.any() and curve.eps[met].min() < 0.3                 # they met early ...
+    assert gap.min() > 0.9 * thickness                               # ... and never overlapped
+    assert np.all(met[np.argmax(met):])                              # they stay together

@@ -133,14 +133,26 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
     return fig
 
 
+def _title(result, *, friction: bool) -> str:
+    """The run's set-up in the title: the hole's angles and friction, or the arch's Φ and substrate μ
+    (its indenter's pins at Ψ_a and their μ are not the user's parameters)."""
+    from ..analysis.result import mode_name
+
+    p = result.params
+    mode = mode_name(result.mode, p.scenario.setup)
+    if p.scenario.setup == "arch":
+        return rf"arch, $\Phi/\pi={p.opening.phi_over_pi:.3g}$" + (rf", $\mu={p.friction.mu_i:g}$" if friction else "") + \
+            f": {mode}"
+    return (rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$"
+            + (rf", $\mu_i={p.friction.mu_i:g}$, $\mu_e={p.friction.mu_e:g}$" if friction else "") + f": {mode}")
+
+
 def run_force_figure(result) -> Figure:
     """One run's force curve beside the linear slope and the pinned elastica."""
     p = result.params
     path = result.theory.path
     events = [(e.eps, e.contact, e.direction, e.censored) for e in result.events]
-    mode = result.mode.value if result.mode else None
-    title = (rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$, "
-             rf"$\mu_i={p.friction.mu_i:g}$, $\mu_e={p.friction.mu_e:g}$: {mode}")
+    title = _title(result, friction=True)
     sliding = result.theory.quasistatic
     curve = result.curve
     band = (curve.force_min, curve.force_max) if curve.force_min is not None else None
@@ -152,8 +164,6 @@ def run_force_figure(result) -> Figure:
 
 def run_shapes_figure(result, scene: Scene) -> Figure:
     """One run's shapes over the obstacles of ``scene``."""
-    p = result.params
-    mode = result.mode.value if result.mode else None
-    title = rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$: {mode}"
+    title = _title(result, friction=False)
     at_rest = result.insertion.final_vertices if result.insertion is not None else None
     return shapes_figure(result.curve.vertices, result.curve.eps, scene, title=title, at_rest=at_rest)

@@ -32,10 +32,12 @@ HOOK_BODY, HOOK = "hook", "hook"
 def _collision_bits(params: RunParams) -> tuple[int, int]:
     """The shell's contype and conaffinity.  Obstacles are (0, 1): the shell touches them, never they each other.
 
-    With a cavity the shell touches itself too (bit 2), frictionless: a long shell curls past its own ends
-    on its way in, and without this its two ends pass through each other.
+    With a cavity, and on the arch, the shell touches itself too (bit 2), frictionless: a long shell curls past
+    its own ends on its way into the cavity, and an arch whose ends slide inward brings them together; without
+    this its two ends pass through each other.
     """
-    return (3, 2) if params.scenario.cavity_radius is not None else (1, 0)
+    touches_itself = params.scenario.cavity_radius is not None or params.scenario.setup == "arch"
+    return (3, 2) if touches_itself else (1, 0)
 
 
 def _hook(lay: ModelLayout, params: RunParams, bottom_y: float) -> tuple[str, str]:

@@ -147,44 +147,46 @@ def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: in
 
 
 def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, indenter_speed: float) -> ContactSnapshot:
-    """Every contact role now.  ``indenter_speed`` is the moving obstacles' downward speed."""
+    """Every contact role now.  ``indenter_speed`` is the moving obstacles' downward speed.
+
+    The sums are Python floats, one row per slot, turned into arrays once: indexing numpy arrays
+    per contact cost more than the rest of the control step.
+    """
     k = len(index.roles)
-    normal = np.zeros(k)
-    tangential = np.zeros(k)
-    velocity = np.zeros(k)
-    weighted_pos = np.zeros((k, 2))
-    weighted_s = np.zeros(k)
-    directions = np.zeros((k, 4))   # force-weighted (nx, ny, tx, ty)
+    # per slot: Σ fn, Σ ft, Σ fn vt, Σ fn x, Σ fn y, Σ fn s, Σ fn nx, Σ fn ny, Σ fn tx, Σ fn ty
+    sums = [[0.0] * 10 for _ in range(k)]
     indenter_force = 0.0
     for i in range(data.ncon):
         c = _read(model, data, index, i, indenter_speed)
         if c is None:
             continue
-        normal[c.slot] += c.fn
-        tangential[c.slot] += c.ft
-        velocity[c.slot] += c.fn * c.vt
-        weighted_pos[c.slot, 0] += c.fn * c.x
-        weighted_pos[c.slot, 1] += c.fn * c.y
-        weighted_s[c.slot] += c.fn * c.s
-        row = directions[c.slot]   # in place: no temporary array per contact in the control loop
-        row[0] += c.fn * c.nx
-        row[1] += c.fn * c.ny
-        row[2] += c.fn * c.tx
-        row[3] += c.fn * c.ty
+        row, fn = sums[c.slot], c.fn
+        row[0] += fn
+        row[1] += c.ft
+        row[2] += fn * c.vt
+        row[3] += fn * c.x
+        row[4] += fn * c.y
+        row[5] += fn * c.s
+        row[6] += fn * c.nx
+        row[7] += fn * c.ny
+        row[8] += fn * c.tx
+        row[9] += fn * c.ty
         if index.moving[c.slot]:
             indenter_force -= c.fy
+    table = np.array(sums)
+    normal = table[:, 0]
     active = normal > 0
     safe = np.where(active, normal, 1.0)
     nan = np.where(active, 1.0, np.nan)
     return ContactSnapshot(
         active=active,
-        position=weighted_pos / safe[:, None] * nan[:, None],
-        arclength=weighted_s / safe * nan,
+        position=table[:, 3:5] / safe[:, None] * nan[:, None],
+        arclength=table[:, 5] / safe * nan,
         normal_force=normal,
-        tangential_force=tangential,
-        tangential_velocity=np.where(active, velocity / safe, 0.0),
-        normal=_unit(directions[:, :2]) * nan[:, None],
-        tangent=_unit(directions[:, 2:]) * nan[:, None],
+        tangential_force=table[:, 1],
+        tangential_velocity=np.where(active, table[:, 2] / safe, 0.0),
+        normal=_unit(table[:, 6:8]) * nan[:, None],
+        tangent=_unit(table[:, 8:10]) * nan[:, None],
         indenter_force=indenter_force,
     )
 
