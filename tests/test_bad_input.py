@@ -172,6 +172,7 @@ BAD = [
     (["run", *GEOMETRY, "--corner-radius", "-1", "--out", "{tmp}/out"], "corner_radius", "-1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--until", "snap", "--out", "{tmp}/out"], "until", "snap"),
     (["run", *GEOMETRY, "--until", "snap", "--eps-max", "2", "--out", "{tmp}/out"], "eps_max", "2"),
+    (["sweep", *GRID, "--until", "snap", "--eps-max", "0.5", "--db", "{tmp}/new.db"], "eps_max", "0.5"),
 ]
 
 #: A damaged copy of the valid database per case: (file name, the SQL that damages it).

@@ -179,3 +179,21 @@ def test_a_cavity_run_logs_a_valid_mcap_with_its_wall(tmp_path):
     back = read_run(target)
     assert back.params["obstacles"][1]["kind"] == "hole-cavity" and back.params["obstacles"][1]["cavity_radius"] == 1.0
     assert RunParams.from_dict(back.params) == params
+
+
+def test_a_sweep_until_the_snap_exports_each_points_insertion(tmp_path):
+    """One option set for points of different plate depths; export gives each point's insertion and depth."""
+    import csv
+
+    from mjsnap.cli import main
+
+    db = tmp_path / "snap.db"
+    assert main(["sweep", "--phi", "0.6", "--psi", "0.35", "--until", "snap", "--db", str(db), "--jobs", "1",
+                 "--quiet"]) == 0
+    assert main(["export", str(db), "--csv", str(tmp_path / "snap.csv"), "--quiet"]) == 0
+    with open(tmp_path / "snap.csv", newline="") as handle:
+        row = next(csv.DictReader(handle))
+    plate = Scenario(FOLDING, until="snap").plate_eps
+    assert row["status"] == "snapped_in" and float(row["eps_max"]) == pytest.approx(plate)
+    assert 0 < float(row["insertion_peak_eps"]) < float(row["snap_eps"]) <= plate
+    assert float(row["insertion_work"]) > 0 and row["extracted"] == ""      # until snap: no extraction

@@ -53,3 +53,20 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
     if insertion.extraction is not None:
         record["extraction"] = extraction_summary(insertion.extraction, peak)
     return record
+
+
+#: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R).
+INSERTION_COLUMNS = ("insertion_peak_force", "insertion_peak_eps", "insertion_work", "snap_eps",
+                     "extraction_peak_force", "extraction_peak_travel", "extraction_work", "extracted",
+                     "extraction_ratio")
+
+
+def insertion_columns(record: dict) -> dict:
+    """``INSERTION_COLUMNS`` from a run's record (``RunResult.to_dict()``): None where it has no such part."""
+    inserted = record.get("insertion") or {}
+    pulled = inserted.get("extraction") or {}
+    return {"insertion_peak_force": inserted.get("peak_force"), "insertion_peak_eps": inserted.get("peak_eps"),
+            "insertion_work": inserted.get("work"), "snap_eps": inserted.get("snap_eps"),
+            "extraction_peak_force": pulled.get("peak_force"), "extraction_peak_travel": pulled.get("peak_travel"),
+            "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
+            "extraction_ratio": pulled.get("ratio")}

@@ -101,20 +101,34 @@ class SweepGrid:
             offset = extra.pop("offset", 0.0)
             friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **extra)
             for psi, phi in itertools.product(self.psi, self.phi):   # friction outermost, then Ψ̃, then Φ̃
-                reason = _skip_reason(phi, psi, base.loading.eps_max)
+                until_snap = base.scenario.until != "eps_max"
+                reason = _skip_reason(phi, psi, None if until_snap else base.loading.eps_max)
                 if reason:
                     skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
                     continue
                 opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
-                runs.append(base.with_changes(opening=opening, friction=friction, offset=offset))
+                if until_snap:   # each point pushes as deep as its plate lets the indenter
+                    runs.append(_to_plate(base, opening, friction, offset))
+                else:
+                    runs.append(base.with_changes(opening=opening, friction=friction, offset=offset))
         return tuple(runs), tuple(dict.fromkeys(skipped))
 
 
-def _skip_reason(phi: float, psi: float, eps_max: float) -> str | None:
+def _to_plate(base: RunParams, opening: Opening, friction: Friction, offset: float) -> RunParams:
+    """A run until the snap at ``opening``: its eps_max is its own plate depth (``Scenario.plate_eps``)."""
+    from dataclasses import replace
+
+    deepest = replace(base.scenario, opening=opening, friction=friction, offset=offset,
+                      loading=replace(base.loading, eps_max=1e-9)).plate_eps
+    return base.with_changes(opening=opening, friction=friction, offset=offset,
+                             loading=replace(base.loading, eps_max=deepest))
+
+
+def _skip_reason(phi: float, psi: float, eps_max: float | None) -> str | None:
     if not psi < phi:
         return "needs psi < phi (the shell must span the mouth)"
     height = Opening.from_over_pi(phi, psi, warn=False).tip_height
-    if eps_max >= height:
+    if eps_max is not None and eps_max >= height:
         return f"eps_max = {eps_max:g} reaches the tip height {height:.3g}"
     return None
 
@@ -127,6 +141,8 @@ def options_record(params: RunParams, versions: dict) -> dict:
     record["friction"] = {"kinetic_ratio": record["friction"]["kinetic_ratio"]}
     # the offset is a coordinate of the point (an asymmetry axis), as the per-side friction is
     record["obstacles"] = [{k: v for k, v in o.items() if k != "offset"} for o in record["obstacles"]]
+    if params.scenario.until != "eps_max":   # a run until the snap goes to its own plate depth: per point
+        record["loading"] = {**record["loading"], "eps_max": None}
     record["versions"] = {k: versions[k] for k in ("mjsnap", "mujoco")}
     return record
 

@@ -23,6 +23,7 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     grid.add_argument("--mu-e", default="0.2", metavar="SPEC", help="corner friction values (default 0.2)")
     a.add_side_friction(grid, axes=True)
     a.add_offset(grid, axes=True)
+    a.add_insertion(parser)
     a.add_material(parser)
     a.add_kinetic(parser.add_argument_group("friction"))
     a.add_numerics(parser)
@@ -52,12 +53,14 @@ def _grid(args: argparse.Namespace):
         for value in axes[name]:
             Friction(**{name: value})   # the constructor names the bad value
     loading = a.loading(args)
+    if getattr(args, "until", "eps_max") != "eps_max" and args.eps_max is not None:
+        raise InputError("eps_max", args.eps_max, "no --eps-max with --until in a sweep (each point pushes to its plate)")
     if not 0.0 < loading.eps_max < 1.0:
         raise InputError("eps_max", loading.eps_max, "0 < eps_max < 1 (points whose tip height is lower are skipped)")
     # The template's opening is replaced at every point; it only has to admit eps_max.
     template = RunParams.of(Opening.from_over_pi(0.99, 0.01, warn=False), material=a.material(args),
                             friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0], sides=False), loading=loading,
-                            numerics=a.numerics(args))
+                            numerics=a.numerics(args), **a.insertion(args))
     asymmetry = tuple((name, parse_axis(getattr(args, name), name)) for name in (*SIDE_OVERRIDES, "offset")
                       if getattr(args, name) is not None)
     for name, values in asymmetry:

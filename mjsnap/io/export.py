@@ -39,6 +39,14 @@ def export_table(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[
     summaries = [json.loads(row["summary"]) for row in rows]
     if any("sides" in record for record in summaries):
         columns |= _side_columns(summaries)
+    if any("insertion" in record for record in summaries):   # a sweep until the snap
+        from ..analysis.insertion import INSERTION_COLUMNS, insertion_columns
+
+        flat = [insertion_columns(record) for record in summaries]
+        # each point pushed to its own plate depth: the option set leaves eps_max empty, the point has it
+        columns["eps_max"] = [record["params"]["loading"]["eps_max"] for record in summaries]
+        columns |= {name: [int(v) if isinstance(v, bool) else v for v in (f[name] for f in flat)]
+                    for name in INSERTION_COLUMNS}
     return columns
 
 

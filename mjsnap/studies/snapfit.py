@@ -6,12 +6,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from ..analysis.insertion import INSERTION_COLUMNS
 from ..params import RunParams
 
 #: The table's columns, one row per point (units of R, B/R², B/R; angles over π).
-COLUMNS = ("phi", "psi", "mu_i", "mu_e", "status", "insertion_peak_force", "insertion_peak_eps", "insertion_work",
-           "snap_eps", "extraction_peak_force", "extraction_peak_travel", "extraction_work", "extracted",
-           "extraction_ratio", "message")
+COLUMNS = ("phi", "psi", "mu_i", "mu_e", "status", *INSERTION_COLUMNS, "message")
 
 
 @dataclass(frozen=True)
@@ -37,19 +36,13 @@ class SnapFitPlan:
 
 def snapfit_row(params: RunParams) -> dict:
     """Run one point until extract and return its row (top level: it runs in a worker process)."""
+    from ..analysis.insertion import insertion_columns
     from ..pipeline import run
 
-    result = run(params)
-    record = result.to_dict()
-    inserted = record.get("insertion") or {}
-    pulled = inserted.get("extraction") or {}
+    record = run(params).to_dict()
     op, fr = params.opening, params.friction
     return {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e, "status": record["status"],
-            "insertion_peak_force": inserted.get("peak_force"), "insertion_peak_eps": inserted.get("peak_eps"),
-            "insertion_work": inserted.get("work"), "snap_eps": inserted.get("snap_eps"),
-            "extraction_peak_force": pulled.get("peak_force"), "extraction_peak_travel": pulled.get("peak_travel"),
-            "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
-            "extraction_ratio": pulled.get("ratio"), "message": record["message"]}
+            **insertion_columns(record), "message": record["message"]}
 
 
 def ratio_points(rows) -> list[tuple]:
