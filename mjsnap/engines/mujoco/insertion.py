@@ -90,7 +90,8 @@ def _settle(session) -> tuple[str | None, float | None]:
     dt = session.params.numerics.timestep
     start_travel = m.start_y - float(mocap[1])
     retreat_time = RETREAT / load.speed
-    rest_energy = 0.5 * float(np.sum(model.body_mass)) * (REST_FRACTION * load.speed) ** 2
+    shell_mass = float(np.sum(model.body_mass[m.chain[0] + m.chain[1]]))   # the links only: the mocap bodies weigh too
+    rest_energy = 0.5 * shell_mass * (REST_FRACTION * load.speed) ** 2
     began, calm_since = data.time, None
     while data.time - began < retreat_time + SETTLE_TIME:
         elapsed = data.time - began

@@ -140,7 +140,8 @@ class _Session:
         self.next_record = 0.0
         self.next_frame = 0.0
         self.step = 0
-        self.energy = EnergyAccount()
+        # only a run until the snap reports its energy: the default push does not pay for the account
+        self.energy = EnergyAccount() if params.scenario.until != "eps_max" else None
         mujoco.mj_forward(self.m.model, self.m.data)
 
     def control(self, eps: float, speed: float, due: bool) -> str | None:
@@ -227,8 +228,9 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
             reason = session.control(eps, load.speed_at(data.time), due)
             if reason is not None:
                 return RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
-            account.indenter(travel, session.snapshot.indenter_force)
-            account.dissipation(model, data, session.snapshot)
+            if account is not None:
+                account.indenter(travel, session.snapshot.indenter_force)
+                account.dissipation(model, data, session.snapshot)
         if due:
             session.record(eps)
             if any(o.snapped_in(session.vertices, layout) for o in obstacles):
