@@ -10,7 +10,6 @@ Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -156,7 +155,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
                           loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
-        params = params.with_changes(loading=dataclasses.replace(params.loading, eps_max=params.scenario.plate_eps))
+        params = params.to_plate()
     return params
 
 

@@ -74,6 +74,11 @@ class RunParams:
         psi_over_pi = math.asin(mouth_half_width / material.radius) / math.pi
         return cls.of(Opening.from_over_pi(phi_over_pi, psi_over_pi), material=material, numerics=numerics, **scenario)
 
+    def to_plate(self) -> "RunParams":
+        """The same run with the indenter allowed as deep as the plate (``Scenario.plate_eps``): where a run
+        until the snap stops pushing unless told otherwise."""
+        return self.with_changes(loading=replace(self.loading, eps_max=self.scenario.plate_eps))
+
     def with_changes(self, **changes) -> "RunParams":
         """A copy with scenario fields (``opening``, ``friction``, ``loading``, ...) or ``numerics`` replaced."""
         numerics = changes.pop("numerics", self.numerics)

@@ -118,10 +118,9 @@ def _to_plate(base: RunParams, opening: Opening, friction: Friction, offset: flo
     """A run until the snap at ``opening``: its eps_max is its own plate depth (``Scenario.plate_eps``)."""
     from dataclasses import replace
 
-    deepest = replace(base.scenario, opening=opening, friction=friction, offset=offset,
-                      loading=replace(base.loading, eps_max=1e-9)).plate_eps
-    return base.with_changes(opening=opening, friction=friction, offset=offset,
-                             loading=replace(base.loading, eps_max=deepest))
+    # the template's eps_max may lie above this point's tips: any valid depth will do until to_plate sets it
+    shallow = replace(base.loading, eps_max=1e-9)
+    return base.with_changes(opening=opening, friction=friction, offset=offset, loading=shallow).to_plate()
 
 
 def _skip_reason(phi: float, psi: float, eps_max: float | None) -> str | None:

@@ -310,9 +310,7 @@ def to_plate(params, eps_max: float | None):
     """A run until the snap goes, unless ``eps_max`` was given, as deep as the plate lets the indenter."""
     if params.scenario.until == "eps_max" or eps_max is not None:
         return params
-    from dataclasses import replace
-
-    return params.with_changes(loading=replace(params.loading, eps_max=params.scenario.plate_eps))
+    return params.to_plate()
 
 
 def progress_bar(total: float, label: str, show: bool, unit: str = "ε"):

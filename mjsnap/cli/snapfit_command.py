@@ -14,7 +14,7 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     from ..batch.executors import make_executor
     from ..batch.grid import parse_axis
     from ..io.columns import write_dictionary
-    from ..io.files import csv_text, save_figure, writable_folder, write_json, write_text
+    from ..io.files import cell_text, csv_text, save_figure, writable_folder, write_json, write_text
     from ..params import RunParams
     from ..plots import extraction_ratio_figure
     from ..scenario import Opening
@@ -43,7 +43,7 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     rows.sort(key=lambda r: (r["psi"], r["mu_e"]))
     table = {name: [r[name] for r in rows] for name in COLUMNS}
     written = [write_json(folder / "snapfit.json", {"points": rows}),   # first: the plain record of what was computed
-               write_text(folder / "snapfit.csv", csv_text(table, _cell)),
+               write_text(folder / "snapfit.csv", csv_text(table, cell_text)),
                *write_dictionary(folder / "snapfit.csv", COLUMNS, title="insertion and extraction, point by point"),
                save_figure(folder / f"extraction_ratio.{args.format}", extraction_ratio_figure(ratio_points(rows)))]
     if args.json:
@@ -54,16 +54,6 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
         out.write(f"psi = {r['psi']:g}, mu_e = {r['mu_e']:g}: {r['status']}{ratio}\n")
     a.print_written(written, out)
     return 0
-
-
-def _cell(value) -> str:
-    from ..io.files import format_value
-
-    if value is None:
-        return ""
-    if isinstance(value, bool):
-        return str(int(value))
-    return value if isinstance(value, str) else format_value(value)
 
 
 def add_commands(commands) -> None:

@@ -169,7 +169,7 @@ def cmd_sweep(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.columns import write_dictionary
     from ..io.export import export_curves, export_table
-    from ..io.files import csv_text, output_file, write_text
+    from ..io.files import cell_text, csv_text, output_file, write_text
     from ..io.sweepdb import choose_option_set, open_existing, option_sets
 
     target = output_file(args.csv, "csv", inputs=(args.db,))
@@ -180,12 +180,12 @@ def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     if not sets:
         raise InputError("db", args.db, "a database with at least one finished point (this one has none)")
     table = export_table(connection, sets)
-    write_text(target, csv_text(table, _cell))
+    write_text(target, csv_text(table, cell_text))
     written = [target, *write_dictionary(target, table, title=f"the points of {Path(args.db).name}, one row each")]
     summary = {"db": args.db, "points": len(table["key"]), "option_sets": [s.id for s in sets]}
     if curve_target is not None:
         curves = export_curves(connection, sets)
-        write_text(curve_target, csv_text(curves, _cell))
+        write_text(curve_target, csv_text(curves, cell_text))
         written += [curve_target, *write_dictionary(curve_target, curves,
                                                    title=f"the force curves of {Path(args.db).name}, one row per sample")]
         summary["curve_samples"] = len(curves["key"])
@@ -196,14 +196,6 @@ def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
                                                              if curve_target else "") + "\n")
     a.report_written(args, written, out, **summary)
     return 0
-
-
-def _cell(value) -> str:
-    from ..io.files import format_value
-
-    if value is None:
-        return ""
-    return value if isinstance(value, str) else format_value(value)
 
 
 # ----------------------------------------------------------------------------- compare

@@ -134,6 +134,13 @@ def save_figure(target: Path, fig, dpi: int = 150) -> Path:
     return target
 
 
+def cell_text(value) -> str:
+    """A table cell: empty for None, text as it is, numbers by ``format_value``."""
+    if value is None:
+        return ""
+    return value if isinstance(value, str) else format_value(value)
+
+
 def format_value(x) -> str:
     """CSV text of one value: shortest round-trip repr, empty for NaN (so files are reproducible)."""
     if isinstance(x, (int, np.integer)):

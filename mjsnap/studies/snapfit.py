@@ -29,8 +29,7 @@ class SnapFitPlan:
             opening = Opening.from_over_pi(self.template.opening.phi_over_pi, psi, warn=False)
             for mu_e in self.mu_e:
                 friction = replace(self.template.friction, mu_e=mu_e)
-                params = self.template.with_changes(opening=opening, friction=friction)
-                runs.append(params.with_changes(loading=replace(params.loading, eps_max=params.scenario.plate_eps)))
+                runs.append(self.template.with_changes(opening=opening, friction=friction).to_plate())
         return tuple(runs)
 
 
