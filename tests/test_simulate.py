@@ -145,3 +145,61 @@ def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
     speed = np.abs(rec.tangential_velocity[:, EDGE][late]) / held.params.loading.speed
     assert np.max(speed) < SLIP_SPEED_FRACTION[ContactKind.EDGE] / 10
     assert held.classification.mode is RunMode.PINNING
+
+
+def test_the_midphase_filter_changes_no_contact(monkeypatch):
+    """The shipped model has MuJoCo's midphase off (it costs more than it filters for four obstacle geoms).
+    It only prunes candidate pairs, so with it on the same contacts come out in the same order: a sliding,
+    stick-slip run, the most sensitive to any change in the contacts, is bit-identical."""
+    import mjsnap.engines.mujoco.loop as loop
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.15))
+    shipped = loop.build_mjcf(params)
+    assert 'midphase="disable"' in shipped
+    without = loop.simulate(params)
+    monkeypatch.setattr(loop, "build_mjcf", lambda _: shipped.replace('midphase="disable"', 'midphase="enable"'))
+    with_midphase = loop.simulate(params)
+    assert len(without.curve.eps) == len(with_midphase.curve.eps) > 100
+    assert np.array_equal(without.curve.force, with_midphase.curve.force)
+    assert np.array_equal(without.curve.vertices, with_midphase.curve.vertices)
+    assert np.array_equal(without.curve.slipping, with_midphase.curve.slipping)
+
+
+def test_the_slip_speed_is_the_material_velocity_at_the_contact_point():
+    """The tangential velocity that slip detection reads, against MuJoCo's own point Jacobian (mj_jac) at each
+    contact.  The link's spin times the distance from its frame's origin to its centre of mass (half a chord)
+    is ~1e-3 here, 7 % of the indenter's speed: a lever arm taken from the wrong point shows at once."""
+    import mujoco
+
+    from mjsnap.engines.mujoco.build import build_mjcf
+    from mjsnap.engines.mujoco.contacts import ContactIndex, measure
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params = RunParams.of(Opening.from_over_pi(0.75, 0.15))
+    model = mujoco.MjModel.from_xml_string(build_mjcf(params))
+    data = mujoco.MjData(model)
+    layout = ModelLayout.of(params)
+    index = ContactIndex.of(model, layout, params.scenario.roles)
+    speed = params.loading.speed
+    for step in range(4000):   # lower the indenter at the loading's speed; the shell bends and its links turn
+        data.mocap_pos[0, 1] -= speed * model.opt.timestep
+        mujoco.mj_step(model, data)
+    mujoco.mj_forward(model, data)
+    snapshot = measure(model, data, index, speed)
+    lever = 0.0
+    seen = set()
+    for i in range(data.ncon):
+        contact = data.contact[i]
+        g1, g2 = int(contact.geom1), int(contact.geom2)
+        obstacle, shell_geom = (g1, g2) if g1 in index.obstacle_slot else (g2, g1)
+        slot = index.obstacle_slot[obstacle]
+        body = int(model.geom_bodyid[shell_geom])
+        jacobian = np.zeros((3, model.nv))
+        mujoco.mj_jac(model, data, jacobian, None, contact.pos, body)
+        velocity = jacobian @ data.qvel + (np.array([0.0, speed, 0.0]) if index.moving[slot] else 0.0)
+        assert slot not in seen   # one contact per role here, so the role's velocity is this contact's
+        seen.add(slot)
+        assert snapshot.tangential_velocity[slot] == pytest.approx(velocity[:2] @ snapshot.tangent[slot], abs=1e-12)
+        spin = data.cvel[body][2]
+        lever = max(lever, abs(spin) * np.linalg.norm(data.xipos[body] - data.xpos[body]))
+    assert len(seen) == 4 and lever > 0.05 * speed

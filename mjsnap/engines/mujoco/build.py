@@ -40,6 +40,14 @@ def _collision_bits(params: RunParams) -> tuple[int, int]:
     return (3, 2) if touches_itself else (1, 0)
 
 
+def _midphase(params: RunParams) -> str:
+    """MuJoCo's midphase (a BVH over each body's geoms) pays only where a body holds many geoms: the cavity's wall
+    of rods (110 µs a step with it, 181 without, at (0.6, 0.35)).  The pins and the indenter's two slabs are four
+    geoms, and there it costs more than it filters: 138 µs a step with it, 132 without, at (0.75, 0.15).  It only
+    filters the candidate pairs, so the contacts and the run are the same (tests/test_simulate.py)."""
+    return "enable" if params.scenario.cavity_radius is not None else "disable"
+
+
 def _hook(lay: ModelLayout, params: RunParams, bottom_y: float) -> tuple[str, str]:
     """The hook's mocap body at the middle vertex, and its (inactive) connect to the root link: (body, equality)."""
     if params.scenario.until != "extract":
@@ -142,7 +150,9 @@ def build_mjcf(params: RunParams) -> str:
     return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10"/>
+          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+    <flag midphase="{_midphase(params)}"/>
+  </option>
   <size memory="4M"/>
   <default>
     <default class="shell">

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -82,11 +83,13 @@ class ContactSnapshot:
 
 
 _FORCE = np.zeros(6)
+_BODY = mujoco.mjtObj.mjOBJ_BODY
 _VEL = np.zeros(6)
 
 
-@dataclass(frozen=True)
-class _ContactReading:
+class _ContactReading(NamedTuple):
+    """One shell-obstacle contact in the shell's terms (a tuple: one is built per contact per control step)."""
+
     slot: int
     fn: float          # normal force on the shell
     ft: float          # in-plane tangential force on the shell along the signed tangent
@@ -120,26 +123,31 @@ def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: in
         return None
     body, side_sign, s_vertex, arc, chord = link
     mujoco.mj_contactForce(model, data, i, _FORCE)
-    frame = contact.frame
+    # Python floats (tolist) from here: the same IEEE arithmetic as numpy's scalars, at a fraction of the cost
+    f0, f1, f2 = _FORCE[:3].tolist()
+    frame = contact.frame.tolist()
     # force on geom2 in world = frame.T @ f; the shell gets ``sign`` times it
-    fx = sign * (frame[0] * _FORCE[0] + frame[3] * _FORCE[1] + frame[6] * _FORCE[2])
-    fy = sign * (frame[1] * _FORCE[0] + frame[4] * _FORCE[1] + frame[7] * _FORCE[2])
+    fx = sign * (frame[0] * f0 + frame[3] * f1 + frame[6] * f2)
+    fy = sign * (frame[1] * f0 + frame[4] * f1 + frame[7] * f2)
     # in-plane normal, from the obstacle into the shell
     nx, ny = sign * frame[0], sign * frame[1]
     norm = math.hypot(nx, ny)
     nx, ny = nx / norm, ny / norm
-    xmat = data.xmat[body]
+    xmat = data.xmat[body].tolist()
     ax, ay = xmat[0], xmat[3]  # the link's axis, pointing along the shell toward its tip
     tx, ty = -ny, nx
     if (tx * ax + ty * ay if index.toward_tip[slot] else tx * side_sign) < 0:
         tx, ty = -tx, -ty
-    px, py = contact.pos[0], contact.pos[1]
-    ox, oy = data.xpos[body][0], data.xpos[body][1]
+    px, py, _ = contact.pos.tolist()
+    ox, oy, _ = data.xpos[body].tolist()
     lx, ly = px - ox, py - oy
     along = min(max((lx * ax + ly * ay) / chord, 0.0), 1.0)
-    mujoco.mj_objectVelocity(model, data, mujoco.mjtObj.mjOBJ_BODY, body, _VEL, 0)
-    wz = _VEL[2]
-    vx, vy = _VEL[3] - wz * ly, _VEL[4] + wz * lx
+    # The material's velocity at the contact point.  mj_objectVelocity gives a body's linear velocity at its
+    # centre of mass (xipos), not at its frame's origin (the link's inner vertex, xpos): the lever arm is from there.
+    mujoco.mj_objectVelocity(model, data, _BODY, body, _VEL, 0)
+    _, _, wz, vx, vy, _ = _VEL.tolist()
+    cx, cy, _ = data.xipos[body].tolist()
+    vx, vy = vx - wz * (py - cy), vy + wz * (px - cx)
     if index.moving[slot]:
         vy += indenter_speed  # relative to the moving obstacle, which goes down at indenter_speed
     return _ContactReading(slot, fx * nx + fy * ny, fx * tx + fy * ty, nx, ny, tx, ty, vx * tx + vy * ty, fy, px, py,
@@ -173,24 +181,38 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, ind
         row[9] += fn * c.ty
         if index.moving[c.slot]:
             indenter_force -= c.fy
-    table = np.array(sums)
-    normal = table[:, 0]
-    active = normal > 0
-    safe = np.where(active, normal, 1.0)
-    nan = np.where(active, 1.0, np.nan)
+    nan = math.nan
+    active, position, arclength, velocity, normal, tangent = [], [], [], [], [], []
+    for fn, _, fvt, fx, fy, fs, fnx, fny, ftx, fty in sums:
+        touching = fn > 0
+        active.append(touching)
+        if touching:   # force-weighted means; the directions made unit
+            position.append((fx / fn, fy / fn))
+            arclength.append(fs / fn)
+            velocity.append(fvt / fn)
+            normal.append(_unit(fnx, fny))
+            tangent.append(_unit(ftx, fty))
+        else:          # geometry is NaN where a role does not touch, its velocity 0
+            position.append((nan, nan))
+            arclength.append(nan)
+            velocity.append(0.0)
+            normal.append((nan, nan))
+            tangent.append((nan, nan))
     return ContactSnapshot(
-        active=active,
-        position=table[:, 3:5] / safe[:, None] * nan[:, None],
-        arclength=table[:, 5] / safe * nan,
-        normal_force=normal,
-        tangential_force=table[:, 1],
-        tangential_velocity=np.where(active, table[:, 2] / safe, 0.0),
-        normal=_unit(table[:, 6:8]) * nan[:, None],
-        tangent=_unit(table[:, 8:10]) * nan[:, None],
+        active=np.array(active),
+        position=np.array(position),
+        arclength=np.array(arclength),
+        normal_force=np.array([row[0] for row in sums]),
+        tangential_force=np.array([row[1] for row in sums]),
+        tangential_velocity=np.array(velocity),
+        normal=np.array(normal),
+        tangent=np.array(tangent),
         indenter_force=indenter_force,
     )
 
 
-def _unit(vectors: np.ndarray) -> np.ndarray:
-    norm = np.linalg.norm(vectors, axis=1, keepdims=True)
-    return vectors / np.where(norm > 0, norm, 1.0)
+def _unit(x: float, y: float) -> tuple[float, float]:
+    norm = math.sqrt(x * x + y * y)   # as numpy's norm sums it
+    if norm > 0:
+        return x / norm, y / norm
+    return x, y

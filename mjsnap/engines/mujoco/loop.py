@@ -44,28 +44,39 @@ SETTLE_EPS = 0.01
 PENETRATION_FRACTION = 0.5
 
 
-def _vertices(data: mujoco.MjData, chain_bodies: list[list[int]], tip_chord: float) -> np.ndarray:
+def _vertices(data: mujoco.MjData, chain: "_ChainIndex") -> np.ndarray:
     """Centreline vertices from the left tip to the right tip, (N+1, 2).
 
     Each link's body origin is its inner vertex; both middle links start at s = 0,
     so the left middle link's origin is skipped.  The tips are the outer ends of the last links
     (along each last link's x axis: its rotation matrix's first column, elements 0 and 3).
-    Indexed arrays, not a loop over bodies: this runs at every control step.
+    Index arrays built once, not a loop over bodies: this runs at every control step.
     """
-    left, right = chain_bodies
-    out = np.empty((len(left) + len(right) + 1, 2))
-    out[1:-1] = data.xpos[left[:0:-1] + right, :2]
-    ends = [left[-1], right[-1]]
-    out[[0, -1]] = data.xpos[ends, :2] + tip_chord * data.xmat[ends][:, [0, 3]]
+    out = np.empty((chain.inner.size + 2, 2))
+    out[1:-1] = data.xpos[chain.inner, :2]
+    out[[0, -1]] = data.xpos[chain.ends, :2] + chain.tip_chord * data.xmat[chain.ends][:, [0, 3]]
     return out
 
 
+class _ChainIndex:
+    """The link bodies in the order of the centreline's inner vertices, and the two last links."""
+
+    def __init__(self, chain_bodies: list[list[int]], tip_chord: float) -> None:
+        left, right = chain_bodies
+        self.inner = np.array(left[:0:-1] + right)
+        self.ends = np.array([left[-1], right[-1]])
+        self.tip_chord = tip_chord
+
+
+_STATE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL)
+
+
 def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
-    if not (np.all(np.isfinite(data.qpos)) and np.all(np.isfinite(data.qvel))):
+    if not (math.isfinite(data.qpos.sum()) and math.isfinite(data.qvel.sum())):   # a NaN or an inf carries to the sum
         return "non-finite state"
-    if data.ncon and (deepest := -float(np.min(data.contact.dist[:data.ncon]))) > penetration_limit:
+    if data.ncon and (deepest := -float(data.contact.dist[:data.ncon].min())) > penetration_limit:
         return f"a contact penetrates {deepest:.3g} R, beyond {penetration_limit:.3g} R (half the strip's thickness)"
-    for warning in (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL):
+    for warning in _STATE_WARNINGS:
         if data.warning[warning].number > 0:
             return f"MuJoCo warning {warning.name}"
     return None
@@ -97,6 +108,7 @@ class _Model:
         self.mocap = int(self.model.body(MOVING_BODY).mocapid[0])
         self.start_y = float(self.data.mocap_pos[self.mocap][1])
         self.tip_chord = float(self.layout.chords[-1])
+        self.vertex_bodies = _ChainIndex(self.chain, self.tip_chord)
 
 
 def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
@@ -173,7 +185,7 @@ class _Session:
         friction = m.model.geom_friction
         self.slipping = _sliding(snapshot, friction[m.index.slot_geom, 0], self.slip_speed) & (eps >= detect_from)
         friction[m.index.obstacle_geoms, 0] = np.where(self.slipping[m.index.geom_slot], self.kinetic, 1.0) * m.index.static_mu
-        self.vertices = _vertices(data, m.chain, m.tip_chord)
+        self.vertices = _vertices(data, m.vertex_bodies)
         if self.on_frame is not None and data.time >= self.next_frame - 1e-12:
             self.next_frame += self.frame_interval
             self.on_frame(Frame(data.time, eps, snapshot.indenter_force, self.vertices, m.start_y - data.mocap_pos[m.mocap][1],
