@@ -221,7 +221,7 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
                         corner_radius=corner_radius)
-    return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval))
+    return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval), theory_beside=True)
 
 
 def _sinks(out, mcap, frame_interval: float) -> list:

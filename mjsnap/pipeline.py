@@ -40,19 +40,24 @@ class Sink(Protocol):
     def finish(self, result: RunResult) -> None: ...
 
 
-def analyse(params: RunParams, engine_run: EngineRun) -> RunResult:
-    """Classify an engine's run and put the theory at its parameters beside it."""
-    classification = classify(engine_run.curve, engine_run.status, engine_run.message,
-                              engine_run.slip_detected_from)
-    friction = params.friction
+def theory_at(params: RunParams) -> TheoryAtPoint:
+    """The theory beside a run: it depends on the parameters only, never on the engine's run."""
     # The symmetric theories hold up to the first slip, which is on the weaker side; past it, only the
     # symmetric shell's quasi-static path is known.
     # A run until the snap goes far past where the corners-only theories mean anything (the cavity): its theory
     # is the pinned one up to the first slip, to the paper's indentation.
     scenario = params.scenario
     eps_max = params.loading.eps_max if scenario.until == "eps_max" else min(params.loading.eps_max, THEORY_EPS_MAX)
-    theory = TheoryAtPoint.of(params.opening, friction.weakest, eps_max,
-                              sliding=scenario.symmetric and scenario.until == "eps_max")
+    return TheoryAtPoint.of(params.opening, params.friction.weakest, eps_max,
+                            sliding=scenario.symmetric and scenario.until == "eps_max")
+
+
+def analyse(params: RunParams, engine_run: EngineRun, theory: TheoryAtPoint | None = None) -> RunResult:
+    """Classify an engine's run and put the theory at its parameters beside it (computed here unless given)."""
+    classification = classify(engine_run.curve, engine_run.status, engine_run.message,
+                              engine_run.slip_detected_from)
+    if theory is None:
+        theory = theory_at(params)
     return RunResult(params, engine_run.status, engine_run.message, classification, engine_run.curve, theory,
                      engine_run.steps, engine_run.wall_time, engine_run.model_text, engine_run.insertion)
 
@@ -64,12 +69,15 @@ def scene(params: RunParams) -> Scene:
     return ModelLayout.of(params).scene
 
 
-def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[float], None] | None = None) -> RunResult:
+def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[float], None] | None = None,
+        theory_beside: bool = False) -> RunResult:
     """Simulate ``params`` with MuJoCo, analyse it, and hand the result to every sink.
 
-    ``progress`` is called with ε at each recorded sample.  Physical failure is a
-    result (``status``); an exception means misuse or a bug.
+    ``progress`` is called with ε at each recorded sample.  ``theory_beside``: compute the theory on a spare
+    core while MuJoCo steps (``Beside``), for a single run; a sweep's workers already fill every core.
+    Physical failure is a result (``status``); an exception means misuse or a bug.
     """
+    from .beside import Beside
     from .engines.mujoco.loop import simulate
 
     intervals = [s.frame_interval for s in sinks if s.frame_interval is not None]
@@ -80,13 +88,14 @@ def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[fl
             sink.frame(frame)
 
     with contextlib.ExitStack() as stack:
+        theory = stack.enter_context(Beside(theory_at, params)) if theory_beside else None
         placed = scene(params) if sinks else None
         for sink in sinks:
             stack.enter_context(sink)
             sink.begin(params, placed)
         engine_run = simulate(params, progress=progress, on_frame=on_frame if wanting else None,
                               frame_interval=min(intervals) if intervals else 0.1)
-        result = analyse(params, engine_run)
+        result = analyse(params, engine_run, theory.result() if theory is not None else None)
         for sink in sinks:
             sink.finish(result)
     return result

@@ -40,7 +40,7 @@ def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
             sinks.append(McapSink(staged.path / "run.mcap", frame_interval=args.frame_interval))
         bar, update = a.progress_bar(params.loading.eps_max, "mjsnap run", a.show_progress(args))
         with bar:
-            result = run(params, sinks=sinks, progress=update)
+            result = run(params, sinks=sinks, progress=update, theory_beside=True)
         written = staged.commit([path for sink in sinks for path in sink.written])
     record = result.to_dict()
     if args.json:

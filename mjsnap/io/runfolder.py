@@ -55,15 +55,18 @@ class RunFolder:
 
     def finish(self, result) -> None:
         from .. import plots
+        from ..beside import Beside
 
-        columns = result.curve_columns()
-        self.written = [
-            write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
-            write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
-            *write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
-            save_figure(self.folder / "force.png", plots.run_force_figure(result)),
-            save_figure(self.folder / "shapes.png", plots.run_shapes_figure(result, self.scene)),
-        ]
+        # The two figures take about as long to draw (0.4 s and 0.3 s): the shapes are drawn on a spare core.
+        with Beside(_save_shapes, self.folder / "shapes.png", result, self.scene) as shapes:
+            columns = result.curve_columns()
+            self.written = [
+                write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
+                write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
+                *write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
+                save_figure(self.folder / "force.png", plots.run_force_figure(result)),
+                shapes.result(),
+            ]
         if result.insertion is not None:   # a run until the snap
             self.written.append(save_figure(self.folder / "insertion.png", plots.insertion_figure(result)))
             extraction = result.insertion.extraction
@@ -72,6 +75,12 @@ class RunFolder:
                 self.written += [write_text(self.folder / "extraction.csv", csv_text(columns, format_value)),
                                  *write_dictionary(self.folder / "extraction.csv", columns,
                                                    title="the hook's pull-out of the shell")]
+
+
+def _save_shapes(path: Path, result, scene) -> Path:
+    from .. import plots
+
+    return save_figure(path, plots.run_shapes_figure(result, scene))
 
 
 LOCK_NAME = ".mjsnap-run.lock"

@@ -1,0 +1,64 @@
+"""Work on a spare core (``mjsnap.beside``): the answer is the one computed here, wherever it was computed."""
+
+import dataclasses
+import os
+
+import numpy as np
+import pytest
+
+from mjsnap.beside import Beside, spare_cores
+from mjsnap.params import RunParams
+from mjsnap.pipeline import theory_at
+from mjsnap.scenario import Friction, Opening
+
+needs_a_spare_core = pytest.mark.skipif(spare_cores() < 1 or not hasattr(os, "fork"), reason="no spare core to fork onto")
+PARENT = os.getpid()
+
+
+def _pid_and_square(x):
+    return os.getpid(), x * x
+
+
+def _refuse(x):
+    raise ValueError(f"no {x}")
+
+
+def _die_in_a_child(x):
+    if os.getpid() != PARENT:
+        os._exit(3)   # a child killed before it answers
+    return x + 1
+
+
+@needs_a_spare_core
+def test_the_work_runs_in_another_process_and_its_value_comes_back():
+    beside = Beside(_pid_and_square, 7)
+    assert beside.forked
+    pid, value = beside.result()
+    assert value == 49 and pid != os.getpid()
+
+
+@needs_a_spare_core
+def test_an_exception_in_the_child_is_raised_by_result():
+    with pytest.raises(ValueError, match="no cake"):
+        Beside(_refuse, "cake").result()
+
+
+@needs_a_spare_core
+def test_a_child_that_dies_gets_its_work_done_here():
+    assert Beside(_die_in_a_child, 41).result() == 42
+
+
+def test_closed_without_asking_leaves_no_process():
+    with Beside(_pid_and_square, 3) as beside:
+        process = beside._process
+    assert process is None or not process.is_alive()
+
+
+@needs_a_spare_core
+@pytest.mark.parametrize("friction", [Friction(0.2, 0.2), Friction(0.2, 5.0)])
+def test_the_theory_beside_a_run_is_the_theory_computed_here(friction):
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.15), friction=friction)
+    here, there = theory_at(params), Beside(theory_at, params).result()
+    fields = [f.name for f in dataclasses.fields(here) if f.name != "path"]
+    assert [getattr(here, f) for f in fields] == [getattr(there, f) for f in fields]
+    assert np.array_equal(here.path.eps, there.path.eps) and np.array_equal(here.path.force, there.path.force)
