@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import signal
 from typing import Any, Callable
 
 
@@ -27,12 +28,17 @@ def spare_cores() -> int:
 
 
 def _call(connection, fn: Callable, args: tuple) -> None:
+    # Ctrl-C reaches the whole process group: the parent handles it (and stops this child), so a child
+    # never prints a traceback of its own.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         answer = (True, fn(*args))
-    except BaseException as error:   # handed to the parent, which raises it
+    except Exception as error:   # handed to the parent, which raises it
         answer = (False, error)
     try:
         connection.send(answer)
+    except OSError:   # the parent is gone, or stopped listening: nobody wants the answer
+        pass
     finally:
         connection.close()
 

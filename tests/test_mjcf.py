@@ -8,7 +8,7 @@ import pytest
 
 from mjsnap.engines.mujoco.build import build_mjcf
 from mjsnap.engines.mujoco.layout import ModelLayout
-from mjsnap.engines.mujoco.loop import _vertices
+from mjsnap.engines.mujoco.loop import _ChainIndex, _vertices
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.errors import InputError
 from mjsnap.params import RunParams
@@ -28,7 +28,7 @@ def compiled(p):
 
 def vertices(model, data, layout):
     chain = [[model.body(layout.link_name(s, k)).id for k in range(layout.segments // 2)] for s in ("l", "r")]
-    return _vertices(data, chain, float(layout.chords[-1]))
+    return _vertices(data, _ChainIndex(chain, float(layout.chords[-1])))
 
 
 def test_same_parameters_give_the_same_text():
