@@ -29,13 +29,16 @@ COMMANDS = {
 #: simulate() of the default run at (0.75, 0.15), timed inside one process after a warm-up run; it runs in either
 #: tree (the baseline predates the layers: its simulate and Opening live elsewhere).
 SIMULATE = """
-import json, sys, time
+import json, pathlib, sys, time
+import mjsnap
 from mjsnap.params import RunParams
-try:
+# by the tree's layout, not by a failed import: an editable install's finder would serve this checkout's
+# modules for names the baseline lacks
+if (pathlib.Path(mjsnap.__file__).parent / "engines").is_dir():
     from mjsnap.engines.mujoco.loop import simulate
     from mjsnap.scenario import Opening
     params = RunParams.of(Opening.from_over_pi(0.75, 0.15))
-except ImportError:
+else:
     from mjsnap.simulate import simulate
     from mjsnap.theory.geometry import Opening
     params = RunParams(Opening.from_over_pi(0.75, 0.15))
@@ -45,7 +48,8 @@ for _ in range(int(sys.argv[1])):
     start = time.perf_counter()
     steps = simulate(params).steps
     times.append(time.perf_counter() - start)
-print(json.dumps({"times": times, "steps": steps}))
+print(json.dumps({"times": times, "steps": steps, "package": mjsnap.__file__,
+                  "simulate": sys.modules[simulate.__module__].__file__}))
 """
 
 
@@ -53,9 +57,14 @@ def _simulate_times(source: Path, repeats: int) -> tuple[list[float], int]:
     import json
 
     env = {**os.environ, "PYTHONPATH": str(source)}
+    # cwd=source: ``python -c`` puts the working directory first on sys.path, so run from anywhere else and
+    # from this checkout, it would import this checkout's mjsnap whatever PYTHONPATH says
     done = subprocess.run([sys.executable, "-c", SIMULATE, str(repeats)], check=True, env=env, capture_output=True,
-                          text=True)
+                          text=True, cwd=source)
     record = json.loads(done.stdout)
+    for ran in (record["package"], record["simulate"]):
+        if not Path(ran).resolve().is_relative_to(Path(source).resolve()):
+            raise SystemExit(f"simulate() ran {ran}, not the tree at {source}")
     return record["times"], record["steps"]
 
 

@@ -62,3 +62,54 @@ def test_the_theory_beside_a_run_is_the_theory_computed_here(friction):
     fields = [f.name for f in dataclasses.fields(here) if f.name != "path"]
     assert [getattr(here, f) for f in fields] == [getattr(there, f) for f in fields]
     assert np.array_equal(here.path.eps, there.path.eps) and np.array_equal(here.path.force, there.path.force)
+
+
+PREPARED = []
+
+
+def _prepare():
+    PREPARED.append(os.getpid())
+
+
+def _prepared_in(x):
+    return PREPARED[:], os.getpid(), x
+
+
+@needs_a_spare_core
+def test_a_ready_child_prepares_first_then_does_the_work_handed_to_it():
+    beside = Beside.ready(_prepare)
+    beside.submit(_prepared_in, "late")
+    prepared, pid, value = beside.result()
+    assert value == "late" and prepared == [pid] and pid != os.getpid()
+    assert PREPARED == []   # the preparation ran in the child, not here
+
+
+def test_without_a_spare_core_the_work_is_done_here(monkeypatch):
+    import mjsnap.beside as beside_module
+
+    monkeypatch.setattr(beside_module, "spare_cores", lambda: 0)
+    beside = Beside.ready(_prepare)
+    assert not beside.forked
+    beside.submit(_pid_and_square, 5)
+    assert beside.result() == (os.getpid(), 25)
+    with pytest.raises(RuntimeError):
+        beside.submit(_pid_and_square, 6)   # one piece of work each
+
+
+def _hang_in_a_child(x):
+    if os.getpid() != PARENT:
+        import time
+
+        time.sleep(60)
+    return x * 2
+
+
+@needs_a_spare_core
+def test_a_stuck_child_is_stopped_and_its_work_done_here(monkeypatch):
+    import mjsnap.beside as beside_module
+
+    monkeypatch.setattr(beside_module, "WAIT_LIMIT", 0.5)
+    beside = Beside(_hang_in_a_child, 21)
+    process = beside._process
+    assert beside.result() == 42
+    assert not process.is_alive()

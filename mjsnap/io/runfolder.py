@@ -40,34 +40,39 @@ class RunFolder:
         self.folder = Path(folder)
         self.written: list[Path] = []
         self.scene = None
+        self._drawers: list = []
 
     def __enter__(self) -> "RunFolder":
         return self
 
     def __exit__(self, *exc) -> None:
-        return None
+        for drawer in self._drawers:   # a run that failed leaves no drawer waiting
+            drawer.close()
 
     def begin(self, params, scene) -> None:
+        from ..beside import Beside
+
         self.scene = scene
+        # The figures cost matplotlib's import (0.5 s) and 0.4 s and 0.3 s to draw: two drawers import it on a
+        # spare core while MuJoCo steps, and draw one figure each once the run has ended.
+        self._drawers = [Beside.ready(_import_plots), Beside.ready(_import_plots)]
 
     def frame(self, frame) -> None:  # pragma: no cover - frame_interval is None: never called
         pass
 
     def finish(self, result) -> None:
-        from .. import plots
-        from ..beside import Beside
-
-        # The two figures take about as long to draw (0.4 s and 0.3 s): the shapes are drawn on a spare core.
-        with Beside(_save_shapes, self.folder / "shapes.png", result, self.scene) as shapes:
-            columns = result.curve_columns()
-            self.written = [
-                write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
-                write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
-                *write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
-                save_figure(self.folder / "force.png", plots.run_force_figure(result)),
-                shapes.result(),
-            ]
+        force, shapes = self._drawers
+        force.submit(_save_force, self.folder / "force.png", result)
+        shapes.submit(_save_shapes, self.folder / "shapes.png", result, self.scene)
+        columns = result.curve_columns()
+        self.written = [
+            write_json(self.folder / "summary.json", {**result.to_dict(), "timing": result.timing()}),
+            write_text(self.folder / "curve.csv", csv_text(columns, format_value)),
+            *write_dictionary(self.folder / "curve.csv", columns, title="one run's force curve and contact records"),
+        ]
         if result.insertion is not None:   # a run until the snap
+            from .. import plots
+
             self.written.append(save_figure(self.folder / "insertion.png", plots.insertion_figure(result)))
             extraction = result.insertion.extraction
             if extraction is not None:
@@ -75,6 +80,17 @@ class RunFolder:
                 self.written += [write_text(self.folder / "extraction.csv", csv_text(columns, format_value)),
                                  *write_dictionary(self.folder / "extraction.csv", columns,
                                                    title="the hook's pull-out of the shell")]
+        self.written += [force.result(), shapes.result()]
+
+
+def _import_plots() -> None:
+    from .. import plots  # noqa: F401  (imported to be ready)
+
+
+def _save_force(path: Path, result) -> Path:
+    from .. import plots
+
+    return save_figure(path, plots.run_force_figure(result))
 
 
 def _save_shapes(path: Path, result, scene) -> Path:
