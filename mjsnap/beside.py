@@ -104,15 +104,14 @@ class Beside:
         fn, args = self._task
         if self._process is None:
             return fn(*args)
-        try:
-            if not self._connection.poll(WAIT_LIMIT):   # stuck (a fork can inherit a lock held by another thread)
-                raise EOFError
-            ok, value = self._connection.recv()
-        except (EOFError, OSError):   # the child died, or is stuck, before answering
-            self.close()
-            ok, value = True, fn(*args)
-        finally:
-            self.close()
+        try:   # a child that is stuck (a fork can inherit a lock another thread held) or dead gives no answer
+            answer = self._connection.recv() if self._connection.poll(WAIT_LIMIT) else None
+        except (EOFError, OSError):
+            answer = None
+        self.close()   # stops a stuck child before its work is done here
+        if answer is None:
+            return fn(*args)
+        ok, value = answer
         if not ok:
             raise value
         return value

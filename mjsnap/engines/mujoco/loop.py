@@ -107,8 +107,7 @@ class _Model:
         self.chain = [[self.model.body(self.layout.link_name(side, k)).id for k in range(half)] for side in ("l", "r")]
         self.mocap = int(self.model.body(MOVING_BODY).mocapid[0])
         self.start_y = float(self.data.mocap_pos[self.mocap][1])
-        self.tip_chord = float(self.layout.chords[-1])
-        self.vertex_bodies = _ChainIndex(self.chain, self.tip_chord)
+        self.vertex_bodies = _ChainIndex(self.chain, float(self.layout.chords[-1]))
 
 
 def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
