@@ -91,3 +91,21 @@ def test_a_held_contact_stays_held_and_a_sliding_one_moves_its_way():
 
 def test_contact_states_are_named():
     assert ContactState().name == "held" and ContactState(1).name == "sliding inward"
+
+
+@pytest.mark.parametrize("tip", [ContactState(0, 0.7), ContactState(1), ContactState(-1)], ids=lambda c: c.name)
+@pytest.mark.parametrize("edge", [ContactState(0, 0.5), ContactState(1), ContactState(-1)], ids=lambda c: c.name)
+def test_the_jacobian_is_the_complex_step_derivative_of_the_residual(tip, edge):
+    """The Newton solves use a Jacobian written by hand; the reference is the complex-step derivative of the
+    residual (exact to round-off: no difference is taken), at states away from any solution."""
+    shell = HalfShell(Opening.from_over_pi(0.75, 0.15))
+    rng = np.random.default_rng(7)
+    step = 1e-30
+    for _ in range(3):
+        z = shell.unloaded() + 0.1 * rng.standard_normal(shell.size)
+        args = (0.05, tip, edge, 0.3, 0.4)
+        residual, jacobian = shell.jacobian(z, *args)
+        probes = z[None, :] + 1j * step * np.eye(z.size)
+        reference = shell.residual(probes, *args).imag.T / step
+        np.testing.assert_array_equal(residual, shell.residual(z, *args))
+        assert np.abs(jacobian - reference).max() <= 1e-13 * np.abs(reference).max()

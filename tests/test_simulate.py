@@ -147,22 +147,24 @@ def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
     assert held.classification.mode is RunMode.PINNING
 
 
-def test_the_midphase_filter_changes_no_contact(monkeypatch):
-    """The shipped model has MuJoCo's midphase off (it costs more than it filters for four obstacle geoms).
-    It only prunes candidate pairs, so with it on the same contacts come out in the same order: a sliding,
-    stick-slip run, the most sensitive to any change in the contacts, is bit-identical."""
+@pytest.mark.parametrize("flag", ["midphase", "island"])
+def test_the_collision_and_island_filters_change_no_contact(monkeypatch, flag):
+    """The shipped model has MuJoCo's midphase off (it costs more than it filters for four obstacle geoms) and its
+    island discovery off (the shell and whatever touches it are one island: finding it costs 5 µs a step).
+    The one only prunes candidate pairs and the other only partitions the constraint problem, so with either on
+    a sliding, stick-slip run, the most sensitive to any change in the contacts, is bit-identical."""
     import mjsnap.engines.mujoco.loop as loop
 
     params = RunParams.of(Opening.from_over_pi(0.6, 0.15))
     shipped = loop.build_mjcf(params)
-    assert 'midphase="disable"' in shipped
+    assert f'{flag}="disable"' in shipped
     without = loop.simulate(params)
-    monkeypatch.setattr(loop, "build_mjcf", lambda _: shipped.replace('midphase="disable"', 'midphase="enable"'))
-    with_midphase = loop.simulate(params)
-    assert len(without.curve.eps) == len(with_midphase.curve.eps) > 100
-    assert np.array_equal(without.curve.force, with_midphase.curve.force)
-    assert np.array_equal(without.curve.vertices, with_midphase.curve.vertices)
-    assert np.array_equal(without.curve.slipping, with_midphase.curve.slipping)
+    monkeypatch.setattr(loop, "build_mjcf", lambda _: shipped.replace(f'{flag}="disable"', f'{flag}="enable"'))
+    with_filter = loop.simulate(params)
+    assert len(without.curve.eps) == len(with_filter.curve.eps) > 100
+    assert np.array_equal(without.curve.force, with_filter.curve.force)
+    assert np.array_equal(without.curve.vertices, with_filter.curve.vertices)
+    assert np.array_equal(without.curve.slipping, with_filter.curve.slipping)
 
 
 def test_the_slip_speed_is_the_material_velocity_at_the_contact_point():

@@ -48,6 +48,12 @@ def _midphase(params: RunParams) -> str:
     return "enable" if params.scenario.cavity_radius is not None else "disable"
 
 
+#: MuJoCo's island discovery splits the constraint problem into independent groups of dofs.  Here the shell and
+#: everything it touches are one island, so the search (5 µs of a 125 µs step at (0.75, 0.15)) finds nothing to
+#: split; off, the solve is the same (tests/test_simulate.py: bit-identical) and a run 3.5 % faster.
+ISLANDS = "disable"
+
+
 def _hook(lay: ModelLayout, params: RunParams, bottom_y: float) -> tuple[str, str]:
     """The hook's mocap body at the middle vertex, and its (inactive) connect to the root link: (body, equality)."""
     if params.scenario.until != "extract":
@@ -151,7 +157,7 @@ def build_mjcf(params: RunParams) -> str:
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
           solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
-    <flag midphase="{_midphase(params)}"/>
+    <flag midphase="{_midphase(params)}" island="{ISLANDS}"/>
   </option>
   <size memory="4M"/>
   <default>

@@ -16,7 +16,7 @@ slides moves the split of the ODE's right-hand side with it.  Conditions:
 
 σ = +1 for a slide inward (the tip toward the axis, the shell into the hole),
 −1 outward; μ is the kinetic coefficient while sliding.  The Jacobian is exact,
-by complex-step differentiation of the residual (every operation is analytic).
+by hand, and tested against the complex-step derivative of the residual (every operation in it is analytic).
 """
 
 from __future__ import annotations
@@ -31,7 +31,6 @@ from ..chebyshev import _reference
 NEWTON_TOLERANCE = 1e-11
 NEWTON_MAX_ITERATIONS = 30
 RESIDUAL_TOLERANCE = 1e-8
-_STEP = 1e-30  # complex step: exact to round-off, no subtraction
 
 
 @dataclass(frozen=True)
@@ -118,11 +117,74 @@ class HalfShell:
             boundary.append(s_c - edge.held_at)
         return np.concatenate([ode_below, ode_above, np.stack(boundary, axis=-1)], axis=-1)
 
-    def jacobian(self, z: np.ndarray, *args) -> tuple[np.ndarray, np.ndarray]:
-        """The residual and its exact Jacobian (one batched complex-step evaluation)."""
-        probes = z[None, :] + 1j * _STEP * np.eye(z.size)
-        values = self.residual(probes, *args)
-        return self.residual(z, *args), values.imag.T / _STEP
+    def jacobian(self, z: np.ndarray, eps: float, tip: ContactState, edge: ContactState,
+                 mu_tip: float, mu_edge: float) -> tuple[np.ndarray, np.ndarray]:
+        """The residual and its Jacobian, differentiated by hand term by term from ``residual``.
+
+        The complex-step derivative of ``residual`` is the reference it is tested against
+        (tests/test_quasistatic.py); by hand it costs a tenth, and the path's Newton solves spend most of
+        a sweep point's theory here.
+        """
+        op, n1 = self.opening, self.n1
+        a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
+        h_below, h_above = 0.5 * s_c, 0.5 * (op.phi - s_c)
+        inner = np.arange(1, n1 - 1)
+        m = inner.size
+        # columns of the unknowns, rows of the conditions (as ``residual`` stacks them)
+        col_a, col_b = 0, n1
+        col_f0x, col_flx, col_fly, col_sc, col_xtip = range(2 * n1, 2 * n1 + 5)
+        below, above, boundary = 0, m, 2 * m
+        jac = np.zeros((self.size, self.size))
+        d2 = self.d2[inner]
+        d2a, d2b = d2 @ a, d2 @ b
+        # ϑ'' = −f₀ₓ sin ϑ below the corner; d(1/h²)/ds_c = −1/h³ (h = s_c/2)
+        jac[below:above, col_a:col_a + n1] = d2 / h_below ** 2
+        jac[below + np.arange(m), col_a + inner] += f0x * np.cos(a[inner])
+        jac[below:above, col_f0x] = np.sin(a[inner])
+        jac[below:above, col_sc] = -d2a / h_below ** 3
+        # ϑ'' = f_Lx sin ϑ + f_Ly cos ϑ above it; h = (Φ − s_c)/2, so d(1/h²)/ds_c = +1/h³
+        jac[above:boundary, col_b:col_b + n1] = d2 / h_above ** 2
+        jac[above + np.arange(m), col_b + inner] -= f_lx * np.cos(b[inner]) - f_ly * np.sin(b[inner])
+        jac[above:boundary, col_flx] = -np.sin(b[inner])
+        jac[above:boundary, col_fly] = -np.cos(b[inner])
+        jac[above:boundary, col_sc] = d2b / h_above ** 3
+        d1 = self.d1
+        w = self.w
+        row = boundary
+        jac[row, col_a] = 1.0                                          # ϑ(0) = 0
+        jac[row + 1, col_a + n1 - 1], jac[row + 1, col_b] = 1.0, -1.0  # ϑ continuous at s_c
+        # ϑ' continuous at s_c
+        jac[row + 2, col_a:col_a + n1] = d1[-1] / h_below
+        jac[row + 2, col_b:col_b + n1] = -d1[0] / h_above
+        jac[row + 2, col_sc] = -0.5 * (d1[-1] @ a) / h_below ** 2 - 0.5 * (d1[0] @ b) / h_above ** 2
+        # ϑ'(Φ) = 1
+        jac[row + 3, col_b:col_b + n1] = d1[-1] / h_above
+        jac[row + 3, col_sc] = 0.5 * (d1[-1] @ b) / h_above ** 2
+        # the corner's x, the tip's x, the tip's height
+        jac[row + 4, col_a:col_a + n1] = -h_below * np.sin(a) * w
+        jac[row + 4, col_sc] = 0.5 * (np.cos(a) @ w)
+        jac[row + 5, col_b:col_b + n1] = -h_above * np.sin(b) * w
+        jac[row + 5, col_sc] = -0.5 * (np.cos(b) @ w)
+        jac[row + 5, col_xtip] = -1.0
+        jac[row + 6, col_b:col_b + n1] = h_above * np.cos(b) * w
+        jac[row + 6, col_sc] = -0.5 * (np.sin(b) @ w)
+        if tip.sliding:
+            jac[row + 7, col_flx], jac[row + 7, col_fly] = 1.0, -tip.sign * mu_tip
+        else:
+            jac[row + 7, col_xtip] = 1.0
+        if edge.sliding:
+            corner = b[0]
+            fcx, fcy = -(f_lx + f0x), f_ly
+            cos, sin = np.cos(corner), np.sin(corner)
+            tangential, normal = fcx * cos + fcy * sin, -fcx * sin + fcy * cos
+            sigma_mu = edge.sign * mu_edge
+            by_fcx = cos + sigma_mu * sin
+            jac[row + 8, col_f0x] = jac[row + 8, col_flx] = -by_fcx
+            jac[row + 8, col_fly] = sin - sigma_mu * cos
+            jac[row + 8, col_b] = normal + sigma_mu * tangential
+        else:
+            jac[row + 8, col_sc] = 1.0
+        return self.residual(z, eps, tip, edge, mu_tip, mu_edge), jac
 
     def solve(self, z0: np.ndarray, *args) -> tuple[np.ndarray, float, bool]:
         """Newton's method from ``z0``; returns (z, max |residual|, converged)."""
