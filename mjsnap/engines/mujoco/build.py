@@ -151,7 +151,6 @@ def build_mjcf(params: RunParams) -> str:
     contact_timeconst = 2.0 * num.timestep
     middle = lay.link_angles[0]
     contype, conaffinity = _collision_bits(params)
-    solver = SOLVER[params.scenario.setup]
     hook_body, hook_equality = _hook(lay, params, bottom_y)
     left_start = (
         f'      <body name="{lay.link_name("l", 0)}" pos="0 0 0" euler="{_v(0, 0, math.pi - middle)}">\n'
@@ -163,7 +162,7 @@ def build_mjcf(params: RunParams) -> str:
     return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="{solver}" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+          solver="{SOLVER[params.scenario.setup]}" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
     <flag midphase="{_midphase(params)}" island="{ISLANDS}"/>
   </option>
   <size memory="4M"/>
