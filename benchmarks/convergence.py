@@ -11,9 +11,6 @@ rather than a smooth error.)  Also the slip onset at (0.78, 0.20), μ_i = 0.2,
 margin η_i − μ_i is smallest, for the loading ramp: a ramp of 5 time units let the forming
 contacts' inertia push the tip onto its cone at ε = 0.01 there; 10 is converged.
 
-The constraint solver is not a setting of a run but of the set-up (``build.SOLVER``: CG with the hole,
-Newton on the arch): a row of the table and one of the onsets give the hole's CG against Newton, the reference.
-
     python benchmarks/convergence.py                    # about 1 min on one core
     python benchmarks/convergence.py --timestep 0.004   # the same study around a candidate time step
 """
@@ -21,12 +18,10 @@ Newton on the arch): a row of the table and one of the onsets give the hole's CG
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 
 import numpy as np
 
-from mjsnap.engines.mujoco import build
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run as simulate
@@ -50,17 +45,6 @@ def variants(base: RunParams) -> dict[str, RunParams]:
         f"armature {n.armature:g} -> {n.armature / 2:g}": base.with_changes(numerics=r(n, armature=n.armature / 2)),
         f"impedance {n.contact_impedance:g} -> 0.95": base.with_changes(numerics=r(n, contact_impedance=0.95)),
     }
-
-
-@contextlib.contextmanager
-def solver(name: str):
-    """The hole's runs with another MuJoCo solver, for as long as the context lasts."""
-    shipped = build.SOLVER["hole"]
-    build.SOLVER["hole"] = name
-    try:
-        yield
-    finally:
-        build.SOLVER["hole"] = shipped
 
 
 def curve(params: RunParams) -> tuple[np.ndarray, np.ndarray]:
@@ -91,18 +75,11 @@ def main() -> None:
             at_tips = (np.abs(tip_s) > opening.phi - 1e-6) & (np.abs(reference[pt][1]) > opening.phi - 1e-6)
             cells.append(f"{100 * change.max():6.2f} % ({100 * change[at_tips].max():5.2f} %)")
         print(f"{label:<28}" + "".join(f"{c:>22}" for c in cells))
-    with solver("Newton"):
-        newton = {pt: curve(params) for pt, params in at.items()}
-    cells = [f"{100 * np.abs(reference[pt][0] / newton[pt][0] - 1).max():.2e} %" for pt in POINTS]
-    print(f"{'solver ' + build.SOLVER['hole'] + ' -> Newton':<28}" + "".join(f"{c:>22}" for c in cells))
     print("\nslip onset at (0.78, 0.20), mu_i = 0.2, mu_e = 5 (elastica, thin limit: 0.0771)")
     onset_point = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0), numerics=numerics)
     for label, params in {"shipped": onset_point, **variants(onset_point)}.items():
         first = simulate(params).first_event
         print(f"  {label:<28} first slip at eps {first.eps_text if first else 'none'}")
-    with solver("Newton"):
-        first = simulate(onset_point).first_event
-    print(f"  {'solver -> Newton':<28} first slip at eps {first.eps_text if first else 'none'}")
     print("\nslip onset at (0.80, 0.15), mu_i = 0.18, mu_e = 5, t/R = 0.0026 (elastica: 0.0595)")
     near = Opening.from_over_pi(0.80, 0.15)
     for ramp in (load.ramp_time / 2, load.ramp_time, 2 * load.ramp_time):

@@ -1,7 +1,7 @@
 <mujoco model="mjsnap phi=0.75 psi=0.15 N=60">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="CG" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
     <flag midphase="disable" island="disable"/>
   </option>
   <size memory="4M"/>

@@ -63,19 +63,3 @@ def test_slip_onset_near_a_boundary_is_converged_in_the_loading_ramp():
     shipped_ramp = DisplacementRamp().ramp_time
     assert onset(shipped_ramp) == pytest.approx(onset(2 * shipped_ramp), abs=0.005)
     assert onset(shipped_ramp) == pytest.approx(expected, abs=0.012)   # the detector lags by a few records
-
-
-def test_the_hole_s_solver_reaches_newton_s_solution(shipped, monkeypatch):
-    """With the hole MuJoCo solves with CG (faster there); Newton, the reference, solves the same convex problem
-    to the same tolerance (1e-10).  Pinned, the force curves agree far inside the refinement bounds above
-    (measured: 3e-7 here, 1e-5 at (0.9, 0.35)); and the first slip near a boundary (pitfall 4) is found at the
-    same ε."""
-    from mjsnap.engines.mujoco import build
-
-    onset = RunParams.of(Opening.from_over_pi(0.78, 0.20), friction=Friction(0.2, 5.0))
-    cg_onset = simulate(onset).first_event
-    monkeypatch.setitem(build.SOLVER, "hole", "Newton")
-    newton = force(Numerics())
-    assert np.abs(shipped / newton - 1).max() < 1e-4
-    newton_onset = simulate(onset).first_event
-    assert (cg_onset.eps, cg_onset.contact) == (newton_onset.eps, newton_onset.contact)

@@ -48,12 +48,6 @@ def _midphase(params: RunParams) -> str:
     return "enable" if params.scenario.cavity_radius is not None else "disable"
 
 
-#: MuJoCo's constraint solver by set-up (tolerance 1e-10 for both: each stops at the same optimum of the same convex
-#: problem).  With the hole, CG gets there in fewer µs a step than Newton (a run at (0.75, 0.15) 1.77 s against
-#: 1.91 s; 5-20 % over the hole's scenarios); on the arch, whose ends slide on the substrate, CG needs more
-#: iterations than it saves (2.38 s against 2.22 s), so Newton stays.  benchmarks/convergence.py and
-#: tests/test_convergence.py compare the two.
-SOLVER = {"hole": "CG", "arch": "Newton"}
 #: MuJoCo's island discovery splits the constraint problem into independent groups of dofs.  Here the shell and
 #: everything it touches are one island, so the search (5 µs of a 125 µs step at (0.75, 0.15)) finds nothing to
 #: split; off, the solve is the same (tests/test_simulate.py: bit-identical) and a run 3.5 % faster.
@@ -162,7 +156,7 @@ def build_mjcf(params: RunParams) -> str:
     return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="{SOLVER[params.scenario.setup]}" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
     <flag midphase="{_midphase(params)}" island="{ISLANDS}"/>
   </option>
   <size memory="4M"/>

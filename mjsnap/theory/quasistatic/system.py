@@ -59,10 +59,6 @@ class HalfShell:
         self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
         self.n1 = nodes + 1
         self.size = 2 * self.n1 + 5
-        # the ODE holds at the interior nodes; ϑ' is needed only at the ends of each interval
-        self.inner = np.arange(1, nodes)
-        self.d2_inner = np.ascontiguousarray(self.d2[1:-1])
-        self.d1_first, self.d1_last = self.d1[0].copy(), self.d1[-1].copy()
 
     # ------------------------------------------------------------------ packing
 
@@ -91,16 +87,19 @@ class HalfShell:
         op = self.opening
         a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
         h_below, h_above = 0.5 * s_c, 0.5 * (op.phi - s_c)
-        d2a = (a @ self.d2_inner.T) / h_below[..., None] ** 2
-        d2b = (b @ self.d2_inner.T) / h_above[..., None] ** 2
-        ode_below = d2a + f0x[..., None] * np.sin(a[..., 1:-1])
-        ode_above = d2b - f_lx[..., None] * np.sin(b[..., 1:-1]) - f_ly[..., None] * np.cos(b[..., 1:-1])
+        da, db = a @ self.d1.T, b @ self.d1.T
+        d2a = (a @ self.d2.T) / h_below[..., None] ** 2
+        d2b = (b @ self.d2.T) / h_above[..., None] ** 2
+        interior = slice(1, self.n1 - 1)
+        ode_below = d2a[..., interior] + f0x[..., None] * np.sin(a[..., interior])
+        ode_above = (d2b[..., interior] - f_lx[..., None] * np.sin(b[..., interior])
+                     - f_ly[..., None] * np.cos(b[..., interior]))
         corner = b[..., 0]
         boundary = [
             a[..., 0],
             a[..., -1] - corner,
-            (a @ self.d1_last) / h_below - (b @ self.d1_first) / h_above,
-            (b @ self.d1_last) / h_above - 1.0,
+            da[..., -1] / h_below - db[..., 0] / h_above,
+            db[..., -1] / h_above - 1.0,
             h_below * (np.cos(a) @ self.w) - np.sin(op.psi),
             h_above * (np.cos(b) @ self.w) - (x_tip - np.sin(op.psi)),
             h_above * (np.sin(b) @ self.w) - (op.tip_height - eps),
@@ -129,14 +128,14 @@ class HalfShell:
         op, n1 = self.opening, self.n1
         a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
         h_below, h_above = 0.5 * s_c, 0.5 * (op.phi - s_c)
-        inner = self.inner
+        inner = np.arange(1, n1 - 1)
         m = inner.size
         # columns of the unknowns, rows of the conditions (as ``residual`` stacks them)
         col_a, col_b = 0, n1
         col_f0x, col_flx, col_fly, col_sc, col_xtip = range(2 * n1, 2 * n1 + 5)
         below, above, boundary = 0, m, 2 * m
         jac = np.zeros((self.size, self.size))
-        d2 = self.d2_inner
+        d2 = self.d2[inner]
         d2a, d2b = d2 @ a, d2 @ b
         # ϑ'' = −f₀ₓ sin ϑ below the corner; d(1/h²)/ds_c = −1/h³ (h = s_c/2)
         jac[below:above, col_a:col_a + n1] = d2 / h_below ** 2
@@ -149,17 +148,18 @@ class HalfShell:
         jac[above:boundary, col_flx] = -np.sin(b[inner])
         jac[above:boundary, col_fly] = -np.cos(b[inner])
         jac[above:boundary, col_sc] = d2b / h_above ** 3
-        d1_first, d1_last, w = self.d1_first, self.d1_last, self.w
+        d1 = self.d1
+        w = self.w
         row = boundary
         jac[row, col_a] = 1.0                                          # ϑ(0) = 0
         jac[row + 1, col_a + n1 - 1], jac[row + 1, col_b] = 1.0, -1.0  # ϑ continuous at s_c
         # ϑ' continuous at s_c
-        jac[row + 2, col_a:col_a + n1] = d1_last / h_below
-        jac[row + 2, col_b:col_b + n1] = -d1_first / h_above
-        jac[row + 2, col_sc] = -0.5 * (d1_last @ a) / h_below ** 2 - 0.5 * (d1_first @ b) / h_above ** 2
+        jac[row + 2, col_a:col_a + n1] = d1[-1] / h_below
+        jac[row + 2, col_b:col_b + n1] = -d1[0] / h_above
+        jac[row + 2, col_sc] = -0.5 * (d1[-1] @ a) / h_below ** 2 - 0.5 * (d1[0] @ b) / h_above ** 2
         # ϑ'(Φ) = 1
-        jac[row + 3, col_b:col_b + n1] = d1_last / h_above
-        jac[row + 3, col_sc] = 0.5 * (d1_last @ b) / h_above ** 2
+        jac[row + 3, col_b:col_b + n1] = d1[-1] / h_above
+        jac[row + 3, col_sc] = 0.5 * (d1[-1] @ b) / h_above ** 2
         # the corner's x, the tip's x, the tip's height
         jac[row + 4, col_a:col_a + n1] = -h_below * np.sin(a) * w
         jac[row + 4, col_sc] = 0.5 * (np.cos(a) @ w)
