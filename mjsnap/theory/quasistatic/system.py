@@ -122,8 +122,8 @@ class HalfShell:
         """The residual and its Jacobian, differentiated by hand term by term from ``residual``.
 
         The complex-step derivative of ``residual`` is the reference it is tested against
-        (tests/test_quasistatic.py); by hand it costs a tenth, and the path's Newton solves spend most of
-        a sweep point's theory here.
+        (tests/test_quasistatic.py).  By hand, residual and Jacobian take 0.26 ms against the complex step's
+        0.57 ms (47 complex probes), and the path's Newton solves spend most of a sweep point's theory here.
         """
         op, n1 = self.opening, self.n1
         a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
