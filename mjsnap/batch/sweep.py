@@ -118,8 +118,10 @@ def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[s
 
 
 #: Wall time of one simulated step with its share of the control loop, and the fixed cost of a run (model,
-#: theory, files), measured on the project's 2-core VM (bench_run.py): an estimate, shown before a sweep starts.
-SECONDS_PER_STEP, SECONDS_PER_RUN = 1.9e-4, 0.6
+#: theory, database), on one worker of the project's 2-core VM: an estimate, shown before a sweep starts.  From
+#: ``mjsnap paper`` (858 points, 2 workers, 17 min 29 s on 2026-12-15): ``simulate()`` 2.09 s a run of 12,500
+#: steps, and 0.36 s of a core for the rest of each point.
+SECONDS_PER_STEP, SECONDS_PER_RUN = 1.7e-4, 0.36
 
 
 def estimated_seconds(tasks: tuple[PointTask, ...], jobs: int) -> float:
