@@ -59,6 +59,9 @@ class HalfShell:
         self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
         self.n1 = nodes + 1
         self.size = 2 * self.n1 + 5
+        # the ODE's rows: its interior nodes, and D² at them (built once: the Jacobian is made per Newton step)
+        self.inner = np.arange(1, nodes)
+        self.d2_inner = self.d2[self.inner]
 
     # ------------------------------------------------------------------ packing
 
@@ -128,23 +131,23 @@ class HalfShell:
         op, n1 = self.opening, self.n1
         a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
         h_below, h_above = 0.5 * s_c, 0.5 * (op.phi - s_c)
-        inner = np.arange(1, n1 - 1)
+        inner, d2 = self.inner, self.d2_inner
         m = inner.size
+        diagonal = inner - 1   # row k of the ODE block is node k + 1
         # columns of the unknowns, rows of the conditions (as ``residual`` stacks them)
         col_a, col_b = 0, n1
         col_f0x, col_flx, col_fly, col_sc, col_xtip = range(2 * n1, 2 * n1 + 5)
         below, above, boundary = 0, m, 2 * m
         jac = np.zeros((self.size, self.size))
-        d2 = self.d2[inner]
         d2a, d2b = d2 @ a, d2 @ b
         # ϑ'' = −f₀ₓ sin ϑ below the corner; d(1/h²)/ds_c = −1/h³ (h = s_c/2)
         jac[below:above, col_a:col_a + n1] = d2 / h_below ** 2
-        jac[below + np.arange(m), col_a + inner] += f0x * np.cos(a[inner])
+        jac[below + diagonal, col_a + inner] += f0x * np.cos(a[inner])
         jac[below:above, col_f0x] = np.sin(a[inner])
         jac[below:above, col_sc] = -d2a / h_below ** 3
         # ϑ'' = f_Lx sin ϑ + f_Ly cos ϑ above it; h = (Φ − s_c)/2, so d(1/h²)/ds_c = +1/h³
         jac[above:boundary, col_b:col_b + n1] = d2 / h_above ** 2
-        jac[above + np.arange(m), col_b + inner] -= f_lx * np.cos(b[inner]) - f_ly * np.sin(b[inner])
+        jac[above + diagonal, col_b + inner] -= f_lx * np.cos(b[inner]) - f_ly * np.sin(b[inner])
         jac[above:boundary, col_flx] = -np.sin(b[inner])
         jac[above:boundary, col_fly] = -np.cos(b[inner])
         jac[above:boundary, col_sc] = d2b / h_above ** 3
