@@ -1,3 +1,3 @@
 """The one version source: pyproject.toml reads it, and point keys hash it (see CHANGELOG.md)."""
 
-__version__ = "0.3.0"
+__version__ = "0.4.0"

@@ -46,10 +46,13 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
     # symmetric shell's quasi-static path is known.
     # A run until the snap goes far past where the corners-only theories mean anything (the cavity): its theory
     # is the pinned one up to the first slip, to the paper's indentation.
+    # The quasi-static path of a symmetric run until the snap goes as deep as the run: it is the insertion's theory.
     scenario = params.scenario
-    eps_max = params.loading.eps_max if scenario.until == "eps_max" else min(params.loading.eps_max, THEORY_EPS_MAX)
-    return TheoryAtPoint.of(params.opening, params.friction.weakest, eps_max,
-                            sliding=scenario.symmetric and scenario.until == "eps_max")
+    if scenario.until == "eps_max":
+        return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
+                                sliding=scenario.symmetric)
+    return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),
+                            sliding=False, insertion_eps=params.loading.eps_max if scenario.symmetric else None)
 
 
 def analyse(params: RunParams, engine_run: EngineRun, theory: TheoryAtPoint | None = None) -> RunResult:

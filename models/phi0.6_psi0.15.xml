@@ -1,11 +1,13 @@
 <mujoco model="mjsnap phi=0.6 psi=0.15 N=60">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="0.002" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+          impratio="100" solver="Newton" iterations="100" tolerance="1e-10"
+          noslip_iterations="10" noslip_tolerance="1e-10">
     <flag midphase="disable" island="disable"/>
   </option>
   <size memory="4M"/>
   <default>
+    <pair condim="3" solref="0.004 1" solimp="0.9 0.9 0.0001" solreffriction="0.4 1"/>
     <default class="shell">
       <geom type="capsule" size="0.0131578947368" contype="1" conaffinity="0" condim="3"
             friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
@@ -18,17 +20,20 @@
       <geom contype="0" conaffinity="1" condim="3" priority="1" solref="0.004 1"
             solimp="0.9 0.9 0.0001"/>
     </default>
+    <default class="paired">
+      <geom contype="0" conaffinity="0"/>
+    </default>
   </default>
   <worldbody>
-    <geom name="pin_left" class="obstacle" type="capsule" size="0.005"
-          fromto="-0.462009994539 -0.0157391447426 -0.3 -0.462009994539 -0.0157391447426 0.3" friction="0.2 0 0" rgba="0.3 0.3 0.35 1"/>
-    <geom name="pin_right" class="obstacle" type="capsule" size="0.005"
-          fromto="0.462009994539 -0.0157391447426 -0.3 0.462009994539 -0.0157391447426 0.3" friction="0.2 0 0" rgba="0.3 0.3 0.35 1"/>
+    <geom name="pin_left" type="capsule" size="0.005"
+          fromto="-0.462009994539 -0.0157391447426 -0.3 -0.462009994539 -0.0157391447426 0.3" class="paired" rgba="0.3 0.3 0.35 1"/>
+    <geom name="pin_right" type="capsule" size="0.005"
+          fromto="0.462009994539 -0.0157391447426 -0.3 0.462009994539 -0.0157391447426 0.3" class="paired" rgba="0.3 0.3 0.35 1"/>
     <body name="indenter" mocap="true" pos="0 1.2631814133 0">
-      <geom name="indenter_left" class="obstacle" type="box" pos="-0.775528258148 0 0"
-            size="0.775528258148 0.05 0.3" friction="0.2 0 0" rgba="0.5 0.7 0.9 0.6"/>
-      <geom name="indenter_right" class="obstacle" type="box" pos="0.775528258148 0 0"
-            size="0.775528258148 0.05 0.3" friction="0.2 0 0" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_left" type="box" pos="-0.775528258148 0 0"
+            size="0.775528258148 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_right" type="box" pos="0.775528258148 0 0"
+            size="0.775528258148 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
     </body>
     <body name="link_r0" pos="0 -0.108993475812 0" euler="0 0 0.0314159265359">
       <joint name="root_x" type="slide" axis="1 0 0" damping="0.02"/>
@@ -273,4 +278,246 @@
       </body>
     </body>
   </worldbody>
+  <contact>
+    <pair geom1="indenter_left" geom2="link_r0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_r29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_left" geom2="link_l29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_r29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="indenter_right" geom2="link_l29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_r29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_left" geom2="link_l29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_r29" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l0" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l1" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l2" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l3" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l4" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l5" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l6" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l7" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l8" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l9" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l10" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l11" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l12" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l13" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l14" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l15" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l16" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l17" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l18" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l19" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l20" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l21" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l22" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l23" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l24" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l25" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l26" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l27" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l28" friction="0.2 0.2 0 0 0"/>
+    <pair geom1="pin_right" geom2="link_l29" friction="0.2 0.2 0 0 0"/>
+  </contact>
 </mujoco>

@@ -8,6 +8,7 @@ Hooke's law for the hook's force reading.
 """
 
 import math
+import re
 
 import mujoco
 import numpy as np
@@ -197,3 +198,18 @@ def test_a_sweep_until_the_snap_exports_each_points_insertion(tmp_path):
     assert row["status"] == "snapped_in" and float(row["eps_max"]) == pytest.approx(plate)
     assert 0 < float(row["insertion_peak_eps"]) < float(row["snap_eps"]) <= plate
     assert float(row["insertion_work"]) > 0 and row["extracted"] == ""      # until snap: no extraction
+
+
+def test_a_shell_that_cannot_lie_below_the_corners_is_lodged_and_says_where_its_tips_are():
+    """(0.35, 0.7): longer than the wall below the mouth (Φ + Ψ > π) and, curled into a ring of its own length
+    (radius Φ/π = 0.7 R), about as deep as the cavity is below the corners: it comes to rest in the mouth."""
+    lodged = run(_until("extract", Opening.from_over_pi(0.7, 0.35)))
+    assert lodged.status.value == "lodged" and lodged.success
+    assert "not pulled out: it never snapped in" in lodged.message
+    final = lodged.insertion.final_vertices
+    layout = ModelLayout.of(lodged.params)
+    cavity = next(o for o in lodged.params.scenario.obstacles if isinstance(o, HoleCavity))
+    corner = cavity.centres(layout)[0][1]
+    depths = re.search(r"its tips ([-+\d.e]+) R and ([-+\d.e]+) R below the corners", lodged.message).groups()
+    assert [float(d) for d in depths] == pytest.approx(list(corner - final[[0, -1], 1]), abs=1e-3)
+    assert "extraction" not in lodged.to_dict()["insertion"]

@@ -104,9 +104,15 @@ def test_no_self_contact_and_per_pair_friction():
     shell = [g for g, n in enumerate(names) if n.startswith("link_")]
     assert all(model.geom_conaffinity[g] == 0 for g in shell)  # shell never collides with itself
     assert all(model.geom_friction[g, 0] == 0 for g in shell)
-    friction = {n: model.geom_friction[g, 0] for g, n in enumerate(names)}
-    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx(0.3)
-    assert friction["pin_left"] == friction["pin_right"] == pytest.approx(0.1)
+    # the pins and the indenter meet the shell through explicit pairs, one per link, with the role's friction
+    paired = {n for n in names if n.startswith(("pin_", "indenter_"))}
+    assert all(model.geom_contype[names.index(n)] == model.geom_conaffinity[names.index(n)] == 0 for n in paired)
+    friction: dict[str, list[float]] = {}
+    for i in range(model.npair):
+        friction.setdefault(names[model.pair_geom1[i]], []).extend(model.pair_friction[i, :2].tolist())
+    assert set(friction) == paired and model.npair == len(paired) * len(shell)
+    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * 2 * len(shell))
+    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(shell))
     assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
     assert model.opt.noslip_iterations > 0 and np.all(model.opt.gravity == 0)
 

@@ -10,9 +10,13 @@ from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
 from ..theory.onset import find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
+from ..theory.quasistatic.insertion import insertion_theory
 
 #: Points of the quasi-static path stored with every run (Δε = eps_max / 60).
 QUASISTATIC_POINTS = 61
+#: ... and with a run until the snap, whose path goes to the plate (Δε ≈ 0.006: the insertion's peak to 3e-4,
+#: its energy balance to 1e-3 of the work, tests/test_insertion_theory.py).
+INSERTION_POINTS = 121
 
 
 def _finite(x: float | None) -> float | None:
@@ -32,7 +36,8 @@ class TheoryAtPoint:
     ``elastica_mode`` is the mode the elastica's first slip up to ``eps_max`` starts
     (``MODE_OF_SLIP``): pinning if nothing slips, None where the path could not be followed.
     ``quasistatic`` is the quasi-static path with sliding contacts (``quasistatic_record``);
-    ``quasistatic_mode`` the mode of its first event.
+    ``quasistatic_mode`` the mode of its first event.  ``insertion`` (a run until the snap) is what that
+    path, followed to the plate, says of the insertion (``InsertionTheory.to_dict``).
     """
 
     linear_mode: str
@@ -45,23 +50,31 @@ class TheoryAtPoint:
     elastica_status: str
     quasistatic: dict | None = None
     path: ElasticaPath | None = field(default=None, repr=False, compare=False)
+    insertion: dict | None = None
 
     @classmethod
-    def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True) -> "TheoryAtPoint":
+    def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
+           insertion_eps: float | None = None) -> "TheoryAtPoint":
+        """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
+        insertion."""
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
-        sliding = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
-        return cls.from_parts(linear, path, friction, sliding)
+        if insertion_eps is not None:
+            sliding_path = follow_quasistatic(opening, friction, insertion_eps, points=INSERTION_POINTS)
+            return cls.from_parts(linear, path, friction, sliding_path, insertion=True)
+        sliding_path = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
+        return cls.from_parts(linear, path, friction, sliding_path)
 
     @classmethod
     def from_parts(cls, linear: LinearPrediction, path: ElasticaPath, friction: Friction,
-                   sliding: QuasiStaticPath | None = None) -> "TheoryAtPoint":
+                   sliding: QuasiStaticPath | None = None, *, insertion: bool = False) -> "TheoryAtPoint":
         onset = find_slip_onset(path, friction.mu_i, friction.mu_e)
         return cls(
             linear.mode.value, linear.slip.value if linear.slip else None,
             float(linear.eta_i), float(linear.eta_e), float(linear.force_slope),
             None if onset is None else _finite(onset.eps), None if onset is None else onset.slip.value,
             path.status.value, None if sliding is None else quasistatic_record(sliding), path,
+            insertion_theory(sliding).to_dict() if insertion and sliding is not None else None,
         )
 
     @property

@@ -98,9 +98,12 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=a.eps_max(args),
                        points=args.points)
+    from ..theory.quasistatic import insertion_theory
+
     op = path.opening
+    insertion = insertion_theory(path)
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
-              "kinetic_ratio": path.friction.kinetic_ratio, **path.to_dict()}
+              "kinetic_ratio": path.friction.kinetic_ratio, **path.to_dict(), "insertion": insertion.to_dict()}
     if args.json:
         a.print_json(record, out)
         return 0
@@ -113,6 +116,10 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
                   f"{s.tip.name} / {s.edge.name}\n")
     for e in path.events:
         out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {e.contact or 'the shell'} {e.direction or ''}\n")
+    out.write(f"  insertion: peak F = {insertion.peak_force:.4f} at eps = {insertion.peak_eps:.4f}; ends "
+              f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}; work {insertion.work:.4g} B/R "
+              f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
+              f"(unaccounted {insertion.unaccounted:+.2g})\n")
     return 0
 
 

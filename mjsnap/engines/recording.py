@@ -19,6 +19,10 @@ class RunStatus(enum.StrEnum):
     SNAPPED_IN = "snapped_in"
     #: Pushed until the snap, the shell was pressed onto the plate instead (``Obstacle.squashed``).
     SQUASHED = "squashed"
+    #: Pushed until the snap, the shell came to rest held in the mouth or above it, not in the cavity.
+    LODGED = "lodged"
+    #: Pushed until the snap, the shell was still moving when the wait for rest ran out.
+    UNSETTLED = "unsettled"
     DIVERGED = "diverged"
 
 

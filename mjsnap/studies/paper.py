@@ -120,7 +120,9 @@ def fig2_panels(runs: list[RunResult], points=tuple(zip(CANONICAL, ("folding", "
                           "direction": first.direction if first else None, "peak_force": run.peak_force,
                           "linear_mode": run.theory.linear_mode, "elastica_onset": run.theory.elastica_eps_first_slip,
                           "elastica_slip": run.theory.elastica_slip, "events": events, "eps": eps, "force": force,
-                          "quasistatic": quasistatic, "quasistatic_mode": _mode_text(run.theory.quasistatic_mode)})
+                          "quasistatic": quasistatic, "quasistatic_mode": _mode_text(run.theory.quasistatic_mode),
+                          "quasistatic_events": [] if sliding is None else [
+                              (e["eps"], e["contact"], e["direction"]) for e in sliding["events"] if e["kind"] == "slip"]})
         if curves:
             panels.append({"title": rf"{name}: $\Psi/\pi={psi:g}$, $\Phi/\pi={phi:g}$, $\mu_e={mu_e:g}$",
                            "slope": slope, "elastica": (path.eps, path.force), "curves": curves})
@@ -196,11 +198,19 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
         if len(onsets) >= 2 and all(o is not None for o in onsets):
             where = f"(Ψ̃, Φ̃) = ({entries[0]['psi']:g}, {entries[0]['phi']:g}), μ_e = {entries[0]['mu_e']:g}"
             censored = any(_censored(e, kind) for e in entries)
-            found.append((f"Fig. 2a: a larger μ_i needs a larger ε to fold; at {where}.",
-                          f"{what} at ε " + ", ".join(f"{_onset_text(e, kind, o)} (μ_i {e['mu_i']:g})"
-                                                      for o, e in zip(onsets, entries))
-                          + ("; a slip that began before detection (≤ 0.01) cannot be ordered" if censored else ""),
-                          _verdict(None if censored else all(b > a for a, b in zip(onsets, onsets[1:])))))
+            shown = f"{what} at ε " + ", ".join(f"{_onset_text(e, kind, o)} (μ_i {e['mu_i']:g})"
+                                                 for o, e in zip(onsets, entries))
+            holds = None if censored else all(b > a for a, b in zip(onsets, onsets[1:]))
+            # a slip that began before detection cannot be ordered by the simulation; the quasi-static path
+            # (the reference past a slip) can order it, and the simulation's bound must agree with it
+            theory = [_first({"events": e["quasistatic_events"]}, kind) for e in entries]
+            if censored and all(t is not None for t in theory):
+                shown += ("; a slip that began before detection (≤ 0.01) cannot be ordered, and the quasi-static path "
+                          "puts it at ε " + ", ".join(f"{t:.3f}" for t in theory))
+                holds = all(b > a for a, b in zip(theory, theory[1:]))
+            elif censored:
+                shown += "; a slip that began before detection (≤ 0.01) cannot be ordered"
+            found.append((f"Fig. 2a: a larger μ_i needs a larger ε to fold; at {where}.", shown, _verdict(holds)))
     pin = [e for e in table if e["paper_mode"] == "pinning"]
     if pin:
         modes = ", ".join(f"{e['sim_mode']} (μ_i {e['mu_i']:g})" for e in pin)

@@ -102,13 +102,23 @@ def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) 
     )
 
 
+def paired(primitive: Primitive) -> bool:
+    """Whether the primitive meets the shell through explicit ``<pair>`` elements (the pins and the indenter's
+    slabs: four geoms), which carry the friction rows' own reference (``Numerics.friction_timeconst``).  The
+    cavity's wall is a couple of hundred rods; a pair for each rod and link would be 10^4 pairs tested every
+    step, so the wall keeps MuJoCo's automatic contacts (contype/conaffinity)."""
+    return not isinstance(primitive, Rod)
+
+
 def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float = 0.0) -> str:
-    """One primitive as an MJCF geom; a moving one is placed relative to its body at height ``origin_y``."""
+    """One primitive as an MJCF geom; a moving one is placed relative to its body at height ``origin_y``.
+    A paired one collides through its pairs only (class ``paired``: contype = conaffinity = 0)."""
     colour = f'rgba="{_v(*primitive.colour)}"'
-    friction = f'friction="{_v(mu, 0, 0)}"'
+    # a paired geom's friction is its pairs' (_pairs): the geom's own would be read by nothing
+    friction = 'class="paired"' if paired(primitive) else f'friction="{_v(mu, 0, 0)}"'
     if isinstance(primitive, Circle):
         x, y = primitive.centre
-        return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
+        return (f'{indent}<geom name="{primitive.name}" type="capsule" size="{_f(primitive.radius)}"\n'
                 f'{indent}      fromto="{_v(x, y, -DEPTH, x, y, DEPTH)}" {friction} {colour}/>\n')
     if isinstance(primitive, Rod):
         (ax, ay), (bx, by) = primitive.start, primitive.end
@@ -117,7 +127,7 @@ def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float
     if isinstance(primitive, Slab):
         x, y = primitive.centre
         hx, hy = primitive.half_size
-        return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="box" pos="{_v(x, y - origin_y, 0)}"\n'
+        return (f'{indent}<geom name="{primitive.name}" type="box" pos="{_v(x, y - origin_y, 0)}"\n'
                 f'{indent}      size="{_v(hx, hy, DEPTH)}" {friction} {colour}/>\n')
     raise TypeError(f"no MJCF for obstacle primitive {type(primitive).__name__}")
 
@@ -136,6 +146,17 @@ def _obstacles(layout: ModelLayout, params: RunParams) -> str:
     return text
 
 
+def _pairs(layout: ModelLayout, params: RunParams) -> str:
+    """A ``<pair>`` for every paired primitive and every link, primitive by primitive, the right links then the left."""
+    static = params.friction.static
+    links = [layout.link_name(side, k) for side in ("r", "l") for k in range(layout.segments // 2)]
+    rows = []
+    for primitive in (p for p in layout.primitives if paired(p)):
+        mu = _f(static(primitive.role))
+        rows += [f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n' for link in links]
+    return "  <contact>\n" + "".join(rows) + "  </contact>\n" if rows else ""
+
+
 def build_mjcf(params: RunParams) -> str:
     """The MJCF text of one run.  The same ``params`` always give the same string."""
     lay = ModelLayout.of(params)
@@ -143,6 +164,7 @@ def build_mjcf(params: RunParams) -> str:
     op = params.opening
     bottom_y = math.cos(op.psi) - 1.0
     contact_timeconst = 2.0 * num.timestep
+    solimp = _v(num.contact_impedance, num.contact_impedance, 0.0001)
     middle = lay.link_angles[0]
     contype, conaffinity = _collision_bits(params)
     hook_body, hook_equality = _hook(lay, params, bottom_y)
@@ -156,11 +178,13 @@ def build_mjcf(params: RunParams) -> str:
     return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{_f(num.timestep)}" gravity="0 0 0" integrator="Euler" cone="elliptic"
-          solver="Newton" iterations="100" tolerance="1e-10" noslip_iterations="5" noslip_tolerance="1e-10">
+          impratio="{_f(num.impratio)}" solver="Newton" iterations="100" tolerance="1e-10"
+          noslip_iterations="{num.noslip_iterations}" noslip_tolerance="1e-10">
     <flag midphase="{_midphase(params)}" island="{ISLANDS}"/>
   </option>
   <size memory="4M"/>
   <default>
+    <pair condim="3" solref="{_f(contact_timeconst)} 1" solimp="{solimp}" solreffriction="{_f(num.friction_timeconst)} 1"/>
     <default class="shell">
       <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="{contype}" conaffinity="{conaffinity}" condim="3"
             friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
@@ -171,7 +195,10 @@ def build_mjcf(params: RunParams) -> str:
     </default>
     <default class="obstacle">
       <geom contype="0" conaffinity="1" condim="3" priority="1" solref="{_f(contact_timeconst)} 1"
-            solimp="{_v(num.contact_impedance, num.contact_impedance, 0.0001)}"/>
+            solimp="{solimp}"/>
+    </default>
+    <default class="paired">
+      <geom contype="0" conaffinity="0"/>
     </default>
   </default>
   <worldbody>
@@ -182,5 +209,5 @@ euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
 {_link_geom(lay, lay.link_name("r", 0), 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
   </worldbody>
-{hook_equality}</mujoco>
+{_pairs(lay, params)}{hook_equality}</mujoco>
 """

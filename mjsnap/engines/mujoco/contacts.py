@@ -25,30 +25,29 @@ class ContactIndex:
     """Lookups from geom ids to contact roles and links, built once per model.
 
     Slots index the roles in order.  A role is made by one primitive or by several (the cavity's
-    wall is many rods): its contacts are summed into its slot.
+    wall is many rods): its contacts are summed into its slot.  Friction lives in two places: the
+    explicit pairs' (pins, indenter: ``model.pair_friction``) and the automatic contacts' geoms (the
+    cavity's wall: ``model.geom_friction``); ``set_friction`` writes both.
     """
 
     roles: tuple[ContactRole, ...]
     obstacle_slot: dict[int, int]      # obstacle geom id -> slot (index into roles)
     # shell geom id -> (body id, side sign, s of inner vertex, arc, chord)
     link_of_geom: dict[int, tuple[int, float, float, float, float]]
-    obstacle_geoms: np.ndarray         # every obstacle geom id, slot by slot
-    geom_slot: np.ndarray              # the slot of each of obstacle_geoms
-    static_mu: np.ndarray              # static friction of each of obstacle_geoms
-    slot_geom: np.ndarray              # per slot: one of its geoms (they share a coefficient), to read μ now
+    slot_mu: np.ndarray                # per slot: the static coefficient as the model holds it (μ = 0 is 1e-5)
+    pair_ids: np.ndarray               # the shell-obstacle pairs
+    pair_slot: np.ndarray              # the slot of each of pair_ids
+    geom_ids: np.ndarray               # obstacle geoms with automatic contacts (not paired)
+    geom_slot: np.ndarray              # the slot of each of geom_ids
     toward_tip: tuple[bool, ...]       # per slot: the tangent runs along the shell (else away from the axis)
     moving: tuple[bool, ...]           # per slot: the obstacle moves with the loading
 
     @classmethod
     def of(cls, model: mujoco.MjModel, layout: ModelLayout, roles: tuple[ContactRole, ...]) -> "ContactIndex":
-        slots, geoms, geom_slot, first = {}, [], [], []
+        slots = {}
         for slot, role in enumerate(roles):
             made_by = [p for p in layout.primitives if p.role == role]
-            ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, p.name) for p in made_by]
-            slots.update((gid, slot) for gid in ids)
-            geoms += ids
-            geom_slot += [slot] * len(ids)
-            first.append(ids[0])
+            slots.update((mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, p.name), slot) for p in made_by)
         moving = tuple(next(p for p in layout.primitives if p.role == role).moving for role in roles)
         links = {}
         starts, chords = layout.link_starts, layout.chords
@@ -57,9 +56,20 @@ class ContactIndex:
                 name = layout.link_name(side, k)
                 gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
                 links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
-        geoms = np.array(geoms)
-        return cls(roles, slots, links, geoms, np.array(geom_slot), model.geom_friction[geoms, 0].copy(),
-                   np.array(first), tuple(r.tangent is Tangent.TOWARD_TIP for r in roles), moving)
+        pair_ids = np.array([i for i in range(model.npair) if int(model.pair_geom1[i]) in slots], dtype=int)
+        pair_slot = np.array([slots[int(model.pair_geom1[i])] for i in pair_ids], dtype=int)
+        auto = [g for g in slots if model.geom_conaffinity[g] or model.geom_contype[g]]
+        geom_ids, geom_slot = np.array(auto, dtype=int), np.array([slots[g] for g in auto], dtype=int)
+        slot_mu = np.zeros(len(roles))
+        slot_mu[geom_slot] = model.geom_friction[geom_ids, 0]
+        slot_mu[pair_slot] = model.pair_friction[pair_ids, 0]
+        return cls(roles, slots, links, slot_mu, pair_ids, pair_slot, geom_ids, geom_slot,
+                   tuple(r.tangent is Tangent.TOWARD_TIP for r in roles), moving)
+
+    def set_friction(self, model: mujoco.MjModel, mu: np.ndarray) -> None:
+        """Give every contact of each slot the coefficient ``mu[slot]`` (both in-plane tangent directions)."""
+        model.pair_friction[self.pair_ids, :2] = mu[self.pair_slot, None]
+        model.geom_friction[self.geom_ids, 0] = mu[self.geom_slot]
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ import math
 import mujoco
 import numpy as np
 
+from ...scenario import ContactKind
 from ..recording import EngineRun, Extraction, Insertion, LoadCell, RunStatus
 from .build import HOOK, HOOK_BODY
 from .loop import CONTROL_INTERVAL
@@ -57,13 +58,16 @@ def after_push(session, status: RunStatus, message: str, started: float) -> Engi
         return session.finish(RunStatus.DIVERGED, f"diverged after the push: {reason}", started,
                               Insertion(None, False, None, None, energy))
     final = session.vertices.copy()
+    not_pulled = "; not pulled out: it never snapped in" if session.params.scenario.until == "extract" else ""
     if settle_time is None:
-        return session.finish(RunStatus.COMPLETED, f"{message}; the shell was still moving {SETTLE_TIME:g} time "
-                              "units after the indenter withdrew", started, Insertion(None, False, None, final, energy))
+        return session.finish(RunStatus.UNSETTLED, f"{message}; the shell was still moving {SETTLE_TIME:g} time "
+                              f"units after the indenter withdrew, {_tips_depth(session)}{not_pulled}", started,
+                              Insertion(None, False, None, final, energy))
     obstacles, layout = session.params.scenario.obstacles, m.layout
     if not any(o.snapped_in(final, layout) for o in obstacles):
-        return session.finish(RunStatus.COMPLETED, f"{message}; at rest with a tip out of the mouth once the indenter "
-                              "withdrew", started, Insertion(None, True, settle_time, final, energy))
+        return session.finish(RunStatus.LODGED, f"{message}; at rest in the mouth, not in the cavity, once the "
+                              f"indenter withdrew: {_tips_depth(session)}{not_pulled}", started,
+                              Insertion(None, True, settle_time, final, energy))
     when = f"at eps = {deepest:.4g}" if during_push else f"when the indenter withdrew from eps = {deepest:.4g}"
     message = f"snapped in {when}; at rest in the cavity {settle_time:.3g} time units after the indenter withdrew"
     extraction = None
@@ -75,6 +79,17 @@ def after_push(session, status: RunStatus, message: str, started: float) -> Engi
                                   Insertion(deepest, True, settle_time, final, energy, extraction, during_push))
     return session.finish(RunStatus.SNAPPED_IN, message, started,
                           Insertion(deepest, True, settle_time, final, energy, extraction, during_push))
+
+
+def tips_below_corners(vertices: np.ndarray, corner_height: float) -> tuple[float, float]:
+    """How far each tip (left, right) is below the corners' centres (R; negative: above them)."""
+    return float(corner_height - vertices[0][1]), float(corner_height - vertices[-1][1])
+
+
+def _tips_depth(session) -> str:
+    corner = max(p.centre[1] for p in session.m.layout.primitives if p.role.kind is ContactKind.EDGE)
+    left, right = tips_below_corners(session.vertices, corner)
+    return f"its tips {left:+.3g} R and {right:+.3g} R below the corners (left, right)"
 
 
 def _kinetic(model: mujoco.MjModel, data: mujoco.MjData) -> float:

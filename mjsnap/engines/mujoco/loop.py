@@ -181,9 +181,11 @@ class _Session:
     def switch_friction(self, eps: float, detect_from: float) -> None:
         """Static or kinetic friction at each contact by whether it slides; the shape; a frame if one is due."""
         m, data, snapshot = self.m, self.m.data, self.snapshot
-        friction = m.model.geom_friction
-        self.slipping = _sliding(snapshot, friction[m.index.slot_geom, 0], self.slip_speed) & (eps >= detect_from)
-        friction[m.index.obstacle_geoms, 0] = np.where(self.slipping[m.index.geom_slot], self.kinetic, 1.0) * m.index.static_mu
+        index = m.index
+        # the coefficient in force is the one the last control step set
+        in_force = np.where(self.slipping, self.kinetic, 1.0) * index.slot_mu
+        self.slipping = _sliding(snapshot, in_force, self.slip_speed) & (eps >= detect_from)
+        index.set_friction(m.model, np.where(self.slipping, self.kinetic, 1.0) * index.slot_mu)
         self.vertices = _vertices(data, m.vertex_bodies)
         if self.on_frame is not None and data.time >= self.next_frame - 1e-12:
             self.next_frame += self.frame_interval

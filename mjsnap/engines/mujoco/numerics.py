@@ -27,6 +27,20 @@ class Numerics:
     crosses dist = 0 every ~15 steps, drops out for a step and comes back with a double
     impulse: a chatter of ±5-8 % in F once contacts slide (benchmarks/post_slip.py).
     At 0.9 the penetration stays ~2e-6 R and the chatter is gone.
+
+    ``friction_timeconst`` is the time constant of the friction rows' reference (MJCF ``solreffriction``
+    of the shell-obstacle pairs), ``impratio`` MuJoCo's friction-to-normal impedance ratio and
+    ``noslip_iterations`` its noslip pass.  MuJoCo's convex contact lifts a sliding contact off its surface
+    by about 2 μ v t_c²/t_f (t_c the normal rows' time constant, 2 dt; t_f this one;
+    tests/test_contact_hover.py measures the closed form): with t_f = t_c that is 8e-6 R for a corner sliding
+    inward at 0.0035 R per time unit, more than the 2-4e-6 R a loaded corner sinks in, and the contact
+    dropped out for one step in three (issue 24).  At t_f = 0.4 the lift is 100 times smaller, and no corner
+    drops out where it should carry load, sliding inward at folding points or into the cavity (t_f = 0.2
+    still dropped 6 % of the records at (0.35, 0.9)).  A slow friction reference alone makes friction viscous
+    inside the cone (a sliding contact then carries only ~0.55 μ F_n); the noslip pass with ``impratio`` 100
+    restores Coulomb's law (F_t = μ F_n while sliding), and at 10 iterations holds a stuck corner's creep at
+    1.9e-4 of the indenter speed, as before (1.8e-4), below a tenth of the corners' slip threshold (5
+    iterations: 2.6e-4; 20: the same as 10).  benchmarks/contacts.py prints every figure.
     """
 
     segments: int = 60
@@ -35,6 +49,9 @@ class Numerics:
     damping: float = 0.02
     record_spacing: float = 0.002
     contact_impedance: float = 0.9
+    friction_timeconst: float = 0.4
+    impratio: float = 100.0
+    noslip_iterations: int = 10
 
     def __post_init__(self) -> None:
         if not (isinstance(self.segments, int) and 8 <= self.segments <= MAX_SEGMENTS and self.segments % 2 == 0):
@@ -51,3 +68,10 @@ class Numerics:
             raise InputError("contact_impedance", self.contact_impedance, "0 < contact_impedance < 1 (MuJoCo's solimp d)")
         if self.timestep > MAX_TIMESTEP:
             raise InputError("timestep", self.timestep, f"timestep <= {MAX_TIMESTEP:g} (explicit joint springs go unstable)")
+        if not (math.isfinite(self.friction_timeconst) and self.friction_timeconst >= 2.0 * self.timestep):
+            raise InputError("friction_timeconst", self.friction_timeconst,
+                             f"friction_timeconst >= 2 timestep = {2.0 * self.timestep:g} (MuJoCo clamps it there)")
+        if not (math.isfinite(self.impratio) and self.impratio >= 1.0):
+            raise InputError("impratio", self.impratio, "impratio >= 1")
+        if not (isinstance(self.noslip_iterations, int) and 0 <= self.noslip_iterations <= 1000):
+            raise InputError("noslip_iterations", self.noslip_iterations, "an integer from 0 to 1000")

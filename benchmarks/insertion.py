@@ -1,0 +1,88 @@
+"""The simulated insertion against its quasi-static theory (issue 24, part 2).
+
+    python benchmarks/insertion.py [--quick]
+
+For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell until it snaps
+into the cavity and prints, beside the quasi-static path followed to the plate (``theory.insertion``):
+- the insertion peak (the load cell's mean) and its ratio to the path's (target: within 5 %);
+- where the indenter loses the shell (the first record past the peak from which F stays below 2 % of the
+  peak for 0.02 in ε) against the path's ``end_eps`` (target: within 0.02);
+- the energy account's remainder over the work (target: ≤ 1 %);
+each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the peak by ≤ 3 %).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+
+import numpy as np
+
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Opening
+
+POINTS = ((0.35, 0.6, 0.2), (0.35, 0.6, 0.1), (0.35, 0.6, 0.4), (0.3, 0.6, 0.2), (0.35, 0.55, 0.2))
+
+
+def params_at(psi, phi, mu_e, kinetic, numerics=Numerics(), speed=None) -> RunParams:
+    params = RunParams.of(Opening.from_over_pi(phi, psi), friction=Friction(0.2, mu_e, kinetic), until="snap",
+                          cavity_radius=1.0, numerics=numerics).to_plate()
+    return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
+
+
+def variants(psi, phi, mu_e, kinetic) -> dict[str, RunParams]:
+    shipped = Numerics()
+    return {"shipped": params_at(psi, phi, mu_e, kinetic),
+            "dt/2": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, timestep=shipped.timestep / 2)),
+            "speed/2": params_at(psi, phi, mu_e, kinetic, speed=0.5 * params_at(psi, phi, mu_e, kinetic).loading.speed),
+            "2N": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, segments=2 * shipped.segments))}
+
+
+def indenter_lost(eps: np.ndarray, force: np.ndarray) -> float | None:
+    peak = int(np.nanargmax(force))
+    low = force < 0.02 * force[peak]
+    spacing = float(np.median(np.diff(eps)))
+    hold = max(1, int(round(0.02 / spacing)))
+    for k in range(peak, len(eps) - hold):
+        if low[k:k + hold].all():
+            return float(eps[k])
+    return None
+
+
+def report(psi, phi, mu_e, kinetic, names) -> None:
+    label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
+    base = None
+    for name, params in variants(psi, phi, mu_e, kinetic).items():
+        if name not in names:
+            continue
+        result = run(params)
+        theory = result.theory.insertion
+        record = result.to_dict()["insertion"]
+        energy = record["energy"]
+        lost = indenter_lost(result.curve.eps, result.curve.force)
+        peak = record["peak_force"]
+        base = peak if name == "shipped" else base
+        moved = f"{100 * (peak / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
+        lost_text = f"{lost:.3f}" if lost is not None else "never"
+        print(f"  {label:<32} {name:<8} peak {peak:.4f} / path {theory['peak_force']:.4f} = {peak / theory['peak_force']:.3f}"
+              f"  moved {moved}  indenter lost at {lost_text} / path {theory['end_eps']:.3f}  remainder "
+              f"{100 * energy['unaccounted'] / energy['work']:+6.2f} %  {result.status.value}", flush=True)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the first point, shipped numerics only")
+    args = parser.parse_args()
+    points = POINTS[:1] if args.quick else POINTS
+    names = ("shipped",) if args.quick else ("shipped", "dt/2", "speed/2", "2N")
+    print("insertion: simulated against the quasi-static path to the plate (targets: peak within 5 %, "
+          "moved <= 3 %, indenter lost within 0.02, remainder <= 1 %)")
+    for psi, phi, mu_e in points:
+        for kinetic in (None, 0.8):
+            report(psi, phi, mu_e, kinetic, names)
+
+
+if __name__ == "__main__":
+    main()

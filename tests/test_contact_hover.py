@@ -1,0 +1,125 @@
+"""Why a sliding corner dropped its contact, and that it no longer does (issue 24, part 1).
+
+MuJoCo's convex contact model lifts a sliding contact off its surface: in the cone's middle zone the
+normal row's residual follows μ times the friction rows' residual, which is b_f v for a contact sliding at v
+(b_f = 2/(d t_f), the friction rows' reference damping).  The steady penetration of a sliding contact is
+then smaller than a stuck one's by about 2 μ v t_c²/t_f (t_c, t_f the normal and friction rows' time
+constants).  The reference here is that closed form, measured on a small inline model (a ball pushed
+along a plane, the contact an explicit pair with the shell's settings); then the shell itself: where the
+quasi-static path says the corners carry load, the simulated corners carry it in every record.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Material, Opening
+
+SHIPPED = Numerics()
+LOAD = 100.0          # the ball's weight: a stuck penetration of 1.6e-4, far above the lifts measured
+PUSH_GAIN = 200.0     # the velocity servo that pushes the ball (stable at dt = 0.002 for a unit mass)
+
+
+def _ball(mu: float, friction_timeconst: float, impratio: float) -> str:
+    num = SHIPPED
+    d = num.contact_impedance
+    return f"""<mujoco><option timestep="{num.timestep}" gravity="0 0 -{LOAD}" cone="elliptic" impratio="{impratio}"
+      noslip_iterations="{num.noslip_iterations}" solver="Newton" tolerance="1e-12"/>
+    <worldbody><geom name="plane" type="box" size="100 10 0.1" pos="0 0 -0.1" contype="0" conaffinity="0"/>
+      <body name="ball" pos="0 0 0.1"><joint name="x" type="slide" axis="1 0 0"/><joint name="z" type="slide" axis="0 0 1"/>
+        <geom name="ball" type="sphere" size="0.1" mass="1" contype="0" conaffinity="0"/></body></worldbody>
+    <actuator><velocity joint="x" kv="{PUSH_GAIN}"/></actuator>
+    <contact><pair geom1="plane" geom2="ball" condim="3" friction="{mu} {mu} 0 0 0" solref="{2 * num.timestep} 1"
+      solimp="{d} {d} 0.0001" solreffriction="{friction_timeconst} 1"/></contact></mujoco>"""
+
+
+def _slide(mu: float, speed: float, friction_timeconst: float, impratio: float) -> tuple[float, float, float]:
+    """(mean penetration, mean speed, friction force / μ N) of the ball pushed to slide at about ``speed``."""
+    model = mujoco.MjModel.from_xml_string(_ball(mu, friction_timeconst, impratio))
+    data = mujoco.MjData(model)
+    target = speed + mu * LOAD / PUSH_GAIN if speed else 0.0  # the servo's lag at Coulomb friction
+    data.ctrl[0] = target
+    depth, velocity = [], []
+    for step in range(4000):
+        mujoco.mj_step(model, data)
+        if step >= 2000:
+            depth.append(-data.contact.dist[0] if data.ncon else 0.0)
+            velocity.append(data.qvel[0])
+    v = float(np.mean(velocity))
+    friction = PUSH_GAIN * (target - v) if speed else 0.0
+    return float(np.mean(depth)), v, friction / (mu * LOAD)
+
+
+@pytest.mark.parametrize("friction_timeconst, speed", [(2 * SHIPPED.timestep, 0.01), (0.04, 0.03),
+                                                       (SHIPPED.friction_timeconst, 0.03)])
+def test_a_sliding_contact_lifts_by_the_closed_form_and_friction_stays_coulomb(friction_timeconst, speed):
+    mu = 0.3
+    stuck, _, _ = _slide(mu, 0.0, friction_timeconst, SHIPPED.impratio)
+    sliding, v, coulomb = _slide(mu, speed, friction_timeconst, SHIPPED.impratio)
+    lift = stuck - sliding
+    closed_form = 2.0 * mu * v * (2 * SHIPPED.timestep) ** 2 / friction_timeconst
+    assert lift == pytest.approx(closed_form, rel=0.2)
+    assert coulomb == pytest.approx(1.0, abs=1e-3)        # F_t = μ F_n while sliding
+
+
+def test_a_slow_friction_reference_without_impratio_is_viscous_not_coulomb():
+    """Why ``impratio`` is raised with the friction time constant: at impratio 1 the sliding ball carries
+    well under μ N (friction acts like a damper inside the cone)."""
+    _, _, coulomb = _slide(0.3, 0.03, SHIPPED.friction_timeconst, 1.0)
+    assert coulomb < 0.8
+
+
+def test_the_shipped_lift_is_well_below_a_loaded_corners_penetration():
+    """The drop-out's condition: a corner sliding inward at (0.25, 0.85) moves at about 0.0035 R per time unit
+    (a quarter of the indenter's speed) with 2-4e-6 R of penetration; the lift must stay an order below."""
+    mu, v = 0.3, 0.25 * RunParams.of(Opening.from_over_pi(0.85, 0.25)).loading.speed
+    lift = 2.0 * mu * v * (2 * SHIPPED.timestep) ** 2 / SHIPPED.friction_timeconst
+    assert lift < 0.1 * 2e-6
+
+
+@pytest.fixture(scope="module")
+def folding_run():
+    """(0.25, 0.85), μ = 0.3, kinetic friction off, thin strip: the corners slide inward from ε ≈ 0.107 on
+    (the quasi-static path) and carry load to the end."""
+    params = RunParams.of(Opening.from_over_pi(0.85, 0.25), friction=Friction(0.3, 0.3, None),
+                          material=Material(thickness=0.05e-3))
+    return run(params)
+
+
+def test_corners_sliding_inward_keep_their_contact_in_every_record(folding_run):
+    curve = folding_run.curve
+    path = folding_run.theory.quasistatic
+    slides = [e["eps"] for e in path["events"] if e["contact"] == "edge" and e["direction"] == "inward"]
+    assert slides, "the quasi-static path has the corners slide inward here"
+    inside = (curve.eps >= 0.05) & (curve.eps <= 0.3)
+    corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
+    dropped = (curve.normal_force[inside][:, corners] <= 0).mean()
+    assert dropped < 0.01
+    band = (curve.force_max - curve.force_min)[inside] / curve.force[inside]
+    assert np.max(band) < 0.05
+
+
+def test_a_symmetric_folding_run_stays_symmetric(folding_run):
+    """The drop-outs alternated left and right with a doubled force on the other side; with them gone the
+    mirror-symmetric set-up gives mirror-equal corner forces (issue 25 asks for 2 %)."""
+    curve = folding_run.curve
+    inside = (curve.eps >= 0.05) & (curve.eps <= 0.3)
+    left, right = (curve.normal_force[inside][:, k] for k, role in enumerate(curve.roles) if role.kind.value == "edge")
+    assert np.max(np.abs(left - right) / (0.5 * (left + right))) < 0.02
+
+
+def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
+    """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before."""
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
+                          cavity_radius=1.0).to_plate()
+    curve = run(params).curve
+    tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
+    corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
+    pushed = (curve.eps > 0.02) & (curve.normal_force[:, tips].min(axis=1) > 0)   # the indenter presses the shell
+    assert pushed.sum() > 100
+    assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01

@@ -1,0 +1,64 @@
+"""The insertion in quasi-static theory (issue 24, part 2): the path followed to the plate, read as an insertion.
+
+References: the energy balance (the indenter's work = bending energy + friction's dissipation along an
+equilibrium path), the frictionless limit (nothing dissipates), the path's own resolution, and the run's
+record and the command line that carry it.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from mjsnap.cli import main
+from mjsnap.params import RunParams
+from mjsnap.pipeline import theory_at
+from mjsnap.scenario import Friction, Opening
+from mjsnap.theory.quasistatic import InsertionEnd, follow_quasistatic, insertion_theory
+
+
+def path_to_plate(phi, psi, friction, points=121):
+    opening = Opening.from_over_pi(phi, psi)
+    return follow_quasistatic(opening, friction, 0.96 * opening.tip_height, points=points)
+
+
+@pytest.mark.parametrize("phi, psi, kinetic", [(0.6, 0.35, None), (0.6, 0.35, 0.8), (0.55, 0.35, None)])
+def test_the_insertion_work_is_bending_energy_plus_friction(phi, psi, kinetic):
+    insertion = insertion_theory(path_to_plate(phi, psi, Friction(0.2, 0.2, kinetic)))
+    assert insertion.end is InsertionEnd.INDENTER_LOST    # it goes in by itself from there: the snap-in
+    assert insertion.dissipated > 0.5 * insertion.work     # most of the work goes to friction at mu = 0.2
+    assert abs(insertion.unaccounted) < 1e-3 * insertion.work
+
+
+def test_a_frictionless_insertion_stores_all_its_work():
+    insertion = insertion_theory(path_to_plate(0.6, 0.35, Friction(0.0, 0.0, None)))
+    assert insertion.dissipated == 0.0
+    assert insertion.work == pytest.approx(insertion.elastic, rel=1e-3)
+
+
+def test_the_peak_and_the_end_are_resolved_by_the_path():
+    coarse, fine = (insertion_theory(path_to_plate(0.6, 0.35, Friction(0.2, 0.2, None), points=n)) for n in (121, 481))
+    assert coarse.peak_force == pytest.approx(fine.peak_force, rel=1e-3)
+    assert coarse.end_eps == pytest.approx(fine.end_eps, abs=1e-3)
+    assert coarse.work == pytest.approx(fine.work, rel=2e-3)
+
+
+def test_a_snapfit_run_carries_the_insertion_theory_to_the_plate():
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
+                          cavity_radius=1.0).to_plate()
+    theory = theory_at(params)
+    insertion = theory.insertion
+    assert insertion["end"] == "indenter_lost" and 0 < insertion["end_eps"] < params.loading.eps_max
+    assert insertion["peak_force"] == pytest.approx(max(theory.quasistatic["force"]))
+    assert json.loads(json.dumps(theory.to_dict()))["insertion"]["peak_eps"] == insertion["peak_eps"]
+
+
+def test_quasistatic_json_gives_the_insertion(capsys):
+    assert main(["quasistatic", "--phi", "0.6", "--psi", "0.35", "--eps-max", "0.7", "--no-kinetic", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    insertion = record["insertion"]
+    assert insertion["peak_force"] == pytest.approx(max(record["force"]))
+    assert insertion["peak_eps"] == record["eps"][int(np.argmax(record["force"]))]
+    assert insertion["end"] == "indenter_lost" and insertion["units"]["work"] == "B/R"
