@@ -10,7 +10,8 @@ before (t_f = 2 dt, impratio 1) and the shipped one (with dt/2, speed/2 and 2N):
 - the share of records in which a corner that should carry load has zero normal force (target < 1 %);
 - the largest min-max band of F within a record, over F, where F is at least a quarter of its peak (target < 5 %);
 - the left/right asymmetry of the corners' normal forces (issue 25: < 2 % where the symmetric path is stable);
-then a held corner's creep (below a tenth of the corners' slip threshold), the post-slip deviation at the folding
+then the insertion's F across each link against the collision facets per link, a held corner's creep (below a
+tenth of the corners' slip threshold), the post-slip deviation at the folding
 points against the loading speed (the inertial ringing, part 4), and the cost of a run.
 """
 
@@ -23,6 +24,7 @@ import time
 import numpy as np
 
 from mjsnap.analysis.postslip import post_slip_figures
+from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.loop import SLIP_SPEED_FRACTION, simulate
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
@@ -31,7 +33,7 @@ from mjsnap.scenario import ContactKind, Friction, Material, Opening
 from mjsnap.theory.quasistatic import follow_quasistatic
 
 THIN = Material(thickness=0.05e-3)
-BEFORE = Numerics(friction_timeconst=2 * Numerics().timestep, impratio=1.0, noslip_iterations=5)
+BEFORE = Numerics(friction_timeconst=2 * Numerics().timestep, impratio=1.0, noslip_iterations=5, facets=1)
 SHIPPED = Numerics()
 
 
@@ -80,6 +82,29 @@ def drop_outs() -> None:
             dropped, band, asymmetry = contact_figures(params)
             print(f"  {label:<28} {name:<8} zero {100 * dropped:5.1f} %  band max {100 * band:6.1f} %  "
                   f"asymmetry {100 * asymmetry:5.2f} %", flush=True)
+
+
+def facet_phase() -> None:
+    """Where along its link the sliding corner is, against F/F_qs − 1: a chord's normal is off the smooth shell's by
+    up to half the link's arc, so with one capsule a link F follows the corner across each link (issue 24)."""
+    print("the insertion's F against where the corner is along its link (thin strip, (0.35, 0.6), kinetic off, "
+          "speed 0.00375): mean F/F_qs - 1 in the link's inner, middle and outer fifths, and the predicted swing")
+    for facets in (1, 3, 5):
+        params = insertion(numerics=dataclasses.replace(SHIPPED, facets=facets), speed=0.00375)
+        params = params.with_changes(material=THIN).to_plate()
+        result = run(params)
+        curve, path = result.curve, result.theory.quasistatic
+        layout = ModelLayout.of(params)
+        starts, arcs = layout.link_starts, np.asarray(layout.link_angles)
+        right = [k for k, role in enumerate(curve.roles) if role.kind is ContactKind.EDGE][1]
+        chosen = (curve.eps > 0.02) & (curve.eps < 0.4) & curve.active[:, right]
+        s = np.abs(curve.arclength[chosen, right])
+        k = np.searchsorted(starts, s, side="right") - 1
+        phase = (s - starts[k]) / arcs[k]
+        error = curve.force[chosen] / np.interp(curve.eps[chosen], path["eps"], path["force"]) - 1
+        fifths = [100 * float(np.mean(error[(phase >= lo) & (phase < lo + 0.2)])) for lo in (0.0, 0.4, 0.8)]
+        print(f"  facets {facets}: inner {fifths[0]:+6.2f} %  middle {fifths[1]:+6.2f} %  outer {fifths[2]:+6.2f} %  "
+              f"(corr with the phase {np.corrcoef(phase, error)[0, 1]:+.2f})", flush=True)
 
 
 def creep() -> None:
@@ -138,6 +163,7 @@ def post_slip_points() -> None:
 
 
 def main() -> None:
+    facet_phase()
     drop_outs()
     creep()
     post_slip_points()

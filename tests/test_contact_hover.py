@@ -123,3 +123,45 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     pushed = (curve.eps > 0.02) & (curve.normal_force[:, tips].min(axis=1) > 0)   # the indenter presses the shell
     assert pushed.sum() > 100
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
+
+
+def _across_links(facets: int):
+    """(0.35, 0.6), kinetic off, thin, a slow push to ε = 0.3: the corners slide inward from ε = 0 along the links.
+    Returns the correlation of F/F_qs − 1 with where the right corner is along its link, the mean of F/F_qs − 1
+    in the link's inner and outer quarters, the records' ε, and the link's arc."""
+    import dataclasses
+
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None),
+                          material=Material(thickness=0.05e-3), numerics=Numerics(facets=facets))
+    params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.0075, eps_max=0.3))
+    result = run(params)
+    curve, path = result.curve, result.theory.quasistatic
+    layout = ModelLayout.of(params)
+    corner = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"][1]
+    chosen = (curve.eps > 0.02) & curve.active[:, corner]
+    s = np.abs(curve.arclength[chosen, corner])
+    link = np.searchsorted(layout.link_starts, s, side="right") - 1
+    phase = (s - layout.link_starts[link]) / np.asarray(layout.link_angles)[link]
+    error = curve.force[chosen] / np.interp(curve.eps[chosen], path["eps"], path["force"]) - 1
+    inner, outer = (float(np.mean(error[(phase >= lo) & (phase < lo + 0.25)])) for lo in (0.0, 0.75))
+    return float(np.corrcoef(phase, error)[0, 1]), inner, outer, curve.eps[chosen], layout.link_angles[-1]
+
+
+def test_a_chord_swings_the_corners_friction_by_half_its_arc_and_facets_remove_it():
+    """A corner sliding along one chord sees the chord's normal, off the smooth shell's by (phase − ½) h: its
+    friction ratio is μ_e + (phase − ½) h (1 + μ_e²).  The reference is the quasi-static path at that μ_e: in the
+    link's inner and outer quarters (mean offset ∓ 3h/8) F follows it; three facets a link take the swing away."""
+    from mjsnap.theory.quasistatic import follow_quasistatic
+
+    correlation, inner, outer, eps, arc = _across_links(1)
+    assert correlation > 0.7
+    opening, mu = Opening.from_over_pi(0.6, 0.35), 0.2
+    base = follow_quasistatic(opening, Friction(mu, mu, None), 0.3, points=121)
+    shift = 0.375 * arc * (1 + mu**2)
+    predicted = [float(np.mean(np.interp(eps, p.eps, p.force) / np.interp(eps, base.eps, base.force) - 1)) for p in
+                 (follow_quasistatic(opening, Friction(mu, m, None), 0.3, points=121) for m in (mu - shift, mu + shift))]
+    assert outer - inner == pytest.approx(predicted[1] - predicted[0], rel=0.3)
+    faceted, inner3, outer3, _, _ = _across_links(3)
+    assert abs(faceted) < 0.4 and (outer3 - inner3) < (outer - inner) / 3

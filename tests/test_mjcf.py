@@ -88,10 +88,12 @@ def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi,
     direction = (pin - centre) / np.linalg.norm(pin - centre)
     assert math.atan2(direction[0], -direction[1]) == pytest.approx(p.opening.psi, abs=1e-12)
     # (positions in the XML carry 12 significant digits, so compiled geometry agrees to ~1e-11)
-    # the link whose arc holds Ψ has Ψ at its middle, and its chord is r + r_pin from the pin centre
+    # the link whose arc holds Ψ has Ψ at its middle; its middle facet, the chord of the natural arc over
+    # Ψ ± h/(2 facets), is r + r_pin from the pin centre at the facet's middle
     k = int(np.searchsorted(angles, p.opening.psi)) - 1
     assert 0.5 * (angles[k] + angles[k + 1]) == pytest.approx(p.opening.psi, abs=1e-10)
-    a, b = points[k], points[k + 1]
+    half = 0.5 * (angles[k + 1] - angles[k]) / p.numerics.facets
+    a, b = (centre + np.array([math.sin(t), -math.cos(t)]) for t in (p.opening.psi - half, p.opening.psi + half))
     foot = a + np.dot(pin - a, b - a) / np.dot(b - a, b - a) * (b - a)
     assert np.linalg.norm(foot - 0.5 * (a + b)) < 1e-10
     assert np.linalg.norm(pin - foot) == pytest.approx(layout.capsule_radius + p.scenario.corner_radius, abs=1e-10)
@@ -102,6 +104,7 @@ def test_no_self_contact_and_per_pair_friction():
     model, _ = compiled(p)
     names = [model.geom(g).name for g in range(model.ngeom)]
     shell = [g for g, n in enumerate(names) if n.startswith("link_")]
+    facets = [g for g in shell if "_f" in names[g]]
     assert all(model.geom_conaffinity[g] == 0 for g in shell)  # shell never collides with itself
     assert all(model.geom_friction[g, 0] == 0 for g in shell)
     # the pins and the indenter meet the shell through explicit pairs, one per link, with the role's friction
@@ -110,9 +113,9 @@ def test_no_self_contact_and_per_pair_friction():
     friction: dict[str, list[float]] = {}
     for i in range(model.npair):
         friction.setdefault(names[model.pair_geom1[i]], []).extend(model.pair_friction[i, :2].tolist())
-    assert set(friction) == paired and model.npair == len(paired) * len(shell)
-    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * 2 * len(shell))
-    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(shell))
+    assert set(friction) == paired and model.npair == len(paired) * len(facets)
+    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * 2 * len(facets))
+    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(facets))
     assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
     assert model.opt.noslip_iterations > 0 and np.all(model.opt.gravity == 0)
 
@@ -161,3 +164,25 @@ def test_si_geometry_maps_to_the_opening_angles():
     assert p.opening.phi_over_pi == pytest.approx(0.75) and p.opening.psi_over_pi == pytest.approx(0.15)
     # B = E t³ b / 12 for the paper's PETG strip
     assert m.bending_modulus == pytest.approx(2.2e9 * 0.5e-3**3 * 9e-3 / 12)
+
+
+@pytest.mark.parametrize("phi, psi, facets", [(0.75, 0.15, 3), (0.6, 0.35, 5), (0.9, 0.1, 1)])
+def test_the_collision_facets_lie_on_the_natural_arc_and_the_links_keep_their_mass(phi, psi, facets):
+    """Every facet's ends lie on the unloaded arc (radius R about (0, cos Ψ)); the facets weigh nothing and touch
+    through their pairs; each link's mass and centre of mass are its chord's, as without facets."""
+    p = params(phi, psi, facets=facets)
+    model, data = compiled(p)
+    names = [model.geom(g).name for g in range(model.ngeom)]
+    facet_ids = [g for g, n in enumerate(names) if n.startswith("link_") and "_f" in n]
+    assert len(facet_ids) == facets * p.numerics.segments
+    centre = np.array([0.0, math.cos(p.opening.psi)])
+    for g in facet_ids:
+        axis, half = data.geom_xmat[g].reshape(3, 3)[:, 2], model.geom_size[g, 1]
+        for end in (data.geom_xpos[g] + half * axis, data.geom_xpos[g] - half * axis):
+            assert np.hypot(*(end[:2] - centre)) == pytest.approx(1.0, abs=1e-10)
+    chords = ModelLayout.of(p).chords
+    for side in ("l", "r"):
+        for k, chord in enumerate(chords):
+            body = model.body(f"link_{side}{k}")
+            assert body.mass[0] == pytest.approx(chord, rel=1e-12)
+            assert body.ipos[:2] == pytest.approx([0.5 * chord, 0.0], abs=1e-12)

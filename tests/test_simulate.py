@@ -126,6 +126,37 @@ def test_a_diverging_run_is_a_status_with_a_message_and_no_mode(capfd):
     assert run.classification.mode is None
 
 
+def test_constraints_dropped_for_want_of_memory_fail_the_run(monkeypatch):
+    """MuJoCo drops the constraints it has no arena for and carries on with a warning: the run would be wrong, so
+    it is diverged, not completed; and where a step gives up (MuJoCo's FatalError, here in the cavity, whose
+    self-contacts need more rows) the run is diverged too, with what it recorded before."""
+    import json
+
+    import mjsnap.engines.mujoco.build as build
+
+    monkeypatch.setattr(build, "_memory", lambda params: "60K")
+    dropped = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35)))
+    assert dropped.status is RunStatus.DIVERGED and "mjWARN_CNSTRFULL" in dropped.message
+    assert not dropped.success and dropped.classification.mode is None
+    json.dumps(dropped.to_dict())                               # the record of a run with no sample is still valid
+    monkeypatch.undo()
+    import mujoco
+
+    step, calls = mujoco.mj_step, []
+
+    def gives_up(model, data):   # as MuJoCo does when a step overflows its arena's stack
+        calls.append(1)
+        if len(calls) > 3000:
+            raise mujoco.FatalError("mj_stackAlloc: out of memory, stack overflow at mj_narrowphase")
+        step(model, data)
+
+    monkeypatch.setattr(mujoco, "mj_step", gives_up)
+    stopped = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35), until="snap", cavity_radius=1.0).to_plate())
+    assert stopped.status is RunStatus.DIVERGED and not stopped.success
+    assert "MuJoCo stopped: mj_stackAlloc" in stopped.message and len(stopped.curve) > 10
+    assert np.all(np.isfinite(stopped.curve.force))
+
+
 def test_slow_corner_slide_is_slip_and_a_held_corner_does_not_creep():
     """(Φ̃, Ψ̃) = (0.75, 0.10): the linear theory needs η_e = −2.33 at the corner, far past μ_e = 0.2.
 

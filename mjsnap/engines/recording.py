@@ -221,6 +221,11 @@ class CurveRecorder:
 
     def freeze(self) -> Curve:
         arrays = {k: np.array(v, dtype=bool if k in ("active", "slipping") else float) for k, v in self.rows.items()}
+        if not len(self):   # a run that failed before its first record: empty arrays of the usual ranks
+            k = len(self.roles)
+            shapes = {name: (0, k) for name in PER_CONTACT} | {"position": (0, k, 2), "tip_left": (0, 2),
+                                                                "tip_right": (0, 2), "vertices": (0, 0, 2)}
+            arrays |= {name: np.zeros(shape, dtype=arrays[name].dtype) for name, shape in shapes.items()}
         return Curve(roles=self.roles, **arrays)
 
 

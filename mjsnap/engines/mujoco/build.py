@@ -4,10 +4,12 @@ Units: length R, force B/R², linear mass density 1.  World frame = the theory's
 frame: x from the symmetry axis, y up from the height of the mouth corners, z out
 of the plane.  The unloaded arc's centre is at (0, cos Ψ).
 
-The shell is a chain of ``segments`` capsules, each the chord of an arc of angle
+The shell is a chain of ``segments`` links, each the chord of an arc of angle
 about dθ = 2Φ/N (so every vertex lies on the arc), with hinge stiffness B/(R ΔS),
-ΔS the arc a hinge stands for (B/(R dθ) for equal links).  The corner sits at the
-middle of a link (see ``corner_centred_partition``).  Each child body is rotated
+ΔS the arc a hinge stands for (B/(R dθ) for equal links).  A link's mass is its chord
+capsule's (class ``mass``, which touches nothing); what touches is ``Numerics.facets``
+capsules along its natural arc (class ``shell``).  The corner sits at the middle of a
+link's middle facet (see ``corner_centred_partition``).  Each child body is rotated
 from its parent by the mean of the two links' arcs in the XML, with
 ref = springref = 0, so the reset pose is exactly the stress-free arc.  The chain is rooted at its
 middle vertex (s = 0) with planar rigid motion; the root body carries the first
@@ -48,6 +50,13 @@ def _midphase(params: RunParams) -> str:
     return "enable" if params.scenario.cavity_radius is not None else "disable"
 
 
+def _memory(params: RunParams) -> str:
+    """MuJoCo's arena for one step's constraints.  Without the shell touching itself a step has four contacts (12
+    rows); a shell curled in the cavity, or an arch whose ends meet, touches itself and the wall with its facets in
+    hundreds (549 rows and 183 contacts at N = 120 overflowed 4 MB: the dense rows alone are ~nefc² doubles)."""
+    return "64M" if _collision_bits(params)[1] else "4M"
+
+
 #: MuJoCo's island discovery splits the constraint problem into independent groups of dofs.  Here the shell and
 #: everything it touches are one island, so the search (5 µs of a 125 µs step at (0.75, 0.15)) finds nothing to
 #: split; off, the solve is the same (tests/test_simulate.py: bit-identical) and a run 3.5 % faster.
@@ -75,10 +84,15 @@ def _v(*xs: float) -> str:
     return " ".join(_f(x) for x in xs)
 
 
-def _link_geom(layout: ModelLayout, name: str, k: int, indent: str) -> str:
+def _link_geom(layout: ModelLayout, side: str, k: int, indent: str) -> str:
+    """Link k's chord capsule, which carries its mass and touches nothing, and its collision facets."""
     chord = float(layout.chords[k])
-    return (f'{indent}<geom name="{name}" class="shell" fromto="{_v(0, 0, 0, chord, 0, 0)}" '
-            f'mass="{_f(chord)}"/>\n')
+    name = layout.link_name(side, k)
+    text = f'{indent}<geom name="{name}" class="mass" fromto="{_v(0, 0, 0, chord, 0, 0)}" mass="{_f(chord)}"/>\n'
+    points = layout.facet_points(side, k)
+    for facet, (a, b) in zip(layout.facet_names(side, k), zip(points[:-1], points[1:])):
+        text += f'{indent}<geom name="{facet}" class="shell" fromto="{_v(a[0], a[1], 0, b[0], b[1], 0)}"/>\n'
+    return text
 
 
 def _hinge(layout: ModelLayout, side: str, k: int, indent: str) -> str:
@@ -96,7 +110,7 @@ def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) 
     return (
         f'{indent}<body name="{name}" pos="{_v(layout.chords[start - 1], 0, 0)}" euler="{_v(0, 0, turn)}">\n'
         + _hinge(layout, side, start, indent + "  ")
-        + _link_geom(layout, name, start, indent + "  ")
+        + _link_geom(layout, side, start, indent + "  ")
         + _chain(layout, side, start + 1, sign, depth + 1)
         + f"{indent}</body>\n"
     )
@@ -147,9 +161,10 @@ def _obstacles(layout: ModelLayout, params: RunParams) -> str:
 
 
 def _pairs(layout: ModelLayout, params: RunParams) -> str:
-    """A ``<pair>`` for every paired primitive and every link, primitive by primitive, the right links then the left."""
+    """A ``<pair>`` for every paired primitive and every collision facet, primitive by primitive, the right links
+    then the left."""
     static = params.friction.static
-    links = [layout.link_name(side, k) for side in ("r", "l") for k in range(layout.segments // 2)]
+    links = [f for side in ("r", "l") for k in range(layout.segments // 2) for f in layout.facet_names(side, k)]
     rows = []
     for primitive in (p for p in layout.primitives if paired(p)):
         mu = _f(static(primitive.role))
@@ -171,7 +186,7 @@ def build_mjcf(params: RunParams) -> str:
     left_start = (
         f'      <body name="{lay.link_name("l", 0)}" pos="0 0 0" euler="{_v(0, 0, math.pi - middle)}">\n'
         + _hinge(lay, "l", 0, "        ")
-        + _link_geom(lay, lay.link_name("l", 0), 0, "        ")
+        + _link_geom(lay, "l", 0, "        ")
         + _chain(lay, "l", 1, -1.0, 5)
         + "      </body>\n"
     )
@@ -182,12 +197,15 @@ def build_mjcf(params: RunParams) -> str:
           noslip_iterations="{num.noslip_iterations}" noslip_tolerance="1e-10">
     <flag midphase="{_midphase(params)}" island="{ISLANDS}"/>
   </option>
-  <size memory="4M"/>
+  <size memory="{_memory(params)}"/>
   <default>
     <pair condim="3" solref="{_f(contact_timeconst)} 1" solimp="{solimp}" solreffriction="{_f(num.friction_timeconst)} 1"/>
     <default class="shell">
       <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="{contype}" conaffinity="{conaffinity}" condim="3"
-            friction="0 0 0" rgba="0.95 0.55 0.15 1"/>
+            friction="0 0 0" mass="0" rgba="0.95 0.55 0.15 1"/>
+    </default>
+    <default class="mass">
+      <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="0" conaffinity="0" friction="0 0 0" group="3"/>
     </default>
     <default class="bend">
       <joint type="hinge" axis="0 0 1" springref="0" ref="0"
@@ -207,7 +225,7 @@ euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
       <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
-{_link_geom(lay, lay.link_name("r", 0), 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
+{_link_geom(lay, "r", 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
   </worldbody>
 {_pairs(lay, params)}{hook_equality}</mujoco>
 """

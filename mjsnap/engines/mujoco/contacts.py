@@ -53,9 +53,9 @@ class ContactIndex:
         starts, chords = layout.link_starts, layout.chords
         for side, sign in (("r", 1.0), ("l", -1.0)):
             for k, arc in enumerate(layout.link_angles):
-                name = layout.link_name(side, k)
-                gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
-                links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
+                for name in layout.facet_names(side, k):
+                    gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
+                    links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
         pair_ids = np.array([i for i in range(model.npair) if int(model.pair_geom1[i]) in slots], dtype=int)
         pair_slot = np.array([slots[int(model.pair_geom1[i])] for i in pair_ids], dtype=int)
         auto = [g for g in slots if model.geom_conaffinity[g] or model.geom_contype[g]]

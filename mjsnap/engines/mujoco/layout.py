@@ -31,6 +31,7 @@ class ModelLayout:
     psi: float
     primitives: tuple[Primitive, ...] = ()
     scenery: tuple[Wall, ...] = ()
+    facets: int = 1             # collision capsules per link, along its natural arc (``Numerics.facets``)
 
     @classmethod
     def of(cls, params: RunParams) -> "ModelLayout":
@@ -38,7 +39,7 @@ class ModelLayout:
         angles = corner_centred_partition(op.phi, op.psi, n // 2)
         shell = cls(segments=n, link_angles=angles, corner_link=int(np.searchsorted(np.cumsum(angles), op.psi)),
                     capsule_radius=params.material.half_thickness, tip_height=op.tip_height,
-                    tip_x=math.sin(op.phi), psi=op.psi)
+                    tip_x=math.sin(op.phi), psi=op.psi, facets=params.numerics.facets)
         obstacles = params.scenario.obstacles
         extent = shell.tip_x + 3.0   # scenery reaches past anything a figure shows; figures clip it
         return replace(shell, primitives=tuple(p for o in obstacles for p in o.primitives(shell)),
@@ -58,34 +59,41 @@ class ModelLayout:
     def arc_centre(self) -> tuple[float, float]:
         return 0.0, math.cos(self.psi)
 
+    @property
+    def surface_angles(self) -> tuple[float, ...]:
+        """Arc angles of one side's collision facets, middle outward: each link's arc in ``facets`` equal parts."""
+        return tuple(a / self.facets for a in self.link_angles for _ in range(self.facets))
+
     def outer_reach(self, s: float) -> float:
         """The chain's outer surface at material point s (radially from the arc's centre).
 
-        A link of arc h is a chord: at its middle it lies cos(h/2) from the centre (the
-        corner is put there by the partition, so the corner is exact), at angle δ from
-        its middle cos(h/2)/cos δ; the surface is a capsule radius beyond (exact at the
-        vertices, which lie on the arc and are capped by round ends).
+        A facet of arc h is a chord of the natural arc: at its middle it lies cos(h/2) from the
+        centre (the corner is at the middle of the corner link's middle facet, so the corner is
+        exact), at angle δ from its middle cos(h/2)/cos δ; the surface is a capsule radius beyond
+        (exact at the facets' ends, which lie on the arc and are capped by round ends).
         """
         s = abs(s)
         if s >= self.tip_angle:
             raise ValueError(f"s = {s:g} is beyond the tip (Φ = {self.tip_angle:g})")
         if math.isclose(s, self.psi):
-            return math.cos(0.5 * self.link_angles[self.corner_link]) + self.capsule_radius
-        k = int(np.searchsorted(np.cumsum(self.link_angles), s, side="right"))
-        half = 0.5 * self.link_angles[k]
-        offset = s - float(self.link_starts[k]) - half
+            return math.cos(0.5 * self.link_angles[self.corner_link] / self.facets) + self.capsule_radius
+        angles = self.surface_angles
+        ends = np.cumsum(angles)
+        k = int(np.searchsorted(ends, s, side="right"))
+        half = 0.5 * angles[k]
+        offset = s - float(ends[k] - angles[k]) - half
         return math.cos(half) / math.cos(offset) + self.capsule_radius
 
     def touch_height(self, x: float, radius: float) -> float:
         """y of a pin's centre at ``x`` that touches the unloaded chain from below.
 
-        The pin's centre can come no nearer than ``capsule_radius + radius`` to the centreline
-        polygon: each link's capsule grown by the pin's radius is a stadium (a band along the chord
+        The pin's centre can come no nearer than ``capsule_radius + radius`` to the facets'
+        polygon: each facet's capsule grown by the pin's radius is a stadium (a band along the chord
         and a disc at each end), and the pin rising at ``x`` stops at the lowest of their lower
         boundaries there.
         """
         reach = self.capsule_radius + radius
-        s = np.cumsum(self.link_angles)
+        s = np.cumsum(self.surface_angles)
         s = np.concatenate([-s[::-1], [0.0], s])
         px, py = np.sin(s), math.cos(self.psi) - np.cos(s)     # the unloaded vertices, on the arc
         candidates = []
@@ -134,6 +142,21 @@ class ModelLayout:
     def link_name(self, side: str, k: int) -> str:
         """Link k (0 at the middle) on side 'r' or 'l'."""
         return f"link_{side}{k}"
+
+    def facet_names(self, side: str, k: int) -> list[str]:
+        """The collision capsules of link k, from its inner vertex out."""
+        return [f"{self.link_name(side, k)}_f{j}" for j in range(self.facets)]
+
+    def facet_points(self, side: str, k: int) -> np.ndarray:
+        """The facets' ends in link k's frame (origin at its inner vertex, x along its chord), (facets + 1, 2).
+
+        They lie on the natural arc (radius 1) through the link's vertices, whose centre is on the inner side:
+        left of the chain's direction on the right side (it turns counter-clockwise), right of it on the left.
+        """
+        a = self.link_angles[k]
+        inner = 1.0 if side == "r" else -1.0
+        phi = np.linspace(0.0, a, self.facets + 1) - 0.5 * a
+        return np.column_stack([math.sin(0.5 * a) + np.sin(phi), inner * (math.cos(0.5 * a) - np.cos(phi))])
 
     @property
     def indenter_face_start(self) -> float:

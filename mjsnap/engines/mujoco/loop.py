@@ -18,7 +18,7 @@ import numpy as np
 
 from ...params import RunParams
 from ...scenario import ContactKind
-from ..recording import CurveRecorder, EngineRun, Frame, LoadCell, RunStatus
+from ..recording import CurveRecorder, EngineRun, Frame, Insertion, LoadCell, RunStatus
 from .build import MOVING_BODY, build_mjcf
 from .contacts import ContactIndex, ContactSnapshot, measure
 from .energy import EnergyAccount
@@ -68,7 +68,9 @@ class _ChainIndex:
         self.tip_chord = tip_chord
 
 
-_STATE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL)
+#: MuJoCo's warnings that make a run wrong: a bad state, or constraints dropped for want of arena memory.
+_STATE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                   mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 
 
 def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
@@ -264,9 +266,16 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
 def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> EngineRun:
     started = time.perf_counter()
     session = _Session(params, progress, on_frame, frame_interval)
-    status, message = _push(session)
-    if params.scenario.until == "eps_max":
-        return session.finish(status, message, started)
-    from .insertion import after_push
+    try:
+        status, message = _push(session)
+        if params.scenario.until == "eps_max":
+            return session.finish(status, message, started)
+        from .insertion import after_push
 
-    return after_push(session, status, message, started)
+        return after_push(session, status, message, started)
+    except mujoco.FatalError as error:   # MuJoCo gave up on a step (e.g. its arena): the run failed, with what it had
+        eps = float(session.recorder.rows["eps"][-1]) if len(session.recorder) else 0.0
+        energy = session.energy.balance(session.m.model, session.m.data) if session.energy is not None else None
+        return session.finish(RunStatus.DIVERGED, f"diverged after eps = {eps:.4g}: MuJoCo stopped: "
+                              f"{str(error).splitlines()[0]}", started,
+                              None if energy is None else Insertion(None, False, None, None, energy))

@@ -41,6 +41,14 @@ class Numerics:
     restores Coulomb's law (F_t = μ F_n while sliding), and at 10 iterations holds a stuck corner's creep at
     1.9e-4 of the indenter speed, as before (1.8e-4), below a tenth of the corners' slip threshold (5
     iterations: 2.6e-4; 20: the same as 10).  benchmarks/contacts.py prints every figure.
+
+    ``facets`` is how many capsules make each link's collision surface (odd: the corner touches the middle
+    one's middle).  They follow the natural arc between the link's vertices, rigidly: a chord alone has one
+    normal, and a corner sliding along it sees that normal off the smooth shell's by up to half the link's arc,
+    which changes the corner's friction ratio by ±(h/2)(1 + μ²): at N = 60, Φ̃ = 0.6, μ = 0.2, ±0.033, and F
+    by −9 to +13 % of the quasi-static path across each link during an insertion (benchmarks/contacts.py).
+    Facets divide that by their number without adding a degree of freedom (the link's mass and inertia stay
+    the chord capsule's).
     """
 
     segments: int = 60
@@ -52,6 +60,7 @@ class Numerics:
     friction_timeconst: float = 0.4
     impratio: float = 100.0
     noslip_iterations: int = 10
+    facets: int = 3
 
     def __post_init__(self) -> None:
         if not (isinstance(self.segments, int) and 8 <= self.segments <= MAX_SEGMENTS and self.segments % 2 == 0):
@@ -73,5 +82,7 @@ class Numerics:
                              f"friction_timeconst >= 2 timestep = {2.0 * self.timestep:g} (MuJoCo clamps it there)")
         if not (math.isfinite(self.impratio) and self.impratio >= 1.0):
             raise InputError("impratio", self.impratio, "impratio >= 1")
+        if not (isinstance(self.facets, int) and 1 <= self.facets <= 15 and self.facets % 2 == 1):
+            raise InputError("facets", self.facets, "an odd integer from 1 to 15")
         if not (isinstance(self.noslip_iterations, int) and 0 <= self.noslip_iterations <= 1000):
             raise InputError("noslip_iterations", self.noslip_iterations, "an integer from 0 to 1000")
