@@ -4,19 +4,18 @@
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell until it snaps
 into the cavity and prints, beside the quasi-static path followed to the plate (``theory.insertion``):
-- the insertion peak (the load cell's mean) and its ratio to the path's (target: within 5 %);
-- where the indenter loses the shell (the first record past the peak from which F stays below 2 % of the
-  peak for 0.02 in ε) against the path's ``end_eps`` (target: within 0.02);
+- the insertion peak over the path's: the largest record (the load cell's mean over a record), and the peak of F
+  averaged over 0.02 in ε (``smoothed_peak_force``: the ringing averaged out), with its value (target: within 5 %);
+- where the indenter lets the shell go (``release_eps``: the first record past the peak from which F stays below
+  2 % of the peak for 0.02 in ε) against the path's ``end_eps`` (target: within 0.02);
 - the energy account's remainder over the work (target: ≤ 1 %);
-each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the peak by ≤ 3 %).
+each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the smoothed peak by ≤ 3 %).
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-
-import numpy as np
 
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
@@ -40,17 +39,6 @@ def variants(psi, phi, mu_e, kinetic) -> dict[str, RunParams]:
             "2N": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, segments=2 * shipped.segments))}
 
 
-def indenter_lost(eps: np.ndarray, force: np.ndarray) -> float | None:
-    peak = int(np.nanargmax(force))
-    low = force < 0.02 * force[peak]
-    spacing = float(np.median(np.diff(eps)))
-    hold = max(1, int(round(0.02 / spacing)))
-    for k in range(peak, len(eps) - hold):
-        if low[k:k + hold].all():
-            return float(eps[k])
-    return None
-
-
 def report(psi, phi, mu_e, kinetic, names) -> None:
     label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
     base = None
@@ -61,14 +49,15 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         theory = result.theory.insertion
         record = result.to_dict()["insertion"]
         energy = record["energy"]
-        lost = indenter_lost(result.curve.eps, result.curve.force)
-        peak = record["peak_force"]
-        base = peak if name == "shipped" else base
-        moved = f"{100 * (peak / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
+        lost = record["release_eps"]
+        peak, smooth = record["peak_force"], record["smoothed_peak_force"]
+        base = smooth if name == "shipped" else base
+        moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
         lost_text = f"{lost:.3f}" if lost is not None else "never"
-        print(f"  {label:<32} {name:<8} peak {peak:.4f} / path {theory['peak_force']:.4f} = {peak / theory['peak_force']:.3f}"
-              f"  moved {moved}  indenter lost at {lost_text} / path {theory['end_eps']:.3f}  remainder "
-              f"{100 * energy['unaccounted'] / energy['work']:+6.2f} %  {result.status.value}", flush=True)
+        print(f"  {label:<32} {name:<8} peak {peak / theory['peak_force']:.3f}, smoothed {smooth:.4f} / path "
+              f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  indenter lost at "
+              f"{lost_text} / path {theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.2f} %"
+              f"  {result.status.value}", flush=True)
 
 
 def main() -> None:

@@ -213,3 +213,30 @@ def test_a_shell_that_cannot_lie_below_the_corners_is_lodged_and_says_where_its_
     depths = re.search(r"its tips ([-+\d.e]+) R and ([-+\d.e]+) R below the corners", lodged.message).groups()
     assert [float(d) for d in depths] == pytest.approx(list(corner - final[[0, -1], 1]), abs=1e-3)
     assert "extraction" not in lodged.to_dict()["insertion"]
+
+
+def test_the_insertions_smoothed_peak_and_release_follow_the_quasistatic_path(snapped):
+    """The quasi-static path to the plate is the insertion's reference (issue 24, part 2): F averaged over 0.02 in
+    ε peaks within 5 % of the path's peak (the largest single record rides on the ringing of the sliding shell),
+    and the indenter lets the shell go within 0.02 in ε of where the path loses the indenter (kinetic 0.8)."""
+    record = snapped.to_dict()["insertion"]
+    theory = snapped.theory.insertion
+    assert theory["end"] == "indenter_lost"
+    assert record["smoothed_peak_force"] == pytest.approx(theory["peak_force"], rel=0.05)
+    assert record["smoothed_peak_force"] <= record["peak_force"]
+    assert record["release_eps"] == pytest.approx(theory["end_eps"], abs=0.02)
+
+
+def test_smoothing_removes_a_ringing_faster_than_its_window_and_keeps_a_slope():
+    from mjsnap.analysis.insertion import SMOOTHING_EPS, release_eps, smoothed
+
+    eps = np.arange(0.0, 0.6, 0.002)
+    trend = 0.2 - (eps - 0.1) ** 2
+    window = (int(round(SMOOTHING_EPS / 0.002)) | 1) * 0.002            # 11 samples: odd, so centred
+    ringing = 0.03 * np.sin(2 * np.pi * eps / (window / 2))              # exactly two periods in a window: mean 0
+    inside = slice(20, -20)
+    assert np.max(np.abs(smoothed(eps, trend + ringing) - trend)[inside]) < 1e-4
+    assert np.max(np.abs(smoothed(eps, trend) - trend)[inside]) < 1e-4           # a parabola loses h² F''/24
+    force = np.clip(trend, 0.0, None)                                            # F reaches 0 at ε = 0.547
+    assert release_eps(eps, force) == pytest.approx(0.1 + np.sqrt(0.2 * 0.98), abs=0.003)
+    assert release_eps(eps, trend + 1.0) is None

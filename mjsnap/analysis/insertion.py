@@ -2,6 +2,13 @@
 
 Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R.
 - ``peak_force``, ``peak_eps``: the largest indenter force on the way in, and where;
+- ``smoothed_peak_force``, ``smoothed_peak_eps``: the same of F averaged over ``SMOOTHING_EPS`` of travel.  The
+  shell rings while it slides in (about ±15 % of F at the default speed), and the largest record rides on
+  that ringing; the average over 0.02 in ε is what the quasi-static path's peak compares with
+  (benchmarks/insertion.py);
+- ``release_eps``: where the indenter lets the shell go, the first record past the peak from which F stays below
+  ``RELEASE_FRACTION`` of the peak for ``SMOOTHING_EPS``: the simulated counterpart of the quasi-static path's
+  ``indenter_lost`` (None if F never falls so far);
 - ``work``: what the indenter did on the shell over the whole run (in, and back out of the way);
 - ``snap_eps``: where the shell snapped in (None if it did not); ``snapped_in``, ``at_rest``;
 - ``energy``: the account (``engines.mujoco.energy``): work = elastic + kinetic + dissipated + unaccounted;
@@ -21,6 +28,43 @@ from ..engines.recording import Curve, Extraction, Insertion
 def _number(value) -> float | None:
     value = float(value)
     return value if math.isfinite(value) else None
+
+
+#: The travel (ε) over which ``smoothed_peak_force`` averages F: longer than the ringing's period at the default
+#: speed (about 1.3 time units), short against the insertion's rise (its peak at ε ≈ 0.07–0.2).
+SMOOTHING_EPS = 0.02
+
+
+def smoothed(x: np.ndarray, force: np.ndarray, window: float = SMOOTHING_EPS) -> np.ndarray:
+    """F averaged over ``window`` of x centred on each sample (NaN samples left out; NaN where none is left)."""
+    force = np.asarray(force, float)
+    if len(force) < 2:
+        return force.copy()
+    count = max(1, int(round(window / float(np.median(np.diff(x))))) | 1)   # odd, so the window is centred
+    finite = np.isfinite(force)
+    kernel = np.ones(count)
+    total = np.convolve(np.where(finite, force, 0.0), kernel, mode="same")
+    weight = np.convolve(finite.astype(float), kernel, mode="same")
+    return np.divide(total, weight, out=np.full(force.shape, np.nan), where=weight > 0)
+
+
+#: F below this fraction of its peak is the indenter no longer pushing the shell in (``release_eps``).
+RELEASE_FRACTION = 0.02
+
+
+def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
+    """The first ε past the peak from which F stays below RELEASE_FRACTION of the peak for SMOOTHING_EPS."""
+    force = np.asarray(force, float)
+    finite = np.isfinite(force)
+    if finite.sum() < 2:
+        return None
+    peak = int(np.argmax(np.where(finite, force, -np.inf)))
+    low = np.where(finite, force, np.inf) < RELEASE_FRACTION * force[peak]
+    hold = max(1, int(round(SMOOTHING_EPS / float(np.median(np.diff(eps))))))
+    for k in range(peak, len(eps) - hold + 1):
+        if low[k:k + hold].all():
+            return float(eps[k])
+    return None
 
 
 def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]:
@@ -44,8 +88,11 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
 def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
     """The record's ``insertion`` section."""
     peak, where = _peak(curve.eps, curve.force)
+    smooth_peak, smooth_where = _peak(curve.eps, smoothed(curve.eps, curve.force))
     energy = {k: float(v) for k, v in insertion.energy.items()}
-    record = {"peak_force": peak, "peak_eps": where, "work": energy["indenter_work"], "snap_eps": insertion.snap_eps,
+    record = {"peak_force": peak, "peak_eps": where, "smoothed_peak_force": smooth_peak,
+              "smoothed_peak_eps": smooth_where, "release_eps": release_eps(curve.eps, curve.force),
+              "work": energy["indenter_work"], "snap_eps": insertion.snap_eps,
               "snapped_in": insertion.snap_eps is not None, "snap_during_push": insertion.during_push,
               "at_rest": insertion.at_rest, "settle_time": insertion.settle_time, "energy": energy,
               "units": {"force": "F_y R^2/B", "eps": "indenter displacement / R", "work": "B/R",
