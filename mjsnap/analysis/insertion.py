@@ -35,12 +35,17 @@ def _number(value) -> float | None:
 SMOOTHING_EPS = 0.02
 
 
+def _samples(x: np.ndarray, span: float) -> int:
+    """How many samples of x (equally spaced) make ``span``; at least one."""
+    return max(1, int(round(span / float(np.median(np.diff(x))))))
+
+
 def smoothed(x: np.ndarray, force: np.ndarray, window: float = SMOOTHING_EPS) -> np.ndarray:
     """F averaged over ``window`` of x centred on each sample (NaN samples left out; NaN where none is left)."""
     force = np.asarray(force, float)
     if len(force) < 2:
         return force.copy()
-    count = max(1, int(round(window / float(np.median(np.diff(x))))) | 1)   # odd, so the window is centred
+    count = _samples(x, window) | 1   # odd, so the window is centred
     finite = np.isfinite(force)
     kernel = np.ones(count)
     total = np.convolve(np.where(finite, force, 0.0), kernel, mode="same")
@@ -60,7 +65,7 @@ def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
         return None
     peak = int(np.argmax(np.where(finite, force, -np.inf)))
     low = np.where(finite, force, np.inf) < RELEASE_FRACTION * force[peak]
-    hold = max(1, int(round(SMOOTHING_EPS / float(np.median(np.diff(eps))))))
+    hold = _samples(eps, SMOOTHING_EPS)
     for k in range(peak, len(eps) - hold + 1):
         if low[k:k + hold].all():
             return float(eps[k])

@@ -129,20 +129,20 @@ def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float
     A paired one collides through its pairs only (class ``paired``: contype = conaffinity = 0)."""
     colour = f'rgba="{_v(*primitive.colour)}"'
     # a paired geom's friction is its pairs' (_pairs): the geom's own would be read by nothing
-    friction = 'class="paired"' if paired(primitive) else f'friction="{_v(mu, 0, 0)}"'
+    contact = 'class="paired"' if paired(primitive) else f'friction="{_v(mu, 0, 0)}"'
     if isinstance(primitive, Circle):
         x, y = primitive.centre
         return (f'{indent}<geom name="{primitive.name}" type="capsule" size="{_f(primitive.radius)}"\n'
-                f'{indent}      fromto="{_v(x, y, -DEPTH, x, y, DEPTH)}" {friction} {colour}/>\n')
+                f'{indent}      fromto="{_v(x, y, -DEPTH, x, y, DEPTH)}" {contact} {colour}/>\n')
     if isinstance(primitive, Rod):
         (ax, ay), (bx, by) = primitive.start, primitive.end
         return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
-                f'{indent}      fromto="{_v(ax, ay, 0, bx, by, 0)}" {friction} {colour}/>\n')
+                f'{indent}      fromto="{_v(ax, ay, 0, bx, by, 0)}" {contact} {colour}/>\n')
     if isinstance(primitive, Slab):
         x, y = primitive.centre
         hx, hy = primitive.half_size
         return (f'{indent}<geom name="{primitive.name}" type="box" pos="{_v(x, y - origin_y, 0)}"\n'
-                f'{indent}      size="{_v(hx, hy, DEPTH)}" {friction} {colour}/>\n')
+                f'{indent}      size="{_v(hx, hy, DEPTH)}" {contact} {colour}/>\n')
     raise TypeError(f"no MJCF for obstacle primitive {type(primitive).__name__}")
 
 

@@ -149,6 +149,7 @@ class _Session:
         self.progress, self.on_frame, self.frame_interval = progress, on_frame, frame_interval
         self.snapshot: ContactSnapshot | None = None
         self.slipping = np.zeros(len(self.m.roles), dtype=bool)
+        self.mu_in_force = self.m.index.slot_mu.copy()   # per slot, as the model holds it: static until a slide
         self.vertices: np.ndarray | None = None
         self.next_record = 0.0
         self.next_frame = 0.0
@@ -184,10 +185,11 @@ class _Session:
         """Static or kinetic friction at each contact by whether it slides; the shape; a frame if one is due."""
         m, data, snapshot = self.m, self.m.data, self.snapshot
         index = m.index
-        # the coefficient in force is the one the last control step set
-        in_force = np.where(self.slipping, self.kinetic, 1.0) * index.slot_mu
-        self.slipping = _sliding(snapshot, in_force, self.slip_speed) & (eps >= detect_from)
-        index.set_friction(m.model, np.where(self.slipping, self.kinetic, 1.0) * index.slot_mu)
+        self.slipping = _sliding(snapshot, self.mu_in_force, self.slip_speed) & (eps >= detect_from)
+        mu = np.where(self.slipping, self.kinetic, 1.0) * index.slot_mu
+        if not np.array_equal(mu, self.mu_in_force):   # a write touches every pair (hundreds): only on a change
+            index.set_friction(m.model, mu)
+            self.mu_in_force = mu
         self.vertices = _vertices(data, m.vertex_bodies)
         if self.on_frame is not None and data.time >= self.next_frame - 1e-12:
             self.next_frame += self.frame_interval
