@@ -137,6 +137,10 @@ def test_stress_free_start_nothing_moves():
 @pytest.mark.parametrize("kwargs, parameter", [
     (dict(segments=7), "segments"), (dict(segments=41), "segments"), (dict(timestep=0), "timestep"),
     (dict(timestep=0.01), "timestep"), (dict(armature=-1e-4), "armature"),
+    (dict(friction_timeconst=0.001), "friction_timeconst"), (dict(friction_timeconst=float("nan")), "friction_timeconst"),
+    (dict(impratio=0.5), "impratio"), (dict(noslip_iterations=-1), "noslip_iterations"),
+    (dict(noslip_iterations=2.5), "noslip_iterations"), (dict(facets=2), "facets"), (dict(facets=0), "facets"),
+    (dict(timestep=0.01, friction_timeconst=0.004), "timestep"),     # the step is at fault, not the friction's
 ])
 def test_bad_numerics_name_the_parameter(kwargs, parameter):
     with pytest.raises(InputError, match=parameter):
