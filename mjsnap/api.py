@@ -77,8 +77,11 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
 
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
-                eps_max: float = 0.3, points: int = 61):
+                eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0):
     """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
+
+    ``until="extract"``: the pull-out's path instead, the shell lifted out of the hole's round cavity (of
+    ``cavity_radius`` R) by a hook at its middle, from its rest in the cavity (``eps_max`` unused).
 
     Returns
     -------
@@ -86,15 +89,28 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
         ``eps``, ``force`` (F_y R²/B, both tips; arrays of shape (points,) or fewer where the path
         stopped, see ``status``), ``states`` (η_i, η_e, the tip's x and the corner's s_c, each
         contact's state) and ``events`` (slip, stick, snap with their ε); ``to_dict()`` for JSON.
+    ExtractionPath
+        with ``until="extract"``: ``travel`` (the hook's, R), ``force`` (its pull, F_y R²/B, up on the shell),
+        ``peak``, ``states``, ``events``, ``status`` (released, snapped, held, not_modelled) and ``summary()``.
     """
     from .scenario.shell import validate_eps_max
     from .theory.quasistatic import follow_quasistatic
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio)
+    if until not in ("eps_max", "extract"):
+        raise InputError("until", until, "'eps_max' or 'extract'")
+    if points is not None and not (isinstance(points, int) and 2 <= points <= 100_000):
+        raise InputError("points", points, "2 <= points <= 100000")
+    if until == "extract":
+        from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
+
+        half = math.sin(opening.psi)
+        if not (isinstance(cavity_radius, (int, float)) and math.isfinite(cavity_radius) and half < cavity_radius <= 10.0):
+            raise InputError("cavity_radius", cavity_radius, f"{half:.4g} < cavity_radius <= 10 (R): wider than the mouth")
+        return follow_extraction(opening, friction, cavity_radius=float(cavity_radius),
+                                 points=points or DEFAULT_POINTS)
     validate_eps_max(eps_max, opening)
-    if not (isinstance(points, int) and points >= 2):
-        raise InputError("points", points, "points >= 2")
-    return follow_quasistatic(opening, friction, eps_max, points=points)
+    return follow_quasistatic(opening, friction, eps_max, points=points or 61)
 
 
 def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,

@@ -51,8 +51,11 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
     if scenario.until == "eps_max":
         return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
                                 sliding=scenario.symmetric)
+    # ... and a run until extract has the pull-out's path beside its extraction
+    pulled = scenario.symmetric and scenario.until == "extract"
     return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),
-                            sliding=False, insertion_eps=params.loading.eps_max if scenario.symmetric else None)
+                            sliding=False, insertion_eps=params.loading.eps_max if scenario.symmetric else None,
+                            cavity_radius=scenario.cavity_radius if pulled else None)
 
 
 def analyse(params: RunParams, engine_run: EngineRun, theory: TheoryAtPoint | None = None) -> RunResult:

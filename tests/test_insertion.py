@@ -146,8 +146,14 @@ def test_the_snapped_shell_is_pulled_out_by_its_middle(tmp_path):
     pulled = record["insertion"]["extraction"]
     assert record["status"] == "snapped_in" and pulled["extracted"]
     assert pulled["peak_force"] > 0 and pulled["ratio"] == pytest.approx(
-        pulled["peak_force"] / record["insertion"]["peak_force"])
+        pulled["smoothed_peak_force"] / record["insertion"]["smoothed_peak_force"])
     assert row["extraction_peak_force"] == pulled["peak_force"] and row["snap_eps"] == record["insertion"]["snap_eps"]
+    # the pull-out's quasi-static path (benchmarks/extraction.py: the paper's strip 1.9-2.0 % above it here, the
+    # thin strip 0.4-1.1 %): the target is 5 %
+    path = record["theory"]["extraction"]
+    assert path["status"] == "released"
+    assert pulled["smoothed_peak_force"] == pytest.approx(path["smoothed_peak_force"], rel=0.05)
+    assert row["theory_extraction_ratio"] == pytest.approx(path["peak_force"] / record["theory"]["insertion"]["peak_force"])
     with open(tmp_path / "out" / "snapfit.csv", newline="") as handle:
         assert float(next(csv.DictReader(handle))["extraction_ratio"]) == pytest.approx(pulled["ratio"])
     for name in ("insertion.png", "extraction.csv", "extraction.columns.json"):

@@ -13,7 +13,8 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
 - ``snap_eps``: where the shell snapped in (None if it did not); ``snapped_in``, ``at_rest``;
 - ``energy``: the account (``engines.mujoco.energy``): work = elastic + kinetic + dissipated + unaccounted;
 - ``extraction``: the hook's pull-out: its peak force and where, its work, whether the shell came out,
-  and ``ratio``, the extraction's peak over the insertion's.
+  ``smoothed_peak_force`` and ``smoothed_peak_travel`` (F under a Hann window of ``EXTRACTION_SMOOTHING`` of the
+  hook's travel), and ``ratio``, the extraction's smoothed peak over the insertion's.
 """
 
 from __future__ import annotations
@@ -80,13 +81,38 @@ def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]
     return _number(force[k]), _number(x[k])
 
 
+#: The hook's travel (R) over which ``smoothed_peak_force`` of the extraction averages: the shell rings while
+#: the corners slide over it, with periods of 0.025–0.034 R of travel at the default speed (spectrum of the
+#: record at (0.35, 0.6), thin strip); a Hann window of 0.1 R spans three of them and leaves the quasi-static
+#: path's own peak 0.3–0.4 % lower (benchmarks/extraction.py prints both).
+EXTRACTION_SMOOTHING = 0.1
+
+
+def hann_smoothed(x: np.ndarray, force: np.ndarray, window: float) -> np.ndarray:
+    """F under a Hann window of full width ``window`` of x (equally spaced), NaN samples left out.  Its
+    side lobes (−31 dB) pass far less of a ringing shorter than the window than a moving mean's (−13 dB)."""
+    force = np.asarray(force, float)
+    if len(force) < 3:
+        return force.copy()
+    count = _samples(x, window) | 1
+    kernel = np.hanning(count + 2)[1:-1]
+    finite = np.isfinite(force)
+    total = np.convolve(np.where(finite, force, 0.0), kernel, mode="same")
+    weight = np.convolve(finite.astype(float), kernel, mode="same")
+    return np.divide(total, weight, out=np.full(force.shape, np.nan), where=weight > 0)
+
+
 def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
+    """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force."""
     peak, where = _peak(extraction.travel, extraction.force)
+    smooth_peak, smooth_where = _peak(extraction.travel,
+                                      hann_smoothed(extraction.travel, extraction.force, EXTRACTION_SMOOTHING))
     finite = np.isfinite(extraction.force)
     force, travel = extraction.force[finite], extraction.travel[finite]
     work = float(np.sum(0.5 * (force[1:] + force[:-1]) * np.diff(travel)))   # trapezoid (numpy >= 1.26 has no trapezoid)
-    ratio = peak / insertion_peak if peak is not None and insertion_peak else None
-    return {"peak_force": peak, "peak_travel": where, "work": work, "extracted": extraction.extracted,
+    ratio = smooth_peak / insertion_peak if smooth_peak is not None and insertion_peak else None
+    return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
+            "smoothed_peak_travel": smooth_where, "work": work, "extracted": extraction.extracted,
             "message": extraction.message, "ratio": ratio}
 
 
@@ -103,22 +129,31 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
               "units": {"force": "F_y R^2/B", "eps": "indenter displacement / R", "work": "B/R",
                         "travel": "hook displacement / R", "time": "sqrt(rho A R^4 / B)"}}
     if insertion.extraction is not None:
-        record["extraction"] = extraction_summary(insertion.extraction, peak)
+        record["extraction"] = extraction_summary(insertion.extraction, smooth_peak)
     return record
 
 
-#: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R).
-INSERTION_COLUMNS = ("insertion_peak_force", "insertion_peak_eps", "insertion_work", "snap_eps",
-                     "extraction_peak_force", "extraction_peak_travel", "extraction_work", "extracted",
-                     "extraction_ratio")
+#: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R), with the quasi-static paths'.
+INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "insertion_peak_eps", "insertion_work",
+                     "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
+                     "extraction_work", "extracted", "extraction_ratio", "theory_insertion_peak_force",
+                     "theory_extraction_peak_force", "theory_extraction_ratio")
 
 
 def insertion_columns(record: dict) -> dict:
     """``INSERTION_COLUMNS`` from a run's record (``RunResult.to_dict()``): None where it has no such part."""
     inserted = record.get("insertion") or {}
     pulled = inserted.get("extraction") or {}
-    return {"insertion_peak_force": inserted.get("peak_force"), "insertion_peak_eps": inserted.get("peak_eps"),
-            "insertion_work": inserted.get("work"), "snap_eps": inserted.get("snap_eps"),
-            "extraction_peak_force": pulled.get("peak_force"), "extraction_peak_travel": pulled.get("peak_travel"),
+    theory = record.get("theory") or {}
+    theory_in = (theory.get("insertion") or {}).get("peak_force")
+    theory_out = (theory.get("extraction") or {}).get("peak_force")
+    return {"insertion_peak_force": inserted.get("peak_force"),
+            "insertion_smoothed_peak_force": inserted.get("smoothed_peak_force"),
+            "insertion_peak_eps": inserted.get("peak_eps"), "insertion_work": inserted.get("work"),
+            "snap_eps": inserted.get("snap_eps"), "extraction_peak_force": pulled.get("peak_force"),
+            "extraction_smoothed_peak_force": pulled.get("smoothed_peak_force"),
+            "extraction_peak_travel": pulled.get("smoothed_peak_travel"),
             "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
-            "extraction_ratio": pulled.get("ratio")}
+            "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
+            "theory_extraction_peak_force": theory_out,
+            "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None}

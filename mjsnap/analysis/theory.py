@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -10,6 +11,7 @@ from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
 from ..theory.onset import find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
+from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
 
 #: Points of the quasi-static path stored with every run (Δε = eps_max / 60).
@@ -37,7 +39,8 @@ class TheoryAtPoint:
     (``MODE_OF_SLIP``): pinning if nothing slips, None where the path could not be followed.
     ``quasistatic`` is the quasi-static path with sliding contacts (``quasistatic_record``);
     ``quasistatic_mode`` the mode of its first event.  ``insertion`` (a run until the snap) is what that
-    path, followed to the plate, says of the insertion (``InsertionTheory.to_dict``).
+    path, followed to the plate, says of the insertion (``InsertionTheory.to_dict``); ``extraction`` (a run
+    until extract) the pull-out's quasi-static path (``ExtractionPath.summary``).
     """
 
     linear_mode: str
@@ -51,17 +54,22 @@ class TheoryAtPoint:
     quasistatic: dict | None = None
     path: ElasticaPath | None = field(default=None, repr=False, compare=False)
     insertion: dict | None = None
+    extraction: dict | None = None
 
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
-           insertion_eps: float | None = None) -> "TheoryAtPoint":
+           insertion_eps: float | None = None, cavity_radius: float | None = None) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
-        insertion."""
+        insertion; with ``cavity_radius`` too, the pull-out's path from that cavity."""
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
         if insertion_eps is not None:
             sliding_path = follow_quasistatic(opening, friction, insertion_eps, points=INSERTION_POINTS)
-            return cls.from_parts(linear, path, friction, sliding_path, insertion=True)
+            theory = cls.from_parts(linear, path, friction, sliding_path, insertion=True)
+            if cavity_radius is None:
+                return theory
+            pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
+            return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
         sliding_path = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
         return cls.from_parts(linear, path, friction, sliding_path)
 
@@ -101,3 +109,23 @@ class TheoryAtPoint:
     @classmethod
     def from_dict(cls, record: dict) -> "TheoryAtPoint":
         return cls(**record)
+
+
+#: The spacing (R of the hook's travel) at which the pull-out's path is resampled for its filtered peak: the
+#: simulated record's (0.0021 R at the default speed and record spacing).
+RESAMPLING = 0.002
+
+
+def _filtered_peak(path) -> dict:
+    """The path's force under the filter of the simulated extraction's smoothed peak (``EXTRACTION_SMOOTHING``):
+    where the path's peak is a cusp (the tip leaving the wall for the corner, at the vertex), the filter cuts
+    it as it cuts the record's, and this is the number the simulated smoothed peak compares with."""
+    import numpy as np
+
+    from .insertion import EXTRACTION_SMOOTHING, hann_smoothed
+
+    travel = np.arange(0.0, float(path.travel[-1]) + 0.5 * RESAMPLING, RESAMPLING)
+    force = hann_smoothed(travel, np.interp(travel, path.travel, path.force), EXTRACTION_SMOOTHING)
+    k = int(np.nanargmax(force))
+    return {"smoothed_peak_force": float(force[k]), "smoothed_peak_travel": float(travel[k])}
+

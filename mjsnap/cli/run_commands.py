@@ -72,8 +72,13 @@ def _print_run(record: dict, out: TextIO) -> None:
         pulled = inserted.get("extraction")
         if pulled is not None and pulled["peak_force"] is not None:
             ratio = f" ({pulled['ratio']:.3g}× the insertion's)" if pulled["ratio"] is not None else ""
-            out.write(f"  extraction: peak {pulled['peak_force']:.4g} B/R²{ratio} at {pulled['peak_travel']:.3g} R of "
+            out.write(f"  extraction: peak {pulled['smoothed_peak_force']:.4g} B/R² (smoothed; largest record "
+                      f"{pulled['peak_force']:.4g}){ratio} at {pulled['smoothed_peak_travel']:.3g} R of "
                       f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}\n")
+        theory_out = record["theory"].get("extraction")
+        if theory_out is not None:
+            out.write(f"  pull-out's quasi-static path: peak {theory_out['peak_force']:.4g} B/R² at "
+                      f"{theory_out['peak_travel']:.3g} R; {theory_out['status']} ({theory_out['message']})\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

@@ -95,9 +95,11 @@ def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import quasistatic
 
+    if args.until == "extract":
+        return _extraction(args, out)
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=a.eps_max(args),
-                       points=args.points)
+                       points=args.points or 61)
     from ..theory.quasistatic import insertion_theory
 
     op = path.opening
@@ -120,6 +122,36 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
               f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}; work {insertion.work:.4g} B/R "
               f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
               f"(unaccounted {insertion.unaccounted:+.2g})\n")
+    return 0
+
+
+def _extraction(args: argparse.Namespace, out: TextIO) -> int:
+    """``quasistatic --until extract``: the pull-out's path from the shell at rest in the cavity."""
+    from ..api import quasistatic
+
+    path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
+                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, points=args.points,
+                       until="extract", cavity_radius=1.0 if args.cavity_radius is None else args.cavity_radius)
+    op = path.opening
+    record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
+              "kinetic_ratio": path.friction.kinetic_ratio, "cavity_radius": path.cavity_radius,
+              "extraction": path.to_dict()}
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    peak, where = path.peak
+    out.write(f"pull-out's quasi-static path, Φ/π = {op.phi_over_pi:.4f}, Ψ/π = {op.psi_over_pi:.4f}, "
+              f"μ_e = {path.friction.mu_e:g}, cavity R_h = {path.cavity_radius:g} R: {path.status.value} "
+              f"({path.message})\n")
+    out.write(f"  {'travel':>7} {'F_y R²/B':>10} {'s_end':>8} {'normal':>8} {'ratio':>8}  contact\n")
+    step = max(1, len(path.states) // 12)
+    for s in path.states[1::step]:
+        out.write(f"  {s.travel:7.4f} {s.hook_force:10.4f} {s.length:8.4f} {s.normal:8.4f} {s.ratio:+8.4f}  "
+                  f"{s.end.name}\n")
+    for e in path.events:
+        out.write(f"  {e.kind} at a travel of {e.travel:.4f} R: {e.detail}\n")
+    out.write(f"  extraction: peak F = {peak:.4f} B/R² at a travel of {where:.4f} R; work {path.work:.4g} B/R "
+              f"(friction {path.dissipated:.4g}, unaccounted {path.unaccounted:+.2g})\n")
     return 0
 
 
@@ -212,7 +244,14 @@ def add_commands(commands) -> None:
     a.add_friction(quasistatic)
     a.add_kinetic(quasistatic)
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
-    quasistatic.add_argument("--points", type=a.integer, default=61, help="equally spaced eps values (default 61)")
+    quasistatic.add_argument("--points", type=a.integer, default=None,
+                             help="equally spaced eps values (default 61; with --until extract, hook travels "
+                                  "over 3 R, default 301)")
+    quasistatic.add_argument("--until", choices=("eps_max", "extract"), default="eps_max",
+                             help="eps_max (default): the insertion to --eps-max; extract: the pull-out from the "
+                                  "hole's cavity by a hook at the shell's middle")
+    quasistatic.add_argument("--cavity-radius", type=a.number, metavar="RH",
+                             help="with --until extract: the cavity's radius over R (default 1)")
     a.add_output(quasistatic)
     quasistatic.set_defaults(handler=cmd_quasistatic)
 

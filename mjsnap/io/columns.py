@@ -74,11 +74,18 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "insertion_peak_eps": ("1", "ε = Δy/R where the insertion force peaked"),
     "insertion_work": ("B/R", "the indenter's work on the shell over the whole push (and its withdrawal)"),
     "snap_eps": ("1", "ε = Δy/R at which the shell snapped in (empty: it did not)"),
+    "insertion_smoothed_peak_force": ("B/R²", "the insertion force's peak, averaged over 0.02 in ε (its ringing "
+                                      "out)"),
     "extraction_peak_force": ("B/R²", "the largest pull on the hook on the way out"),
-    "extraction_peak_travel": ("R", "the hook's travel where the pull peaked"),
+    "extraction_smoothed_peak_force": ("B/R²", "the pull's peak under a Hann window of 0.1 R of the hook's travel "
+                                       "(its ringing out)"),
+    "extraction_peak_travel": ("R", "the hook's travel where the smoothed pull peaked"),
+    "theory_insertion_peak_force": ("B/R²", "the quasi-static path's insertion peak (theory.insertion)"),
+    "theory_extraction_peak_force": ("B/R²", "the pull-out's quasi-static path's peak (theory.extraction)"),
+    "theory_extraction_ratio": ("1", "the two paths' extraction peak over their insertion peak"),
     "extraction_work": ("B/R", "the hook's work on the shell over the pull-out"),
     "extracted": ("1", "1 where the whole shell came out of the hole, 0 where the hole held it"),
-    "extraction_ratio": ("1", "the extraction's peak force over the insertion's"),
+    "extraction_ratio": ("1", "the extraction's smoothed peak force over the insertion's"),
     "hook_travel": ("R", "how far the hook at the shell's middle has risen since it took hold"),
     "hook_force": ("B/R²", "the hook's pull on the shell, up: the load cell's mean over the record interval"),
 }

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed
+
 
 def insertion_figure(result) -> Figure:
     """One run until the snap: F(ε) on the way in, the snap marked, and (if it was pulled out) F(travel) on the
@@ -31,11 +33,17 @@ def insertion_figure(result) -> Figure:
     if extraction is not None:
         out = record["extraction"]
         ax = axes[1]
-        ax.plot(extraction.travel, extraction.force, color="C2", linewidth=1.2, label="pull on the hook")
-        if out["peak_force"] is not None:
+        ax.plot(extraction.travel, extraction.force, color="C2", linewidth=0.6, alpha=0.45, label="pull on the hook")
+        if out["smoothed_peak_force"] is not None:
+            ax.plot(extraction.travel, hann_smoothed(extraction.travel, extraction.force, EXTRACTION_SMOOTHING),
+                    color="C2", linewidth=1.4, label=f"smoothed (Hann, {EXTRACTION_SMOOTHING:g} R)")
             ratio = f", {out['ratio']:.3g}× the insertion's" if out["ratio"] is not None else ""
-            ax.plot([out["peak_travel"]], [out["peak_force"]], "^", color="C2", markersize=7,
-                    label=rf"peak {out['peak_force']:.3g} $B/R^2${ratio}")
+            ax.plot([out["smoothed_peak_travel"]], [out["smoothed_peak_force"]], "^", color="C2", markersize=7,
+                    label=rf"peak {out['smoothed_peak_force']:.3g} $B/R^2${ratio}")
+        path = (result.theory.extraction if result.theory is not None else None) or {}
+        if "travel" in path:
+            ax.plot(path["travel"], path["hook_force"], color="k", linestyle="--", linewidth=1.0,
+                    label=rf"quasi-static path (peak {path['peak_force']:.3g})")
         ax.axhline(0.0, color="0.6", linewidth=0.6)
         ax.set_xlabel(r"hook travel / $R$")
         ax.set_ylabel(r"$F_y R^2 / B$ (up, on the shell)")
@@ -48,16 +56,21 @@ def insertion_figure(result) -> Figure:
 
 
 def extraction_ratio_figure(rows) -> Figure:
-    """``rows``: (Ψ/π, μ_e, ratio, extracted) per run: the extraction's peak over the insertion's against μ_e,
-    one line per Ψ; runs whose shell was held by the hole are hollow (their ratio is a lower bound)."""
+    """``rows``: (Ψ/π, μ_e, ratio, extracted, the quasi-static paths' ratio) per run: the extraction's peak over
+    the insertion's against μ_e, one line per Ψ, the paths' ratio dashed beside it; runs whose shell was held by
+    the hole are hollow (their ratio is a lower bound)."""
     fig = Figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.add_subplot()
     for k, psi in enumerate(sorted({r[0] for r in rows})):
-        points = sorted((mu, ratio, out) for p, mu, ratio, out in rows if p == psi and ratio is not None)
+        points = sorted((mu, ratio, out) for p, mu, ratio, out, _ in rows if p == psi and ratio is not None)
+        paths = sorted((mu, theory) for p, mu, _, _, theory in rows if p == psi and theory is not None)
+        if paths:
+            ax.plot(*zip(*paths), color=f"C{k}", linewidth=1.0, linestyle="--", marker="x", markersize=5,
+                    label=rf"$\Psi/\pi$ = {psi:g}, quasi-static paths")
         if not points:
             continue
         mu, ratio, out = (np.array(v) for v in zip(*points))
-        ax.plot(mu, ratio, color=f"C{k}", linewidth=1.0, label=rf"$\Psi/\pi$ = {psi:g}")
+        ax.plot(mu, ratio, color=f"C{k}", linewidth=1.0, label=rf"$\Psi/\pi$ = {psi:g}, simulated")
         ax.scatter(mu, ratio, color=[f"C{k}" if o else "white" for o in out], edgecolors=f"C{k}", zorder=3, s=36)
     ax.axhline(1.0, color="0.5", linestyle="--", linewidth=0.8, label="out as hard as in")
     ax.scatter([], [], color="white", edgecolors="k", label="held by the hole (ratio at least this)")

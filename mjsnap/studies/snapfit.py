@@ -45,5 +45,6 @@ def snapfit_row(params: RunParams) -> dict:
 
 
 def ratio_points(rows) -> list[tuple]:
-    """(Ψ/π, μ_e, ratio, pulled out) for the extraction-ratio figure."""
-    return [(r["psi"], r["mu_e"], r["extraction_ratio"], bool(r["extracted"])) for r in rows]
+    """(Ψ/π, μ_e, ratio, pulled out, the paths' ratio) for the extraction-ratio figure."""
+    return [(r["psi"], r["mu_e"], r["extraction_ratio"], bool(r["extracted"]), r.get("theory_extraction_ratio"))
+            for r in rows]

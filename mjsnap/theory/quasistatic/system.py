@@ -27,10 +27,9 @@ import numpy as np
 
 from ...scenario import Opening
 from ..chebyshev import _reference
+from .newton import newton
 
-NEWTON_TOLERANCE = 1e-11
 NEWTON_MAX_ITERATIONS = 30
-RESIDUAL_TOLERANCE = 1e-8
 
 
 @dataclass(frozen=True)
@@ -191,21 +190,7 @@ class HalfShell:
 
     def solve(self, z0: np.ndarray, *args) -> tuple[np.ndarray, float, bool]:
         """Newton's method from ``z0``; returns (z, max |residual|, converged)."""
-        z = z0.copy()
-        for _ in range(NEWTON_MAX_ITERATIONS):
-            res, jac = self.jacobian(z, *args)
-            try:
-                step = np.linalg.solve(jac, -res)
-            except np.linalg.LinAlgError:
-                return z, float(np.abs(res).max()), False
-            z = z + step
-            if not np.all(np.isfinite(z)) or not 0.0 < z[2 * self.n1 + 3] < self.opening.phi:
-                return z, np.inf, False
-            if np.abs(step).max() < NEWTON_TOLERANCE * (1.0 + np.abs(z).max()):
-                residual = float(np.abs(self.residual(z, *args)).max())
-                return z, residual, residual < RESIDUAL_TOLERANCE
-        residual = float(np.abs(self.residual(z, *args)).max())
-        return z, residual, False
+        return newton(self, z0, args, lambda z: 0.0 < z[2 * self.n1 + 3] < self.opening.phi, NEWTON_MAX_ITERATIONS)
 
     # ------------------------------------------------------------------ what a solution says
 

@@ -1,0 +1,86 @@
+"""The simulated pull-out against its quasi-static theory (issue 24, part 3).
+
+    python benchmarks/extraction.py [--quick] [--thin] [--variants]
+
+For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
+pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
+(``theory.extraction``):
+- the extraction's ``smoothed_peak_force`` (F under a Hann window of 0.1 R of the hook's travel: the shell's
+  ringing filtered out) over the path's peak, and over the path's own force under the same filter (target:
+  within 5 %).  Where the tip leaves the wall for the corner the path's force has a cusp; where that cusp is
+  the path's peak ((0.3, 0.6), (0.35, 0.55)) only the filtered path is a like-for-like comparison;
+- how far dt/2, speed/2 and 2N move the smoothed peak (``--variants``; target: ≤ 3 %);
+- the path's release travel (where the corners let go) and how the simulated run ended.
+``--thin`` runs the thin strip (t/R = 0.0026), the theory's limit; the default is the paper's strip (t/R = 0.026).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Material, Opening
+
+POINTS = ((0.35, 0.6, 0.2), (0.35, 0.6, 0.1), (0.35, 0.6, 0.4), (0.3, 0.6, 0.2), (0.35, 0.55, 0.2))
+THIN = Material(thickness=5e-5)
+
+
+def params_at(psi, phi, mu_e, kinetic, material, numerics=Numerics(), speed=None) -> RunParams:
+    params = RunParams.of(Opening.from_over_pi(phi, psi), material=material, friction=Friction(0.2, mu_e, kinetic),
+                          until="extract", cavity_radius=1.0, numerics=numerics).to_plate()
+    return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
+
+
+def variants(psi, phi, mu_e, kinetic, material) -> dict[str, RunParams]:
+    shipped = Numerics()
+    base = params_at(psi, phi, mu_e, kinetic, material)
+    return {"shipped": base,
+            "dt/2": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, timestep=shipped.timestep / 2)),
+            "speed/2": params_at(psi, phi, mu_e, kinetic, material, speed=0.5 * base.loading.speed),
+            "2N": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, segments=2 * shipped.segments))}
+
+
+def report(psi, phi, mu_e, kinetic, material, names) -> None:
+    label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
+    base = None
+    for name, params in variants(psi, phi, mu_e, kinetic, material).items():
+        if name not in names:
+            continue
+        result = run(params)
+        theory = result.theory.extraction
+        pulled = (result.to_dict().get("insertion") or {}).get("extraction")
+        if pulled is None or pulled["smoothed_peak_force"] is None:
+            print(f"  {label:<32} {name:<8} no extraction: {result.status.value} ({result.message})", flush=True)
+            continue
+        smooth = pulled["smoothed_peak_force"]
+        base = smooth if name == "shipped" else base
+        moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
+        print(f"  {label:<32} {name:<8} smoothed {smooth:.4f} at {pulled['smoothed_peak_travel']:.3f} R / path "
+              f"{theory['peak_force']:.4f} at {theory['peak_travel']:.3f} R = {smooth / theory['peak_force']:.3f}, "
+              f"/ filtered path {theory['smoothed_peak_force']:.4f} at {theory['smoothed_peak_travel']:.3f} R = "
+              f"{smooth / theory['smoothed_peak_force']:.3f}  moved {moved}  path {theory['status']} at "
+              f"{theory['release_travel'] or float('nan'):.3f} R; run: {'pulled out' if pulled['extracted'] else 'held'}",
+              flush=True)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
+    parser.add_argument("--thin", action="store_true", help="the thin strip (t/R = 0.0026) instead of the paper's")
+    parser.add_argument("--variants", action="store_true", help="dt/2, speed/2 and 2N too")
+    args = parser.parse_args()
+    points = POINTS[:1] if args.quick else POINTS
+    names = ("shipped", "dt/2", "speed/2", "2N") if args.variants else ("shipped",)
+    material = THIN if args.thin else Material()
+    print(f"extraction ({'thin strip' if args.thin else 'paper strip'}): simulated against the pull-out's "
+          "quasi-static path (targets: smoothed peak within 5 %, moved <= 3 %)")
+    for psi, phi, mu_e in points:
+        for kinetic in ((None,) if args.quick else (None, 0.8)):
+            report(psi, phi, mu_e, kinetic, material, names)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,133 @@
+"""What the pull-out's quasi-static path says (``extraction.follow_extraction``): its states, events, and
+the peak, work and energy account read off them.  Units: forces B/R² (the hook's, both halves, up on the
+shell), lengths R, energies B/R (both halves)."""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...scenario import Friction, Opening
+from .extraction_system import EndContact, Reach
+
+
+class ExtractionStatus(enum.StrEnum):
+    RELEASED = "released"           # the corners let go: the shell comes out
+    SNAPPED = "snapped"             # a limit point: the shell jumps
+    HELD = "held"                   # still held at the travel limit
+    NOT_MODELLED = "not_modelled"   # a state the model leaves out (see the message)
+
+
+@dataclass(frozen=True)
+class ExtractionState:
+    """One equilibrium: the hook's ``travel`` above the rest height and its pull ``hook_force`` (both halves), the
+    end contact and its normal force and ratio (tangential over normal, the contact's own frame)."""
+
+    travel: float
+    y0: float
+    z: np.ndarray
+    hook_force: float
+    end: EndContact
+    length: float         # L: the loaded part's length (the corner's material point s_c at the corner)
+    wall_angle: float     # the tip's α about the wall's centre (meaningful on the wall)
+    normal: float
+    ratio: float
+    energy: float         # bending energy, both halves (B/R)
+    residual: float
+
+
+@dataclass(frozen=True)
+class ExtractionEvent:
+    travel: float
+    kind: str             # "touch", "slip", "stick", "vertex", "onto the shell", "release", "snap"
+    detail: str
+
+    def to_dict(self) -> dict:
+        return {"travel": self.travel, "kind": self.kind, "detail": self.detail}
+
+
+@dataclass(frozen=True)
+class ExtractionPath:
+    """Equilibria from the shell at rest to its release (or where the path stopped), and the events."""
+
+    opening: Opening
+    friction: Friction
+    cavity_radius: float
+    states: tuple[ExtractionState, ...]
+    events: tuple[ExtractionEvent, ...]
+    status: ExtractionStatus
+    message: str
+    release_travel: float | None
+
+    @property
+    def travel(self) -> np.ndarray:
+        return np.array([s.travel for s in self.states])
+
+    @property
+    def force(self) -> np.ndarray:
+        return np.array([s.hook_force for s in self.states])
+
+    @property
+    def peak(self) -> tuple[float, float]:
+        """The largest pull and the travel where it is."""
+        k = int(np.argmax(self.force))
+        return float(self.force[k]), float(self.travel[k])
+
+    @property
+    def work(self) -> float:
+        """∫ H dy₀ along the path (B/R)."""
+        force, travel = self.force, self.travel
+        return float(np.sum(0.5 * (force[1:] + force[:-1]) * np.diff(travel)))
+
+    @property
+    def dissipated(self) -> float:
+        """Friction's work, both halves: μ_k N times the slide (ρ |Δα| on the wall, |Δs_c| at the corner)."""
+        mu = self.friction.mu_e * (self.friction.kinetic_ratio or 1.0)
+        total = 0.0
+        for before, after in zip(self.states[:-1], self.states[1:]):
+            # a step slides on the wall or over the corner if it begins or ends sliding there (a step that ends on
+            # the vertex slid up the wall to it; one that leaves the vertex slid over the corner from it)
+            sliding = {s.end.reach for s in (before, after) if s.end.sign != 0}
+            slide = 0.0
+            if Reach.WALL in sliding:
+                slide += self.cavity_radius * abs(after.wall_angle - before.wall_angle)
+            if Reach.CORNER in sliding:
+                slide += abs(after.length - before.length)
+            total += mu * 0.5 * (before.normal + after.normal) * slide
+        return 2.0 * total
+
+    @property
+    def unaccounted(self) -> float:
+        """The hook's work less the bending energy gained and friction's work: zero on an equilibrium path
+        up to its discretisation."""
+        return self.work - (self.states[-1].energy - self.states[0].energy) - self.dissipated
+
+    def summary(self, *, curve: bool = False) -> dict:
+        """Its peak, how it ended, its energy and events; with ``curve``, the hook's travel and force too."""
+        peak_force, peak_travel = self.peak
+        arrays = {"travel": self.travel.tolist(), "hook_force": self.force.tolist()} if curve else {}
+        return arrays | {"peak_force": peak_force, "peak_travel": peak_travel, "status": self.status.value,
+                "message": self.message, "release_travel": self.release_travel, "work": self.work,
+                "dissipated": self.dissipated, "unaccounted": self.unaccounted,
+                "events": [e.to_dict() for e in self.events],
+                "units": {"force": "F_y R^2/B, up on the shell", "travel": "R, the hook above the shell's rest",
+                          "work": "B/R"}}
+
+    def to_dict(self) -> dict:
+        s = self.states
+        return self.summary() | {
+            "travel": [x.travel for x in s], "hook_force": [x.hook_force for x in s],
+            "contact": [x.end.name for x in s], "s_end": [x.length for x in s], "normal": [x.normal for x in s],
+            "ratio": [x.ratio for x in s], "energy": [x.energy for x in s], "residual": [x.residual for x in s]}
+
+    def __repr__(self) -> str:
+        peak_force, peak_travel = self.peak
+        return (f"ExtractionPath(phi={self.opening.phi / math.pi:.4g}π, psi={self.opening.psi / math.pi:.4g}π, "
+                f"mu_e={self.friction.mu_e:g}, status={self.status.value!r}, peak {peak_force:.4g} B/R² at travel "
+                f"{peak_travel:.4g} R, {len(self.states)} states, {len(self.events)} events)")
+
+
+__all__ = ["ExtractionEvent", "ExtractionPath", "ExtractionState", "ExtractionStatus"]
