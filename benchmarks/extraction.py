@@ -58,6 +58,11 @@ def report(psi, phi, mu_e, kinetic, material, names) -> None:
         smooth = pulled["smoothed_peak_force"]
         base = smooth if name == "shipped" else base
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
+        # the simulated shell rests wedged on the wall, higher than the path's (on the wall's bottom): by height
+        offset = pulled["rest_height"] - theory["rest_height"]
+        print(f"  {label:<32} {name:<8} rest {offset:+.4f} R above the path's; peak at height "
+              f"{pulled['rest_height'] + pulled['smoothed_peak_travel']:+.3f} / filtered path "
+              f"{theory['rest_height'] + theory['smoothed_peak_travel']:+.3f} R", flush=True)
         print(f"  {label:<32} {name:<8} smoothed {smooth:.4f} at {pulled['smoothed_peak_travel']:.3f} R / path "
               f"{theory['peak_force']:.4f} at {theory['peak_travel']:.3f} R = {smooth / theory['peak_force']:.3f}, "
               f"/ filtered path {theory['smoothed_peak_force']:.4f} at {theory['smoothed_peak_travel']:.3f} R = "

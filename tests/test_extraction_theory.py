@@ -15,7 +15,8 @@ from scipy.integrate import solve_bvp
 
 from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.chebyshev import _reference
-from mjsnap.theory.quasistatic.extraction import ExtractionStatus, Reach, follow_extraction
+from mjsnap.theory.quasistatic.extraction import ExtractionStatus, follow_extraction
+from mjsnap.theory.quasistatic.extraction_system import Cavity, EndContact, HangingHalf, Reach
 
 OPENING = Opening(0.6 * math.pi, 0.35 * math.pi)
 
@@ -44,8 +45,10 @@ def test_the_corners_let_go_where_the_natural_shell_passes_them(mu_e, cavity_rad
 def test_the_energy_balance_closes_and_converges_with_the_step():
     """The hook's work = the bending energy gained + friction's work (μ_k N × slide on the wall and over the corner):
     the remainder is the path's discretisation, and falls as the steps shrink."""
-    for mu_e, kinetic in ((0.2, None), (0.2, 0.8), (0.4, None)):
-        coarse, fine = _path(mu_e, kinetic, 301), _path(mu_e, kinetic, 1201)
+    shorter = Opening(0.55 * math.pi, OPENING.psi)   # its tip snaps over the corner: the jump's loss is booked
+    for mu_e, kinetic, opening in ((0.2, None, OPENING), (0.2, 0.8, OPENING), (0.4, None, OPENING),
+                                   (0.2, None, shorter)):
+        coarse, fine = _path(mu_e, kinetic, 301, opening), _path(mu_e, kinetic, 1201, opening)
         assert abs(coarse.unaccounted) <= 2e-3 * coarse.work
         assert abs(fine.unaccounted) < abs(coarse.unaccounted)
         assert fine.peak[0] == pytest.approx(coarse.peak[0], rel=1e-3)
@@ -115,6 +118,27 @@ def test_the_corner_sliding_over_the_shell_matches_solve_bvp():
         assert solution.success
         assert -2.0 * solution.p[1] == pytest.approx(state.hook_force, rel=1e-6, abs=1e-9)
         assert solution.p[2] == pytest.approx(state.length, abs=1e-7)
+
+
+def test_the_tip_snaps_over_the_corner_where_the_corner_branch_began_lower():
+    """At Φ̃ = 0.55 the tip reaches the corner at a travel of 0.259 R, pulling 0.189; the corner's branch on the
+    shell (the corner off the tip) exists from a lower travel, so the shell jumps onto it at that height: the
+    same hook height, the corner 3e-3 R off the tip, the pull 0.103, and the jump gives up bending energy."""
+    path = _path(0.2, opening=Opening(0.55 * math.pi, OPENING.psi), points=1201)
+    snap = next(e for e in path.events if e.kind == "snap")
+    k = next(i for i, s in enumerate(path.states) if s.end.reach is Reach.VERTEX)
+    vertex, onto = path.states[k], path.states[k + 1]
+    assert snap.travel == vertex.travel == onto.travel
+    assert onto.end.reach is Reach.CORNER and 1e-3 < vertex.length - onto.length < 1e-2
+    assert onto.hook_force < 0.6 * vertex.hook_force and path.snap_loss > 0
+    assert path.peak == (vertex.hook_force, vertex.travel)
+    # continued back below the vertex's height, the corner's branch is still there, the corner still off the tip
+    opening = Opening(0.55 * math.pi, OPENING.psi)
+    system = HangingHalf(opening, Cavity.of(opening, 1.0))
+    z = onto.z
+    for y0 in np.linspace(onto.y0, onto.y0 - 2e-3, 5)[1:]:
+        z, _, ok = system.solve(z, float(y0), EndContact(Reach.CORNER, -1), 0.2)
+        assert ok and z[-2] < opening.phi
 
 
 def test_the_holes_friction_raises_the_pull():

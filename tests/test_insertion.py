@@ -159,6 +159,9 @@ def test_the_snapped_shell_is_pulled_out_by_its_middle(tmp_path):
     for name in ("insertion.png", "extraction.csv", "extraction.columns.json"):
         assert (tmp_path / "run" / name).stat().st_size > 0
     assert (tmp_path / "out" / "extraction_ratio.png").stat().st_size > 10_000
+    assert (tmp_path / "out" / "insertion_psi0.35_mue0.2.png").stat().st_size > 10_000
+    report = (tmp_path / "out" / "report.md").read_text()
+    assert "(insertion_psi0.35_mue0.2.png)" in report and f"{row['theory_extraction_ratio']:.3g}" in report
 
 
 def test_scene_draws_the_cavity_as_a_plate_with_a_round_hole():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 from typing import TextIO
 
@@ -19,7 +20,7 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     from ..plots import extraction_ratio_figure
     from ..scenario import Opening
     from ..scenario.angles import parse_angle_over_pi
-    from ..studies.snapfit import COLUMNS, SnapFitPlan, ratio_points, snapfit_row
+    from ..studies.snapfit import COLUMNS, SnapFitPlan, figure_name, ratio_points, report_text, snapfit_row
 
     if args.jobs < 1:
         raise InputError("jobs", args.jobs, "jobs >= 1")
@@ -34,7 +35,7 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     executor = make_executor("local", jobs=min(args.jobs, len(points)))
     rows = []
     try:
-        for row in executor.results(snapfit_row, points):
+        for row in executor.results(functools.partial(snapfit_row, figures=folder, suffix=args.format), points):
             rows.append(row)
             update(1)
     finally:
@@ -46,6 +47,10 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
                write_text(folder / "snapfit.csv", csv_text(table, cell_text)),
                *write_dictionary(folder / "snapfit.csv", COLUMNS, title="insertion and extraction, point by point"),
                save_figure(folder / f"extraction_ratio.{args.format}", extraction_ratio_figure(ratio_points(rows)))]
+    by_point = {(p.opening.psi_over_pi, p.friction.mu_e): figure_name(p, args.format) for p in points}
+    figures = [by_point[(r["psi"], r["mu_e"])] for r in rows]
+    written += [folder / name for name in figures if (folder / name).exists()]
+    written.append(write_text(folder / "report.md", report_text(rows, figures, f"extraction_ratio.{args.format}")))
     if args.json:
         a.print_json({"written": [str(p) for p in written], "points": rows}, out)
         return 0
@@ -60,8 +65,9 @@ def add_commands(commands) -> None:
     parser = commands.add_parser(
         "snapfit", help="insertion to snap-in and extraction over the hole's Ψ and μ_e",
         description=("Push the shell until it snaps into the hole's cavity, let it come to rest, pull it out by a "
-                     "hook at its middle, at every (Ψ, μ_e); write snapfit.csv and extraction_ratio.png (the "
-                     "extraction's peak force over the insertion's). About 20 s a point on one core."))
+                     "hook at its middle, at every (Ψ, μ_e); write snapfit.csv, extraction_ratio.png (the "
+                     "extraction's peak force over the insertion's, simulated and from the quasi-static paths), "
+                     "each point's curves beside its paths, and report.md. About 25 s a point on one core."))
     parser.add_argument("--phi", required=True, metavar="ANGLE", help="shell half opening angle Φ/π, e.g. 0.6")
     parser.add_argument("--psi", default="0.3,0.35", metavar="SPEC", help="hole angles Ψ/π (default 0.3,0.35)")
     parser.add_argument("--mu-i", type=a.number, default=0.2, metavar="MU", help="indenter friction (default 0.2)")

@@ -19,6 +19,10 @@ def insertion_figure(result) -> Figure:
     curve = result.curve
     ax = axes[0]
     ax.plot(curve.eps, curve.force, color="C0", linewidth=1.2, label="insertion force")
+    path_in = (result.theory.quasistatic if result.theory is not None else None) or {}
+    if "eps" in path_in and result.theory.insertion is not None:
+        ax.plot(path_in["eps"], path_in["force"], color="k", linestyle="--", linewidth=1.0,
+                label=rf"quasi-static path (peak {result.theory.insertion['peak_force']:.3g})")
     if record["peak_force"] is not None:
         ax.plot([record["peak_eps"]], [record["peak_force"]], "v", color="C0", markersize=7,
                 label=rf"peak {record['peak_force']:.3g} $B/R^2$ at $\varepsilon$ = {record['peak_eps']:.3g}")

@@ -5,6 +5,7 @@ insertion force.  Each point is one run until extract (``Scenario.until``); they
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 from ..analysis.insertion import INSERTION_COLUMNS
 from ..params import RunParams
@@ -33,15 +34,53 @@ class SnapFitPlan:
         return tuple(runs)
 
 
-def snapfit_row(params: RunParams) -> dict:
-    """Run one point until extract and return its row (top level: it runs in a worker process)."""
+def figure_name(params: RunParams, suffix: str = "png") -> str:
+    """The point's insertion-and-extraction figure in the study's folder."""
+    return f"insertion_psi{params.opening.psi_over_pi:g}_mue{params.friction.mu_e:g}.{suffix}"
+
+
+def snapfit_row(params: RunParams, figures: Path | None = None, suffix: str = "png") -> dict:
+    """Run one point until extract and return its row (top level: it runs in a worker process); with ``figures``
+    (a folder), draw its insertion and extraction there, beside the quasi-static paths (``figure_name``)."""
     from ..analysis.insertion import insertion_columns
     from ..pipeline import run
 
-    record = run(params).to_dict()
+    result = run(params)
+    record = result.to_dict()
     op, fr = params.opening, params.friction
-    return {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e, "status": record["status"],
-            **insertion_columns(record), "message": record["message"]}
+    row = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e, "status": record["status"],
+           **insertion_columns(record), "message": record["message"]}
+    if figures is not None and result.insertion is not None:
+        from ..io.files import save_figure
+        from ..plots import insertion_figure
+
+        save_figure(Path(figures) / figure_name(params, suffix), insertion_figure(result))
+    return row
+
+
+def _cell(value, digits: int = 3) -> str:
+    return "–" if value is None else f"{value:.{digits}g}"
+
+
+def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
+    """The study's report (markdown): the table of simulated and quasi-static peaks and ratios, the ratio map
+    and each point's curves."""
+    lines = ["# Snap-fit: insertion and extraction, simulated and quasi-static", "",
+             f"Φ/π = {rows[0]['phi']:g}, μ_i = {rows[0]['mu_i']:g}. Forces in B/R² (smoothed: the insertion's over "
+             "0.02 in ε, the extraction's under a Hann window of 0.1 R of the hook's travel); the paths are the "
+             "quasi-static insertion to the plate and the pull-out from the cavity (`theory.insertion`, "
+             "`theory.extraction`).", "",
+             "| Ψ/π | μ_e | status | insertion sim / path | extraction sim / path | ratio sim / paths |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        lines.append(f"| {r['psi']:g} | {r['mu_e']:g} | {r['status']} | {_cell(r['insertion_smoothed_peak_force'])} / "
+                     f"{_cell(r['theory_insertion_peak_force'])} | {_cell(r['extraction_smoothed_peak_force'])} / "
+                     f"{_cell(r['theory_extraction_peak_force'])} | {_cell(r['extraction_ratio'])} / "
+                     f"{_cell(r['theory_extraction_ratio'])} |")
+    lines += ["", f"![the extraction's peak over the insertion's]({ratio_figure})", ""]
+    for r, name in zip(rows, figures):
+        lines += [f"## Ψ/π = {r['psi']:g}, μ_e = {r['mu_e']:g}", "", r["message"], "", f"![insertion and extraction]({name})", ""]
+    return "\n".join(lines)
 
 
 def ratio_points(rows) -> list[tuple]:

@@ -48,6 +48,9 @@ EVENT_TRAVEL_TOLERANCE = 2e-5
 MAX_HALVINGS = 8
 #: The largest change of a tangent angle (rad) from one state to the next that is still the same branch.
 MAX_TURN = 0.5
+#: A corner that passes onto the shell farther than this (R of arc) from the tip at the hook height where the tip
+#: reached it has jumped there (``_Path.leave_vertex``).
+JUMP_LENGTH = 1e-4
 #: The hook's longest travel (R), as the simulator's ``EXTRACT_LIMIT``.
 TRAVEL_LIMIT = 3.0
 #: Equal steps of the hook's travel over ``TRAVEL_LIMIT`` (Δ = 0.01 R: the peak to 1e-4 and the energy balance
@@ -182,6 +185,9 @@ class _Path:
                 return (ExtractionStatus.SNAPPED, f"no quasi-static equilibrium beyond a travel of {before.travel:.4g} R "
                                                   "(a limit point: the shell snaps; the path stops here)")
             self.states.append(after)
+            if after.end.reach is Reach.VERTEX:
+                self.leave_vertex(after)
+                after = self.states[-1]
             # a contact just made carries nothing yet; one that carried load and no longer pushes has let go
             let_go = after.normal < 0.0 or (after.normal == 0.0 and before.normal > 0.0)
             if after.end.reach is not Reach.FREE and let_go:
@@ -193,6 +199,23 @@ class _Path:
                 return (ExtractionStatus.NOT_MODELLED, f"the tip leaves the {after.end.reach.value} at a travel of "
                                                        f"{self.release_travel:.4g} R, which the model does not follow")
         return None
+
+    def leave_vertex(self, vertex: ExtractionState) -> None:
+        """A tip that reaches the corner with its force already past the shell's cone leaves it at once: the
+        corner's state on the shell at the same hook height follows.  Where that state's contact point is
+        off the tip, the corner branch began below this height, and the shell jumps to it (a snap: the tip
+        slips over the corner, the shape barely moves and the pull drops)."""
+        new, kind, detail = self.follower.changes(vertex, vertex)
+        if new is None or new.reach is not Reach.CORNER:
+            return
+        onto = self.follower.solve(vertex.y0, vertex.z.copy(), new)
+        if onto is None:
+            return
+        jump = vertex.length - onto.length > JUMP_LENGTH
+        self.events.append(ExtractionEvent(vertex.travel, "snap" if jump else kind,
+                                           f"the tip slips over the corner: the pull drops from "
+                                           f"{vertex.hook_force:.4g} to {onto.hook_force:.4g}" if jump else detail))
+        self.states.append(onto)
 
     def consistent(self, y0: float) -> ExtractionState | None:
         before, end = self.states[-1], self.states[-1].end

@@ -88,6 +88,8 @@ class ExtractionPath:
         mu = self.friction.mu_e * (self.friction.kinetic_ratio or 1.0)
         total = 0.0
         for before, after in zip(self.states[:-1], self.states[1:]):
+            if after.y0 == before.y0:
+                continue   # a jump (``snap_loss``)
             # a step slides on the wall or over the corner if it begins or ends sliding there (a step that ends on
             # the vertex slid up the wall to it; one that leaves the vertex slid over the corner from it)
             sliding = {s.end.reach for s in (before, after) if s.end.sign != 0}
@@ -100,20 +102,30 @@ class ExtractionPath:
         return 2.0 * total
 
     @property
+    def snap_loss(self) -> float:
+        """The bending energy the shell gives up in its jumps (a snap at one hook height: the hook does no work
+        there), both halves: what friction and the motion take during the jump, which no equilibrium path
+        follows."""
+        return float(sum(before.energy - after.energy for before, after in zip(self.states[:-1], self.states[1:])
+                         if after.y0 == before.y0))
+
+    @property
     def unaccounted(self) -> float:
-        """The hook's work less the bending energy gained and friction's work: zero on an equilibrium path
-        up to its discretisation."""
-        return self.work - (self.states[-1].energy - self.states[0].energy) - self.dissipated
+        """The hook's work less the bending energy gained, friction's work along the path and the jumps' loss:
+        zero on an equilibrium path up to its discretisation."""
+        return self.work - (self.states[-1].energy - self.states[0].energy) - self.dissipated - self.snap_loss
 
     def summary(self, *, curve: bool = False) -> dict:
         """Its peak, how it ended, its energy and events; with ``curve``, the hook's travel and force too."""
         peak_force, peak_travel = self.peak
         arrays = {"travel": self.travel.tolist(), "hook_force": self.force.tolist()} if curve else {}
-        return arrays | {"peak_force": peak_force, "peak_travel": peak_travel, "status": self.status.value,
+        return arrays | {"peak_force": peak_force, "peak_travel": peak_travel, "rest_height": self.states[0].y0,
+                         "status": self.status.value,
                 "message": self.message, "release_travel": self.release_travel, "work": self.work,
-                "dissipated": self.dissipated, "unaccounted": self.unaccounted,
+                "dissipated": self.dissipated, "snap_loss": self.snap_loss, "unaccounted": self.unaccounted,
                 "events": [e.to_dict() for e in self.events],
                 "units": {"force": "F_y R^2/B, up on the shell", "travel": "R, the hook above the shell's rest",
+                          "rest_height": "R, the middle below the corners where the hook takes hold",
                           "work": "B/R"}}
 
     def to_dict(self) -> dict:
