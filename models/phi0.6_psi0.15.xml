@@ -33,10 +33,10 @@
     <geom name="pin_right" type="capsule" size="0.005"
           fromto="0.462209118858 -0.016129948223 -0.3 0.462209118858 -0.016129948223 0.3" class="paired" rgba="0.3 0.3 0.35 1"/>
     <body name="indenter" mocap="true" pos="0 1.2631814133 0">
-      <geom name="indenter_left" type="box" pos="-0.775528258148 0 0"
-            size="0.775528258148 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
-      <geom name="indenter_right" type="box" pos="0.775528258148 0 0"
-            size="0.775528258148 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_left" type="box" pos="-0.992477796077 0 0"
+            size="0.992477796077 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_right" type="box" pos="0.992477796077 0 0"
+            size="0.992477796077 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
     </body>
     <body name="link_r0" pos="0 -0.108993475812 0" euler="0 0 0.0314159265359">
       <joint name="root_x" type="slide" axis="1 0 0" damping="0.02"/>

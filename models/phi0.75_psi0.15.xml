@@ -33,10 +33,10 @@
     <geom name="pin_right" type="capsule" size="0.005"
           fromto="0.462195116978 -0.0161024679855 -0.3 0.462195116978 -0.0161024679855 0.3" class="paired" rgba="0.3 0.3 0.35 1"/>
     <body name="indenter" mocap="true" pos="0 1.66127120011 0">
-      <geom name="indenter_left" type="box" pos="-0.653553390593 0 0"
-            size="0.653553390593 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
-      <geom name="indenter_right" type="box" pos="0.653553390593 0 0"
-            size="0.653553390593 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_left" type="box" pos="-1.2280972451 0 0"
+            size="1.2280972451 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_right" type="box" pos="1.2280972451 0 0"
+            size="1.2280972451 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
     </body>
     <body name="link_r0" pos="0 -0.108993475812 0" euler="0 0 0.0359974158224">
       <joint name="root_x" type="slide" axis="1 0 0" damping="0.02"/>

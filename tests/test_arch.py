@@ -85,3 +85,12 @@ def test_the_arch_ends_meet_and_do_not_pass_through_each_other():
     assert met.any() and curve.eps[met].min() < 0.3                 # they met early ...
     assert gap.min() > 0.9 * thickness                               # ... and never overlapped
     assert np.all(met[np.argmax(met):])                              # they stay together
+
+
+def test_the_arch_ends_stay_on_the_plate_as_far_as_they_can_slide():
+    """At (0.7, μ 0.1) the ends slide out past x = 1.42, where the old plate (0.6 R past the tips) ended and the
+    force fell to zero (issue 25).  The plate now reaches past x = Φ, the half arc laid flat: no end can leave it."""
+    result = run(RunParams(arch_scenario(0.7, 0.1, loading=DisplacementRamp(eps_max=0.45))))
+    late = result.curve.eps > 0.32
+    assert result.curve.tip_right[late, 0].max() > 1.45      # beyond where the old plate ended
+    assert result.curve.force[late].min() > 0.8              # and still pushing on the plate

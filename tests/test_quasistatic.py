@@ -6,7 +6,7 @@ import pytest
 from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.elastica import follow_path
 from mjsnap.theory.onset import find_slip_onset
-from mjsnap.theory.quasistatic import ContactState, HalfShell, QuasiStaticStatus, follow_quasistatic
+from mjsnap.theory.quasistatic import ContactState, EventKind, HalfShell, QuasiStaticStatus, follow_quasistatic
 
 
 def test_until_the_first_slip_it_is_the_pinned_elastica():
@@ -109,3 +109,24 @@ def test_the_jacobian_is_the_complex_step_derivative_of_the_residual(tip, edge):
         reference = shell.residual(probes, *args).imag.T / step
         np.testing.assert_array_equal(residual, shell.residual(z, *args))
         assert np.abs(jacobian - reference).max() <= 1e-13 * np.abs(reference).max()
+
+
+def test_a_contact_that_can_neither_hold_nor_slide_ends_the_path_once():
+    """The arch at (0.9, μ 0.5), kinetic 0.8 (issue 25): near ε = 0.872 the held tip is past its static cone, and
+    sliding inward at the kinetic coefficient its slide reverses.  No quasi-static state follows: the path stops
+    with one snap event and says why, instead of 216 slip and stick events recorded once per try."""
+    from mjsnap.scenario.scenario import ARCH_INDENTER_MU, ARCH_INDENTER_PSI
+
+    opening = Opening.from_over_pi(0.9, ARCH_INDENTER_PSI, warn=False)
+    friction = Friction(0.5, ARCH_INDENTER_MU, 0.8)
+    path = follow_quasistatic(opening, friction, 1.2, points=121)
+    assert [e.kind for e in path.events] == [EventKind.SNAP]
+    assert path.status is QuasiStaticStatus.SNAPPED and "the tip can neither hold" in path.message
+    last = path.states[-1]
+    # the explanation, checked on the equations: a little deeper, held is past the cone and the slide reverses
+    system, eps = HalfShell(opening), last.eps + 2e-3
+    held, _, ok_held = system.solve(last.z, eps, last.tip, last.edge, 0.4, ARCH_INDENTER_MU)
+    sliding, _, ok_sliding = system.solve(last.z, eps, ContactState(1, 0.0), last.edge, 0.4, ARCH_INDENTER_MU)
+    assert ok_held and ok_sliding
+    assert abs(system.ratios(held)[0]) > friction.mu_i
+    assert system.split(sliding)[6] > last.tip_x   # sliding "inward", the tip moves out: the slide reverses

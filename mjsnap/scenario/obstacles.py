@@ -179,11 +179,21 @@ class FlatIndenter(Obstacle):
 
     Two slabs (one a side, so each tip is its own contact) spanning |x| ≤ half_width
     with their face on the tips at ε = 0.  ``reach`` is how far past the unloaded tips
-    it extends (units of R): far enough for any indentation the loading allows.
+    it extends (units of R): at least ``MIN_REACH``, and past the farthest a tip can slide out, the half
+    shell's arc Φ laid flat (``reach_for``): with 0.6 R the ends of the arch at (0.7, μ 0.1) slid off the
+    plate at ε ≈ 0.3 and the force fell to zero (issue 25).
     """
 
     reach: float = 0.6
     half_height: float = 0.05
+
+    #: The shortest reach (R), and the margin past the flat arc (the chain stretches a little under load).
+    MIN_REACH, MARGIN = 0.6, 0.1
+
+    @classmethod
+    def reach_for(cls, opening) -> "FlatIndenter":
+        """An indenter no tip can slide off: it reaches past x = Φ, where a tip would be were its half flat."""
+        return cls(reach=max(cls.MIN_REACH, opening.phi - math.sin(opening.phi) + cls.MARGIN))
 
     @property
     def roles(self) -> tuple[ContactRole, ...]:

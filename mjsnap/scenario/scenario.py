@@ -123,10 +123,10 @@ class Scenario:
     @property
     def obstacles(self) -> tuple[Obstacle, ...]:
         if self.setup == "arch":
-            return FlatIndenter(), PointIndenter(self.opening.psi, self.corner_radius)
+            return FlatIndenter.reach_for(self.opening), PointIndenter(self.opening.psi, self.corner_radius)
         if self.cavity_radius is not None:
-            return FlatIndenter(), HoleCavity(self.opening.psi, self.corner_radius, self.offset, self.cavity_radius)
-        return FlatIndenter(), HoleCorners(self.opening.psi, self.corner_radius, self.offset)
+            return FlatIndenter.reach_for(self.opening), HoleCavity(self.opening.psi, self.corner_radius, self.offset, self.cavity_radius)
+        return FlatIndenter.reach_for(self.opening), HoleCorners(self.opening.psi, self.corner_radius, self.offset)
 
     @property
     def roles(self) -> tuple[ContactRole, ...]:

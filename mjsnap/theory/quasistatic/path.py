@@ -190,13 +190,23 @@ def _advance(follower: _Follower, states: list, eps: float, events: list):
     while states[-1].eps < target - 1e-15:
         before = states[-1]
         step = target - before.eps
+        cycling = None
         for _ in range(MAX_HALVINGS + 1):
-            after = _consistent(follower, states, before.eps + step, events)
+            found: list[QuasiStaticEvent] = []
+            after = _consistent(follower, states, before.eps + step, found)
+            if isinstance(after, str):
+                cycling, after = after, None
             if after is not None:
+                events.extend(found)   # a step's events count once it is taken, not for each try
                 break
             step /= 2
         else:
             events.append(QuasiStaticEvent(before.eps, None, EventKind.SNAP, None))
+            if cycling is not None:
+                its, it = ("their", "they slip") if " and " in cycling else ("its", "it slips")
+                return (QuasiStaticStatus.SNAPPED, f"no consistent contact state beyond eps = {before.eps:.4g}: the "
+                                                   f"{cycling} can neither hold (past {its} static cone) nor slide "
+                                                   f"({its} slide reverses): {it} dynamically, and the path stops here")
             return (QuasiStaticStatus.SNAPPED, f"no quasi-static equilibrium beyond eps = {before.eps:.4g} "
                                                "(a limit point: the shell snaps; the path stops here)")
         states.append(after)
@@ -212,11 +222,19 @@ def _guess(states: list, eps: float) -> np.ndarray:
     return s1.z + (eps - s1.eps) / (s1.eps - s0.eps) * (s1.z - s0.z)
 
 
-def _consistent(follower: _Follower, states: list, eps: float, events: list) -> QuasiStaticState | None:
-    """The state at ε whose contact states agree with its forces and motion; records the events found."""
+def _consistent(follower: _Follower, states: list, eps: float, events: list) -> QuasiStaticState | str | None:
+    """The state at ε whose contact states agree with its forces and motion; records the events found.  None if
+    none is found; the contact's name if its states cycle (held slips, sliding sticks: with kinetic below static
+    friction no quasi-static state may exist)."""
     before = states[-1]
     tip, edge = before.tip, before.edge
+    tried: list[tuple[int, int]] = []
+    changed: list[set[str]] = []
     for _ in range(6):
+        if (tip.sign, edge.sign) in tried:   # back to a contact state already tried at this ε: a cycle
+            cycled = set().union(*changed[tried.index((tip.sign, edge.sign)):])
+            return " and ".join(name for contact, name in (("tip", "tip"), ("edge", "corner")) if contact in cycled)
+        tried.append((tip.sign, edge.sign))
         after = _solve_from(follower, states, eps, tip, edge)
         if after is None:
             return None
@@ -224,6 +242,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         sticks = follower.sticks(before, after)
         if not slips and not sticks:
             return after
+        changed.append(set(sticks) | {contact for contact, _, _ in slips})
         for contact in sticks:
             sign = (tip if contact == "tip" else edge).sign
             events.append(QuasiStaticEvent(_stick_eps(states, after, contact), contact, EventKind.STICK, _direction(sign)))
