@@ -122,11 +122,12 @@ class Scenario:
 
     @property
     def obstacles(self) -> tuple[Obstacle, ...]:
+        indenter = FlatIndenter.reach_for(self.opening)
         if self.setup == "arch":
-            return FlatIndenter.reach_for(self.opening), PointIndenter(self.opening.psi, self.corner_radius)
+            return indenter, PointIndenter(self.opening.psi, self.corner_radius)
         if self.cavity_radius is not None:
-            return FlatIndenter.reach_for(self.opening), HoleCavity(self.opening.psi, self.corner_radius, self.offset, self.cavity_radius)
-        return FlatIndenter.reach_for(self.opening), HoleCorners(self.opening.psi, self.corner_radius, self.offset)
+            return indenter, HoleCavity(self.opening.psi, self.corner_radius, self.offset, self.cavity_radius)
+        return indenter, HoleCorners(self.opening.psi, self.corner_radius, self.offset)
 
     @property
     def roles(self) -> tuple[ContactRole, ...]:
