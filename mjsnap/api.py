@@ -77,8 +77,12 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
 
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
-                eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0):
+                eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0,
+                sides: dict | None = None):
     """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
+
+    ``sides``: per-side friction (``{"mu_i_left": 0.1, "mu_i_right": 0.3}``, as ``run``): the whole shell's path
+    then, each of its four contacts on its own (a ``WholePath``: ``normal("tip-left")`` etc.).
 
     ``until="extract"``: the pull-out's path instead, the shell lifted out of the hole's round cavity (of
     ``cavity_radius`` R) by a hook at its middle, from its rest in the cavity (``eps_max`` unused).
@@ -93,10 +97,14 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
         with ``until="extract"``: ``travel`` (the hook's, R), ``force`` (its pull, F_y R²/B, up on the shell),
         ``peak``, ``states``, ``events``, ``status`` (released, snapped, held, not_modelled) and ``summary()``.
     """
+    from .scenario.friction import SIDE_OVERRIDES
     from .scenario.shell import validate_eps_max
     from .theory.quasistatic import follow_quasistatic
 
-    opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio)
+    unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
+    if unknown:
+        raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
+    opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}))
     if until not in ("eps_max", "extract"):
         raise InputError("until", until, "'eps_max' or 'extract'")
     if points is not None and not (isinstance(points, int) and 2 <= points <= 100_000):
@@ -104,12 +112,20 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     if until == "extract":
         from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
 
+        if not friction.symmetric:
+            raise InputError("sides", sides, "no per-side friction with until='extract' (the pull-out's path is the "
+                                             "mirror-symmetric shell's)")
+
         half = math.sin(opening.psi)
         if not (isinstance(cavity_radius, (int, float)) and math.isfinite(cavity_radius) and half < cavity_radius <= 10.0):
             raise InputError("cavity_radius", cavity_radius, f"{half:.4g} < cavity_radius <= 10 (R): wider than the mouth")
         return follow_extraction(opening, friction, cavity_radius=float(cavity_radius),
                                  points=points or DEFAULT_POINTS)
     validate_eps_max(eps_max, opening)
+    if not friction.symmetric:
+        from .theory.quasistatic.whole import follow_whole
+
+        return follow_whole(opening, friction, eps_max, points=points or 61)
     return follow_quasistatic(opening, friction, eps_max, points=points or 61)
 
 

@@ -58,9 +58,11 @@ class TheoryAtPoint:
 
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
-           insertion_eps: float | None = None, cavity_radius: float | None = None) -> "TheoryAtPoint":
+           insertion_eps: float | None = None, cavity_radius: float | None = None,
+           whole: Friction | None = None) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
-        insertion; with ``cavity_radius`` too, the pull-out's path from that cavity."""
+        insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
+        friction), the whole shell's quasi-static path with it."""
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
         if insertion_eps is not None:
@@ -71,6 +73,10 @@ class TheoryAtPoint:
             pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
             return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
         sliding_path = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
+        if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
+            from ..theory.quasistatic.whole import follow_whole
+
+            sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS)
         return cls.from_parts(linear, path, friction, sliding_path)
 
     @classmethod
@@ -99,8 +105,9 @@ class TheoryAtPoint:
         slips = [e for e in self.quasistatic["events"] if e["kind"] == "slip"]
         if self.quasistatic["events"] and self.quasistatic["events"][0]["kind"] != "slip":
             return None
-        if slips:
-            return MODE_OF_SLIP[Slip.of(ContactKind(slips[0]["contact"]), Direction(slips[0]["direction"]))]
+        if slips:   # the half shell's contacts are "tip", "edge"; the whole shell's "tip-left" ... "edge-right"
+            kind = ContactKind(slips[0]["contact"].split("-")[0])
+            return MODE_OF_SLIP[Slip.of(kind, Direction(slips[0]["direction"]))]
         return Mode.PINNING if self.quasistatic["status"] == QuasiStaticStatus.COMPLETE.value else None
 
     def to_dict(self) -> dict:

@@ -138,8 +138,9 @@ def options_record(params: RunParams, versions: dict) -> dict:
     for key in ("phi", "psi", "phi_rad", "psi_rad", "half_length_L", "mouth_half_width_W"):
         record.pop(key)
     record["friction"] = {"kinetic_ratio": record["friction"]["kinetic_ratio"]}
-    # the offset is a coordinate of the point (an asymmetry axis), as the per-side friction is
-    record["obstacles"] = [{k: v for k, v in o.items() if k != "offset"} for o in record["obstacles"]]
+    # the offset is a coordinate of the point (an asymmetry axis), as the per-side friction is; the indenter's
+    # reach follows the shell's Φ (FlatIndenter.reach_for), a coordinate too
+    record["obstacles"] = [{k: v for k, v in o.items() if k not in ("offset", "reach")} for o in record["obstacles"]]
     if params.scenario.until != "eps_max":   # a run until the snap goes to its own plate depth: per point
         record["loading"] = {**record["loading"], "eps_max": None}
     record["versions"] = {k: versions[k] for k in ("mjsnap", "mujoco")}

@@ -94,12 +94,16 @@ def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
 
 def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import quasistatic
+    from ..scenario.friction import SIDE_OVERRIDES
 
     if args.until == "extract":
         return _extraction(args, out)
+    sides = {name: getattr(args, name) for name in SIDE_OVERRIDES if getattr(args, name, None) is not None}
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=a.eps_max(args),
-                       points=args.points or 61)
+                       points=args.points or 61, sides=sides)
+    if sides:
+        return _whole(path, args, out)
     from ..theory.quasistatic import insertion_theory
 
     op = path.opening
@@ -122,6 +126,27 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
               f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}; work {insertion.work:.4g} B/R "
               f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
               f"(unaccounted {insertion.unaccounted:+.2g})\n")
+    return 0
+
+
+def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
+    """``quasistatic`` with per-side friction: the whole shell's path, each contact on its own."""
+    from ..theory.quasistatic.whole_system import CONTACTS
+
+    op, fr = path.opening, path.friction
+    record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "friction": fr.to_dict(), "whole_shell": True,
+              **path.to_dict()}
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    out.write(f"whole shell's quasi-static path, Φ/π = {op.phi_over_pi:.4f}, Ψ/π = {op.psi_over_pi:.4f}: "
+              f"{path.status.value} ({path.message})\n")
+    out.write(f"  {'eps':>7} {'F_y R²/B':>10} " + " ".join(f"{'N ' + c:>16}" for c in CONTACTS) + "\n")
+    step = max(1, len(path.states) // 10)
+    for s in path.states[1::step]:
+        out.write(f"  {s.eps:7.4f} {s.force:10.4f} " + " ".join(f"{s.normal(c):16.4f}" for c in CONTACTS) + "\n")
+    for e in path.events:
+        out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {e.contact or 'the shell'} {e.direction or ''}\n")
     return 0
 
 
@@ -243,6 +268,7 @@ def add_commands(commands) -> None:
     a.add_opening(quasistatic)
     a.add_friction(quasistatic)
     a.add_kinetic(quasistatic)
+    a.add_side_friction(quasistatic)
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
     quasistatic.add_argument("--points", type=a.integer, default=None,
                              help="equally spaced eps values (default 61; with --until extract, hook travels "

@@ -40,6 +40,10 @@ class EventKind(enum.StrEnum):
     SLIP = "slip"
     STICK = "stick"
     SNAP = "snap"
+    #: the whole shell's path only (``whole``): its equilibrium's Jacobian turns singular, with an antisymmetric
+    #: null vector (the shell can leave the symmetric path to one side) or a symmetric one
+    BIFURCATION = "bifurcation"
+    LIMIT = "limit"
 
 
 @dataclass(frozen=True)
@@ -189,30 +193,43 @@ def _advance(follower: _Follower, states: list, eps: float, events: list):
     target = eps
     while states[-1].eps < target - 1e-15:
         before = states[-1]
-        step = target - before.eps
-        cycling = None
-        for _ in range(MAX_HALVINGS + 1):
-            found: list[QuasiStaticEvent] = []
-            after = _consistent(follower, states, before.eps + step, found)
-            if isinstance(after, str):
-                cycling, after = after, None
-            if after is not None:
-                events.extend(found)   # a step's events count once it is taken, not for each try
-                break
-            step /= 2
-        else:
-            events.append(QuasiStaticEvent(before.eps, None, EventKind.SNAP, None))
-            if cycling is not None:
-                its, it = ("their", "they slip") if " and " in cycling else ("its", "it slips")
-                return (QuasiStaticStatus.SNAPPED, f"no consistent contact state beyond eps = {before.eps:.4g}: the "
-                                                   f"{cycling} can neither hold (past {its} static cone) nor slide "
-                                                   f"({its} slide reverses): {it} dynamically, and the path stops here")
-            return (QuasiStaticStatus.SNAPPED, f"no quasi-static equilibrium beyond eps = {before.eps:.4g} "
-                                               "(a limit point: the shell snaps; the path stops here)")
+        after, cycling = take_step(lambda e, found: _consistent(follower, states, e, found), before.eps,
+                                   target - before.eps, events)
+        if after is None:
+            return snapped(before.eps, cycling, events)
         states.append(after)
         if after.f_ly <= 0 or after.edge_normal <= 0:
             return (QuasiStaticStatus.CONTACT_LOST, f"a contact force turned tensile at eps = {after.eps:.4g}")
     return None
+
+
+def take_step(consistent, start: float, step: float, events: list):
+    """The consistent state one ``step`` past ``start`` (``consistent(eps, found)``: a state, the names of the
+    contacts whose states cycle, or None), halving the step up to ``MAX_HALVINGS`` times; (state or None, the
+    cycling contacts or None).  A step's events count once it is taken, not for each try."""
+    cycling = None
+    for _ in range(MAX_HALVINGS + 1):
+        found: list[QuasiStaticEvent] = []
+        after = consistent(start + step, found)
+        if isinstance(after, str):
+            cycling, after = after, None
+        if after is not None:
+            events.extend(found)
+            return after, cycling
+        step /= 2
+    return None, cycling
+
+
+def snapped(eps: float, cycling: str | None, events: list) -> tuple[QuasiStaticStatus, str]:
+    """The end of a path that found no equilibrium beyond ``eps``: a snap event, and why."""
+    events.append(QuasiStaticEvent(eps, None, EventKind.SNAP, None))
+    if cycling is not None:
+        its, it = ("their", "they slip") if " and " in cycling else ("its", "it slips")
+        return (QuasiStaticStatus.SNAPPED, f"no consistent contact state beyond eps = {eps:.4g}: the {cycling} can "
+                                           f"neither hold (past {its} static cone) nor slide ({its} slide reverses): "
+                                           f"{it} dynamically, and the path stops here")
+    return (QuasiStaticStatus.SNAPPED, f"no quasi-static equilibrium beyond eps = {eps:.4g} "
+                                       "(a limit point: the shell snaps; the path stops here)")
 
 
 def _guess(states: list, eps: float) -> np.ndarray:
@@ -284,12 +301,17 @@ def _slip_eps(follower: _Follower, states: list, eps: float, contact: str, tip, 
 
 def _stick_eps(states: list, after: QuasiStaticState, contact: str) -> float:
     """Where the slide rate crossed zero, from the last rates (linear interpolation)."""
+    return rate_zero_eps(states, after, (lambda s: s.tip_x) if contact == "tip" else (lambda s: s.s_c))
+
+
+def rate_zero_eps(states: list, after, position) -> float:
+    """Where the rate of ``position(state)`` crossed zero between the last states and ``after`` (linear in the
+    rates of the last two steps): a stick's ε."""
     if len(states) < 2:
         return states[-1].eps
     s0, s1 = states[-2], states[-1]
-    pick = (lambda s: s.tip_x) if contact == "tip" else (lambda s: s.s_c)
-    r1 = (pick(s1) - pick(s0)) / (s1.eps - s0.eps)
-    r2 = (pick(after) - pick(s1)) / (after.eps - s1.eps)
+    r1 = (position(s1) - position(s0)) / (s1.eps - s0.eps)
+    r2 = (position(after) - position(s1)) / (after.eps - s1.eps)
     if r1 == r2:
         return s1.eps
     mid1, mid2 = 0.5 * (s0.eps + s1.eps), 0.5 * (s1.eps + after.eps)

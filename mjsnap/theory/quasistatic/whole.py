@@ -1,0 +1,260 @@
+"""The whole shell's quasi-static path in ε (issue 25, part 1): each of the four contacts holds or slides on its
+own, with its own friction, so set-ups that are not mirror-symmetric (per-side μ) have a reference past the
+first slip.  The active-set logic is the half shell's (``path``): a held contact whose ratio leaves its static
+cone slips (its ε refined by Brent's method), a sliding one whose slide reverses sticks, and a contact that can
+neither hold nor slide, or a step with no equilibrium after ``MAX_HALVINGS``, ends the path (a snap).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...scenario import Friction, Opening
+from .newton import RESIDUAL_TOLERANCE
+from .path import (
+    EVENT_EPS_TOLERANCE,
+    EventKind,
+    QuasiStaticEvent,
+    QuasiStaticPath,
+    QuasiStaticStatus,
+    _guess,
+    rate_zero_eps,
+    snapped,
+    take_step,
+)
+from .system import ContactState
+from .whole_system import CONTACTS, SIDES, WholeShell
+
+
+@dataclass(frozen=True)
+class WholeState:
+    """One equilibrium: each contact's (ratio, normal force, position) and state; forces in B/R²."""
+
+    eps: float
+    z: np.ndarray
+    contacts: dict
+    states: tuple[ContactState, ...]
+    energy: float            # bending energy of the whole shell (B/R)
+    residual: float
+    stiffness_sign: int = 0  # the sign of the equilibrium Jacobian's determinant: a change is a singular point
+
+    @property
+    def force(self) -> float:
+        """F_y R²/B: the indenter's push on both tips."""
+        return self.contacts["tip-left"][1] + self.contacts["tip-right"][1]
+
+    def normal(self, contact: str) -> float:
+        return self.contacts[contact][1]
+
+    def ratio(self, contact: str) -> float:
+        return self.contacts[contact][0]
+
+    def position(self, contact: str) -> float:
+        return self.contacts[contact][2]
+
+
+@dataclass(frozen=True)
+class WholePath(QuasiStaticPath):
+    """Equilibria from ε = 0 to ``eps_max`` (or to where the path stopped), and the events on the way; its
+    ``states`` are ``WholeState``s, each contact on its own."""
+
+    def normal(self, contact: str) -> np.ndarray:
+        return np.array([s.normal(contact) for s in self.states])
+
+    def to_dict(self) -> dict:
+        s = self.states
+        per_contact = {f"{field}_{name.replace('-', '_')}": [getattr(x, field)(name) for x in s]
+                       for name in CONTACTS for field in ("ratio", "normal", "position")}
+        return {"eps": [x.eps for x in s], "force": [x.force for x in s], **per_contact,
+                "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message}
+
+    def __repr__(self) -> str:
+        return (f"WholePath(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
+                f"status={self.status.value!r}, {len(self.states)} states to eps = {self.states[-1].eps:.4g}, "
+                f"{len(self.events)} events)")
+
+
+def _static(friction: Friction) -> tuple[float, ...]:
+    return (friction.side("i", "left"), friction.side("e", "left"), friction.side("e", "right"),
+            friction.side("i", "right"))
+
+
+class _Follower:
+    def __init__(self, opening: Opening, friction: Friction, nodes: int) -> None:
+        self.system = WholeShell(opening, nodes)
+        self.static = _static(friction)
+        ratio = friction.kinetic_ratio or 1.0
+        self.kinetic = tuple(ratio * mu for mu in self.static)
+
+    def solve(self, eps: float, guess: np.ndarray, states: tuple[ContactState, ...], *,
+              near_singular: bool = False) -> WholeState | None:
+        """The equilibrium at ε; ``near_singular``: also one whose residual is below tolerance although Newton's
+        steps did not settle (next to a singular point its steps along the null vector are round-off, amplified)."""
+        mu = tuple(k if s.sliding else m for k, m, s in zip(self.kinetic, self.static, states))
+        z, residual, ok = self.system.solve(guess, eps, states, mu)
+        if not (ok or near_singular and residual < RESIDUAL_TOLERANCE):
+            return None
+        sign = int(np.linalg.slogdet(self.system.jacobian(z, eps, states, mu)[1])[0])
+        return WholeState(eps, z, self.system.contacts(z), states, self.system.bending_energy(z), residual, sign)
+
+    def null_mode(self, state: WholeState) -> str:
+        """Whether the Jacobian's null vector at ``state`` (its smallest singular vector) is antisymmetric
+        (δϑ(−s) = δϑ(s): the shell turns to one side) or symmetric (δϑ(−s) = −δϑ(s))."""
+        mu = tuple(k if s.sliding else m for k, m, s in zip(self.kinetic, self.static, state.states))
+        vector = np.linalg.svd(self.system.jacobian(state.z, state.eps, state.states, mu)[1])[2][-1]
+        n1 = self.system.n1
+        a, b, c = vector[:n1], vector[n1:2 * n1], vector[2 * n1:3 * n1]
+        mirrored = -np.concatenate([c[::-1], b[::-1], a[::-1]])   # the mirror image of a change of ϑ
+        field = vector[:3 * n1]
+        return "antisymmetric" if np.linalg.norm(field + mirrored) < np.linalg.norm(field - mirrored) else "symmetric"
+
+    def slips(self, state: WholeState) -> list[tuple[int, int]]:
+        """Held contacts past their static cone: (index, slide sign)."""
+        return [(k, 1 if state.ratio(name) > 0 else -1) for k, name in enumerate(CONTACTS)
+                if not state.states[k].sliding and abs(state.ratio(name)) > self.static[k]]
+
+    @staticmethod
+    def sticks(before: WholeState, after: WholeState) -> list[int]:
+        """Sliding contacts whose slide reversed (inward: a tip toward the axis, a corner's point toward the tip)."""
+        found = []
+        for k, name in enumerate(CONTACTS):
+            state = after.states[k]
+            moved = after.position(name) - before.position(name)
+            inward = -SIDES[name] * moved if name.startswith("tip") else SIDES[name] * moved
+            if state.sliding and state.sign * inward < 0:
+                found.append(k)
+        return found
+
+
+def _direction(sign: int) -> str:
+    return "inward" if sign > 0 else "outward"
+
+
+def _replace(states: tuple, k: int, new: ContactState) -> tuple:
+    return states[:k] + (new,) + states[k + 1:]
+
+
+def follow_whole(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
+                 nodes: int = 20) -> WholePath:
+    """Follow the whole shell's quasi-static path on ``points`` equally spaced ε in [0, eps_max]."""
+    follower = _Follower(opening, friction, nodes)
+    z0 = follower.system.unloaded()
+    held = tuple(ContactState(0, position) for position in (-np.sin(opening.phi), -opening.psi, opening.psi,
+                                                              np.sin(opening.phi)))
+    start = WholeState(0.0, z0, follower.system.contacts(z0), held, 0.0, 0.0)
+    states, events = [start], []
+    for eps in np.linspace(0.0, eps_max, points)[1:]:
+        stop = _advance(follower, states, float(eps), events)
+        if stop is not None:
+            return WholePath(opening, friction, tuple(states), tuple(events), *stop)
+    return WholePath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.COMPLETE,
+                     f"followed to eps_max = {eps_max:g}")
+
+
+def _advance(follower: _Follower, states: list, eps: float, events: list):
+    while states[-1].eps < eps - 1e-15:
+        before = states[-1]
+        count = len(events)
+        after, cycling = take_step(lambda e, found: _consistent(follower, states, e, found), before.eps,
+                                   eps - before.eps, events)
+        if after is None:
+            return snapped(before.eps, cycling, events)
+        found = events[count:]
+        if not found and after.states == before.states and after.stiffness_sign * before.stiffness_sign < 0:
+            events.append(_singular(follower, before, after))
+        states.append(after)
+        if any(after.normal(name) <= 0 for name in CONTACTS):
+            return (QuasiStaticStatus.CONTACT_LOST, f"a contact force turned tensile at eps = {after.eps:.4g}")
+    return None
+
+
+#: Bisections of a singular point's ε (from one step, 2.5e-3 at the default points, to about 1e-6).
+SINGULAR_BISECTIONS = 12
+
+
+def _singular(follower: _Follower, before: WholeState, after: WholeState) -> QuasiStaticEvent:
+    """The singular point between two states of one contact set, by bisection on the determinant's sign, as a
+    bifurcation (an antisymmetric null vector) or a limit (a symmetric one)."""
+    low, high, nearest = before, after, after
+    for _ in range(SINGULAR_BISECTIONS):
+        # from between the two states: Newton from one side only steps across the singular point badly
+        middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states, near_singular=True)
+        if middle is None:
+            break
+        nearest = middle
+        low, high = (middle, high) if middle.stiffness_sign == before.stiffness_sign else (low, middle)
+    mode = follower.null_mode(nearest)
+    kind = EventKind.BIFURCATION if mode == "antisymmetric" else EventKind.LIMIT
+    return QuasiStaticEvent(0.5 * (low.eps + high.eps), None, kind, mode)
+
+
+def _solve_from(follower, states, eps, contact_states) -> WholeState | None:
+    state = follower.solve(eps, _guess(states, eps), contact_states)
+    if state is None and len(states) > 1:
+        state = follower.solve(eps, states[-1].z, contact_states)
+    return state
+
+
+def _consistent(follower: _Follower, states: list, eps: float, events: list) -> WholeState | str | None:
+    """The state at ε whose contacts agree with its forces and motion (recording the events found); None if none
+    is found; the contacts' names if their states cycle."""
+    before = states[-1]
+    current = before.states
+    tried: list[tuple[int, ...]] = []
+    changed: list[set[int]] = []
+    for _ in range(8):
+        signs = tuple(s.sign for s in current)
+        if signs in tried:
+            cycled = set().union(*changed[tried.index(signs):])
+            return " and ".join(CONTACTS[k] for k in sorted(cycled))
+        tried.append(signs)
+        after = _solve_from(follower, states, eps, current)
+        if after is None:
+            return None
+        slips, sticks = follower.slips(after), follower.sticks(before, after)
+        if not slips and not sticks:
+            return after
+        changed.append(set(sticks) | {k for k, _ in slips})
+        for k in sticks:
+            name = CONTACTS[k]
+            events.append(QuasiStaticEvent(_stick_eps(states, after, name), name, EventKind.STICK,
+                                           _direction(current[k].sign)))
+            current = _replace(current, k, ContactState(0, before.position(name)))
+        # tips before corners, as the half shell takes them; both sides of one kind in the same context, so a
+        # symmetric set-up's left and right slip at the same ε
+        for kind in ("tip", "edge"):
+            found = [(k, sign, _slip_eps(follower, states, eps, k, current))
+                     for k, sign in slips if CONTACTS[k].startswith(kind)]
+            for k, sign, where in found:
+                events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.SLIP, _direction(sign)))
+                current = _replace(current, k, ContactState(sign, 0.0))
+    return None
+
+
+def _slip_eps(follower: _Follower, states: list, eps: float, k: int, current: tuple) -> float:
+    """Where the held contact ``k`` reaches its static cone, by Brent's method on the held state's margin."""
+    from scipy.optimize import brentq
+
+    before = states[-1]
+    if before.eps == 0.0:
+        return 0.0
+    held = _replace(current, k, before.states[k])
+    name = CONTACTS[k]
+
+    def margin(e: float) -> float:
+        state = follower.solve(e, before.z, held)
+        return np.nan if state is None else abs(state.ratio(name)) - follower.static[k]
+
+    low, high = margin(before.eps), margin(eps)
+    if not (np.isfinite(low) and np.isfinite(high)) or low >= 0 or high <= 0:
+        return before.eps
+    return float(brentq(margin, before.eps, eps, xtol=EVENT_EPS_TOLERANCE))
+
+
+def _stick_eps(states: list, after: WholeState, name: str) -> float:
+    return rate_zero_eps(states, after, lambda s: s.position(name))
+
+
+__all__ = ["WholePath", "WholeState", "follow_whole"]

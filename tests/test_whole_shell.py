@@ -1,0 +1,104 @@
+"""The whole shell's quasi-static path (issue 25, part 1): on a mirror-symmetric set-up it is the half shell's
+path twice, and with per-side friction it is the simulation's reference past the first slip."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from mjsnap.scenario import Friction, Opening
+from mjsnap.theory.quasistatic import EventKind, follow_quasistatic
+from mjsnap.theory.quasistatic.whole import follow_whole
+from mjsnap.theory.quasistatic.whole_system import WholeShell
+
+# (Ψ̃, Φ̃, μ, ε_max): unfolding (both contacts slip at once), folding (the corner slips later), and an insertion
+# whose tips stick and slip back outward
+SYMMETRIC = [(0.15, 0.6, 0.2, 0.3), (0.25, 0.85, 0.3, 0.3), (0.35, 0.6, 0.2, 0.5)]
+
+
+@pytest.mark.parametrize("psi, phi, mu, eps_max", SYMMETRIC)
+def test_on_a_symmetric_set_up_the_whole_shell_is_the_half_shell_twice(psi, phi, mu, eps_max):
+    opening, friction = Opening.from_over_pi(phi, psi), Friction(mu, mu, 0.8)
+    half = follow_quasistatic(opening, friction, eps_max)
+    whole = follow_whole(opening, friction, eps_max)
+    assert whole.status == half.status
+    states = {round(s.eps, 12): s for s in whole.states}
+    compared = 0
+    for h in half.states:
+        w = states.get(round(h.eps, 12))
+        if w is None:
+            continue
+        compared += 1
+        assert w.force == pytest.approx(h.force, abs=1e-8)
+        assert w.position("tip-right") == pytest.approx(h.tip_x, abs=1e-8)
+        assert w.position("tip-left") == pytest.approx(-h.tip_x, abs=1e-8)
+        assert w.position("edge-right") == pytest.approx(h.s_c, abs=1e-8)
+        assert w.position("edge-left") == pytest.approx(-h.s_c, abs=1e-8)
+        assert w.normal("tip-left") == pytest.approx(w.normal("tip-right"), abs=1e-8)
+    assert compared >= 0.9 * len(half.states)
+    # each of the half shell's events happens on both sides, at the same ε
+    for event in half.events:
+        pair = [e for e in whole.events if e.kind == event.kind and e.contact.startswith(event.contact or "")
+                and e.direction == event.direction and abs(e.eps - event.eps) < 1e-6]
+        assert {e.contact for e in pair} == {f"{event.contact}-left", f"{event.contact}-right"}
+    # what only the whole shell can see: where its symmetric path may turn to one side (bifurcations, below)
+    assert len([e for e in whole.events if e.contact is not None]) == 2 * len(half.events)
+
+
+def test_unequal_tip_friction_against_the_simulation():
+    """(0.6, 0.15), μ_i 0.1 left and 0.3 right, the corners held (μ_e 5), thin strip: the path's force within 2 %
+    of the simulated over ε ∈ [0.05, 0.3] (measured: median 0.66 %, max 1.17 %), the same slips (the left tip
+    outward, nothing else), and the chord between s = ±Ψ turned by less than 0.1° in both."""
+    import mjsnap
+
+    result = mjsnap.run(phi=0.6, psi=0.15, mu_i=0.2, mu_e=5.0, sides={"mu_i_left": 0.1, "mu_i_right": 0.3},
+                        material=mjsnap.Material(thickness=5e-5))
+    path = follow_whole(Opening.from_over_pi(0.6, 0.15), Friction(0.2, 5.0, 0.8, mu_i_left=0.1, mu_i_right=0.3), 0.3,
+                        points=121)
+    eps, force = result.curve.eps, result.curve.force
+    window = (eps >= 0.05) & (eps <= 0.3)
+    assert np.abs(force[window] / np.interp(eps[window], path.eps, path.force) - 1.0).max() < 0.02
+    assert [(e.contact, e.direction) for e in path.events] == [("tip-left", "outward")]
+    assert {(e.contact, e.direction) for e in result.events} == {("tip-left", "outward")}
+    record = result.to_dict()
+    assert abs(record["sides"]["rotation_deg"]) < 0.1
+    assert abs(WholeShell(path.opening).chord_rotation_deg(path.states[-1].z)) < 0.1
+    # the run's own theory is the whole shell's path
+    theory = record["theory"]["quasistatic"]
+    assert theory["events"][0]["contact"] == "tip-left"
+    assert theory["force"][-1] == pytest.approx(path.force[-1], rel=1e-9)
+
+
+def test_quasistatic_takes_the_per_side_friction():
+    out = subprocess.run([sys.executable, "-m", "mjsnap", "quasistatic", "--phi", "0.6", "--psi", "0.15", "--mu-e", "5",
+                          "--mu-i-left", "0.1", "--mu-i-right", "0.3", "--json"], capture_output=True, text=True,
+                         check=True).stdout
+    record = json.loads(out)
+    assert record["whole_shell"] and record["events"][0]["contact"] == "tip-left"
+    assert len(record["normal_tip_left"]) == len(record["eps"])
+
+
+def test_the_symmetric_path_bifurcates_where_a_small_asymmetry_is_amplified():
+    """(0.9, 0.35), μ 0.2: the whole shell's Jacobian turns singular at ε = 0.1518 with an antisymmetric null
+    vector (a bifurcation; the same ε at 61 and 241 points).  The independent check: give one corner 1e-4 more
+    friction and follow the asymmetric path; the tips' difference in load grows 4× over the 0.05 before the
+    bifurcation (the antisymmetric stiffness softens) and about 100× over the 0.05 across it."""
+    opening = Opening.from_over_pi(0.9, 0.35)
+    symmetric = follow_whole(opening, Friction(0.2, 0.2, 0.8), 0.3)
+    (bifurcation,) = [e for e in symmetric.events if e.contact is None]
+    assert bifurcation.kind == EventKind.BIFURCATION and bifurcation.direction == "antisymmetric"
+    assert bifurcation.eps == pytest.approx(follow_whole(opening, Friction(0.2, 0.2, 0.8), 0.3, points=241)
+                                            .events[-1].eps, abs=1e-5)
+    nudged = follow_whole(opening, Friction(0.2, 0.2, 0.8, mu_e_left=0.2001), 0.3, points=121)
+    difference = np.abs(nudged.normal("tip-left") - nudged.normal("tip-right"))
+
+    def at(eps):
+        return float(np.interp(eps, nudged.eps, difference))
+
+    star = bifurcation.eps
+    assert at(star - 0.025) / at(star - 0.075) < 5
+    assert at(star + 0.025) / at(star - 0.025) > 20
