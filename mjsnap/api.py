@@ -70,10 +70,14 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
     validate_eps_max(eps_max, opening)
-    if not (isinstance(points, int) and points >= 2):
-        raise InputError("points", points, "points >= 2")
+    if not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
+        raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
     path = follow_path(opening, eps_max, points=points)
     return ElasticaPrediction(path, find_slip_onset(path, friction.mu_i, friction.mu_e), friction.mu_i, friction.mu_e)
+
+
+#: The most points a theory path takes (10,000: about 10–20 s; more resolves nothing the events do not).
+THEORY_MAX_POINTS = 10_000
 
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
@@ -107,8 +111,8 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}))
     if until not in ("eps_max", "extract"):
         raise InputError("until", until, "'eps_max' or 'extract'")
-    if points is not None and not (isinstance(points, int) and 2 <= points <= 100_000):
-        raise InputError("points", points, "2 <= points <= 100000")
+    if points is not None and not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
+        raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
     if until == "extract":
         from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
 
@@ -198,16 +202,17 @@ def arch(*, phi: Angle, mu: float = 0.2):
     from .theory.arch import predict_arch
 
     validate_friction("mu", mu)
+    from .scenario.scenario import validate_arch_phi
+
     value = parse_angle_over_pi(phi, "phi")
-    if not 0.0 < value < 1.0:
-        raise InputError("phi", phi, "0 < phi < 1 (Φ/π; the arch must be an open arc)")
+    validate_arch_phi(value)
     return predict_arch(math.pi * value, mu)
 
 
 def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
         kinetic_ratio: float | None = 0.8, eps_max: float | None = None, speed: float | None = None,
         segments: int | None = None, timestep: float | None = None, material: Material | None = None,
-        out: str | Path | None = None, mcap: str | Path | None = None, frame_interval: float = 0.1,
+        out: str | Path | None = None, mcap: str | Path | bool | None = None, frame_interval: float = 0.1,
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
         cavity_radius: float | None = None, corner_radius: float = 0.005) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
@@ -226,8 +231,8 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
         The strip in SI (default: the paper's PETG strip).
     out : path, optional
         Also write summary.json, curve.csv, force.png and shapes.png into this folder.
-    mcap : path, optional
-        Also log the run to this MCAP file for Foxglove.
+    mcap : path or bool, optional
+        Also log the run to this MCAP file for Foxglove; ``True``: ``out``'s run.mcap; None or False: no MCAP.
     scenario : str
         ``"hole"`` (default) or ``"arch"`` (the arch on a substrate of friction ``mu_i``; no ``psi``).
     sides : dict, optional
@@ -265,11 +270,21 @@ def _sinks(out, mcap, frame_interval: float) -> list:
     if out is not None:
         from .io.runfolder import RunFolder
 
+        if not isinstance(out, (str, Path)):
+            raise InputError("out", out, "a folder's path (str or Path), or None")
         sinks.append(RunFolder(writable_folder(out)))
-    if mcap is not None:
+    if mcap is True:   # the run folder's run.mcap, as the command line writes it
+        if out is None:
+            raise InputError("mcap", mcap, "a file's path, or True with out= (the run folder's run.mcap), or None")
+        mcap = Path(out) / "run.mcap"
+    if mcap is not None and mcap is not False:
         from .io.mcap_writer import McapSink
 
+        if not isinstance(mcap, (str, Path)):
+            raise InputError("mcap", mcap, "a file's path (str or Path), True (into out=) or None/False (none)")
         target = Path(mcap)
+        if target.is_dir():   # checked before the run, not after it
+            raise InputError("mcap", mcap, "a file's path, not a folder's")
         writable_folder(target.parent if target.parent != Path("") else Path("."), "mcap")
         sinks.append(McapSink(target, frame_interval=frame_interval))
     return sinks

@@ -83,6 +83,21 @@ BAD = [
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--mu-e", "-1"], "mu_e", "-1"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--eps-max", "5"], "eps_max", "5"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "1"], "points", "1"),
+    # issue 28: contradictory options, bounds
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--kinetic-ratio", "0.5", "--no-kinetic"], "kinetic_ratio", "0.5"),
+    (["run", *GEOMETRY, "--kinetic-ratio", "0.5", "--no-kinetic", "--out", "{tmp}/out"], "kinetic_ratio", "0.5"),
+    (["run", "--phi", "0.6", "--psi", "0.35", "--until", "snap", "--cavity-radius", "0.95", "--eps-max", "0.762",
+      "--out", "{tmp}/out"], "eps_max", "0.762"),
+    (["run", *GEOMETRY, "--corner-radius", "100", "--out", "{tmp}/out"], "corner_radius", "100"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "100000000"], "points", "100000000"),
+    (["elastica", *GEOMETRY, "--points", "100000"], "points", "100000"),
+    (["snapfit", "--phi", "0.6", "--psi", "0.3:0.35:1000", "--mu-e", "0:0.4:1000", "--out", "{tmp}/sf"], "psi",
+     "0.3:0.35:1000"),
+    (["theory", "--scenario", "arch", "--phi", "1e-6"], "phi", "1e-06"),
+    (["theory", "--scenario", "arch", "--phi", "0.001"], "phi", "0.001"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.35", "--until", "extract", "--cavity-radius", "0.5"], "cavity_radius",
+     "0.5"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.35", "--until", "extract", "--mu-i-left", "0.1"], "sides", "mu_i_left"),
     (["figures", "--out", "{tmp}/blocker/figs", "--no-elastica"], "out", "blocker/figs"),
     (["paper", "--out", "{tmp}/blocker/paper", "--quick"], "out", "blocker/paper"),
     (["sweep", *GRID, "--db", "{tmp}/blocker/s.db"], "db", "blocker/s.db"),
@@ -224,7 +239,7 @@ def _listing(folder: Path) -> dict[str, tuple[int, int]]:
 def test_the_table_is_broad():
     assert len(BAD) >= 25
     assert {args[0] for args, _, _ in BAD} == {"theory", "elastica", "quasistatic", "canonical", "figures", "model", "run",
-                                               "layout", "sweep", "export", "compare", "inspect", "paper"}
+                                               "layout", "sweep", "export", "compare", "inspect", "paper", "snapfit"}
 
 
 def _main_in_process(argv: list[str], capsys) -> tuple[int, str, str]:

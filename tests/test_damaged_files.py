@@ -4,6 +4,7 @@ outputs never replace inputs or special files; a run folder never holds half of 
 References: the MCAP specification's CRCs (every byte of a file is covered by one of them or by
 the structure), the bytes of the inputs before and after, and the kind of a file node."""
 
+import json
 import os
 import random
 import stat
@@ -161,7 +162,7 @@ def test_a_second_run_into_a_folder_being_written_is_refused(tmp_path, capsys):
         code = main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.02", "--out", str(folder)])
     err = capsys.readouterr().err
     assert code == 2 and len(err.strip().splitlines()) == 1 and "another --out" in err
-    assert sorted(p.name for p in folder.iterdir()) == [".mjsnap-run.lock"]
+    assert sorted(p.name for p in folder.iterdir()) == []   # the lock is on the folder: no file
 
 
 def test_a_run_that_cannot_write_leaves_nothing_half_written_and_says_why(tmp_path):
@@ -178,7 +179,7 @@ def test_a_run_that_cannot_write_leaves_nothing_half_written_and_says_why(tmp_pa
                           preexec_fn=limit)
     assert done.returncode == 1
     assert len(done.stderr.strip().splitlines()) == 1 and "File too large" in done.stderr, done.stderr
-    assert sorted(p.name for p in folder.iterdir()) == [".mjsnap-run.lock"]
+    assert sorted(p.name for p in folder.iterdir()) == []
 
 
 def test_what_a_killed_run_left_is_removed_by_the_next_run(tmp_path, capsys):
@@ -188,8 +189,21 @@ def test_what_a_killed_run_left_is_removed_by_the_next_run(tmp_path, capsys):
     (folder / ".run.mcap.1234.part").write_bytes(b"x" * 1000)
     assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.02", "--out", str(folder), "--quiet"]) == 0
     names = sorted(p.name for p in folder.iterdir())
-    assert names == [".mjsnap-run.lock", "curve.columns.json", "curve.csv", "force.png", "run.mcap", "shapes.png",
-                     "summary.json"]
+    assert names == ["curve.columns.json", "curve.csv", "force.png", "run.mcap", "shapes.png", "summary.json"]
+
+
+def test_a_run_folder_holds_one_runs_files(tmp_path):
+    """A run with MCAP at 0.75, then one without at 0.6 into the same folder (issue 28): the old run.mcap goes;
+    a file of the user's stays; the old lock file of 0.3 goes."""
+    folder = tmp_path / "one"
+    assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.02", "--out", str(folder), "--quiet"]) == 0
+    (folder / "notes.txt").write_text("mine")
+    (folder / ".mjsnap-run.lock").write_bytes(b"")
+    assert main(["run", "--phi", "0.6", "--psi", "0.15", "--eps-max", "0.02", "--out", str(folder), "--quiet",
+                 "--no-mcap"]) == 0
+    names = sorted(p.name for p in folder.iterdir())
+    assert names == ["curve.columns.json", "curve.csv", "force.png", "notes.txt", "shapes.png", "summary.json"]
+    assert json.loads((folder / "summary.json").read_text())["params"]["phi"] == 0.6
 
 
 def test_a_resumed_sweep_removes_the_partial_mcaps_of_its_points(tmp_path):

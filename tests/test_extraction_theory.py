@@ -162,6 +162,7 @@ def test_what_the_model_leaves_out_is_a_status_not_a_number():
     assert narrow.status is ExtractionStatus.NOT_MODELLED and "narrower" in narrow.message
     wide = follow_extraction(Opening(0.7 * math.pi, 0.35 * math.pi), Friction(0.2, 0.2))
     assert wide.status is ExtractionStatus.NOT_MODELLED and "cannot rest" in wide.message
+    assert wide.summary()["peak_force"] is None and "no peak" in repr(wide)   # a path with no state says so
 
 
 def test_quasistatic_until_extract_on_the_command_line():

@@ -131,6 +131,8 @@ def _filtered_peak(path) -> dict:
 
     from .insertion import EXTRACTION_SMOOTHING, hann_smoothed
 
+    if len(path.states) < 2:
+        return {"smoothed_peak_force": None, "smoothed_peak_travel": None}
     travel = np.arange(0.0, float(path.travel[-1]) + 0.5 * RESAMPLING, RESAMPLING)
     force = hann_smoothed(travel, np.interp(travel, path.travel, path.force), EXTRACTION_SMOOTHING)
     k = int(np.nanargmax(force))

@@ -7,6 +7,7 @@ command validates through the library's constructors, so a value is checked once
 from __future__ import annotations
 
 import io
+import re
 import sqlite3
 import sys
 import warnings
@@ -38,10 +39,41 @@ def _os_error_text(error: OSError) -> str:
     return f"could not write{where}: {error.strerror or error}; nothing was left half-written"
 
 
+#: A value that starts with a minus and a digit: a negative number or an axis spec (-0.1:0.1:5, -0.1,0.1).
+_NEGATIVE = re.compile(r"^-\.?\d")
+
+
+def _negative_values(argv: list[str]) -> list[str]:
+    """``--offset -0.1:0.1:5`` as ``--offset=-0.1:0.1:5``: argparse takes a token that starts with "-" and is not
+    a plain number for an option, so an axis spec with a negative start would be refused."""
+    joined: list[str] = []
+    k = 0
+    while k < len(argv):
+        token = argv[k]
+        if (token.startswith("--") and "=" not in token and k + 1 < len(argv) and _NEGATIVE.match(argv[k + 1])):
+            joined.append(f"{token}={argv[k + 1]}")
+            k += 2
+            continue
+        joined.append(token)
+        k += 1
+    return joined
+
+
+#: Names of the process's standard output.
+_STDOUT_NAMES = ("/dev/stdout", "/dev/fd/1", "/proc/self/fd/1", "-")
+
+
+def _writes_to_stdout(args) -> bool:
+    """Whether a file option (``--csv``, ``--curves``) names standard output."""
+    return any(str(getattr(args, name, None)) in _STDOUT_NAMES for name in ("csv", "curves"))
+
+
 def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
     out = out or sys.stdout
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_negative_values(sys.argv[1:] if argv is None else list(argv)))
+    if out is sys.stdout and _writes_to_stdout(args):
+        out = sys.stderr   # the data goes to standard output: the report must not mix into it
     if args.quiet and not args.json:
         out = io.StringIO()   # --quiet: the report is computed (and its files written) but not printed
     with warnings.catch_warnings():

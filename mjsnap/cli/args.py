@@ -34,8 +34,10 @@ def integer(text: str) -> int:
 
 
 def print_json(record: dict, out: TextIO) -> None:
-    """One JSON object on one line: what every --json prints."""
-    json.dump(record, out)
+    """One JSON object on one line: what every --json prints (NaN as null: JSON has no NaN)."""
+    from ..io.files import json_ready
+
+    json.dump(json_ready(record), out, allow_nan=False)
     out.write("\n")
 
 
@@ -99,10 +101,28 @@ def add_material(parser: argparse.ArgumentParser) -> None:
     material.add_argument("--youngs-gpa", type=number, default=2.2, metavar="GPA", help="Young's modulus E [GPa] (default 2.2)")
 
 
+#: The paper's kinetic over static friction.
+KINETIC_RATIO = 0.8
+
+
 def add_kinetic(group) -> None:
-    group.add_argument("--kinetic-ratio", type=number, default=0.8, metavar="R",
-                       help="kinetic/static friction while sliding (default 0.8, as in the paper)")
+    group.add_argument("--kinetic-ratio", type=number, default=None, metavar="R",
+                       help=f"kinetic/static friction while sliding (default {KINETIC_RATIO}, as in the paper)")
     group.add_argument("--no-kinetic", action="store_true", help="keep the static coefficient while sliding")
+
+
+def kinetic(args: argparse.Namespace) -> float | None:
+    """The kinetic ratio asked for: None with --no-kinetic (which contradicts an explicit --kinetic-ratio)."""
+    ratio = getattr(args, "kinetic_ratio", None)
+    if getattr(args, "no_kinetic", False):
+        if ratio is not None:
+            raise InputError("kinetic_ratio", ratio, "no --kinetic-ratio with --no-kinetic (it keeps the static "
+                                                     "coefficient while sliding)")
+        return None
+    ratio = KINETIC_RATIO if ratio is None else ratio
+    if not (math.isfinite(ratio) and 0.0 < ratio <= 1.0):
+        raise InputError("kinetic_ratio", ratio, "0 < kinetic_ratio <= 1")
+    return ratio
 
 
 def add_numerics(parser: argparse.ArgumentParser) -> None:
@@ -243,11 +263,9 @@ def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | 
     its per-side axes separately (``sides=False``)."""
     from ..scenario import Friction
 
-    if not (math.isfinite(args.kinetic_ratio) and 0.0 < args.kinetic_ratio <= 1.0):
-        raise InputError("kinetic_ratio", args.kinetic_ratio, "0 < kinetic_ratio <= 1")
     overrides = {name: getattr(args, name, None) for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")}
-    return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e,
-                    None if args.no_kinetic else args.kinetic_ratio, **(overrides if sides else {}))
+    return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e, kinetic(args),
+                    **(overrides if sides else {}))
 
 
 def numerics(args: argparse.Namespace):

@@ -77,8 +77,9 @@ def _print_run(record: dict, out: TextIO) -> None:
                       f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}\n")
         theory_out = record["theory"].get("extraction")
         if theory_out is not None:
-            out.write(f"  pull-out's quasi-static path: peak {theory_out['peak_force']:.4g} B/R² at "
-                      f"{theory_out['peak_travel']:.3g} R; {theory_out['status']} ({theory_out['message']})\n")
+            peak = ("" if theory_out["peak_force"] is None else
+                    f"peak {theory_out['peak_force']:.4g} B/R² at {theory_out['peak_travel']:.3g} R; ")
+            out.write(f"  pull-out's quasi-static path: {peak}{theory_out['status']} ({theory_out['message']})\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

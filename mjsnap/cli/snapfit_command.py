@@ -13,7 +13,7 @@ from . import args as a
 
 def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     from ..batch.executors import make_executor
-    from ..batch.grid import parse_axis
+    from ..batch.grid import MAX_POINTS, parse_axis
     from ..io.columns import write_dictionary
     from ..io.files import cell_text, csv_text, save_figure, writable_folder, write_json, write_text
     from ..params import RunParams
@@ -25,6 +25,9 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
     if args.jobs < 1:
         raise InputError("jobs", args.jobs, "jobs >= 1")
     psi, mu_e = parse_axis(args.psi, "psi"), parse_axis(args.mu_e, "mu_e")
+    if len(psi) * len(mu_e) > MAX_POINTS:   # counted before anything is built, as a sweep's grid
+        raise InputError("psi", args.psi, f"at most {MAX_POINTS} points with --mu-e's {len(mu_e)} values "
+                                          f"(this grid has {len(psi) * len(mu_e)})")
     template = RunParams.of(Opening.from_over_pi(parse_angle_over_pi(args.phi, "phi"), psi[0]), material=a.material(args),
                             friction=a.friction(args, mu_e=mu_e[0], sides=False), until="extract",
                             cavity_radius=args.cavity_radius, corner_radius=args.corner_radius,

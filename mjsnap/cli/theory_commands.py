@@ -15,12 +15,12 @@ from . import args as a
 def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
     from ..scenario.angles import parse_angle_over_pi
     from ..scenario.friction import validate_friction
+    from ..scenario.scenario import validate_arch_phi
     from ..theory.arch import predict_arch
 
     validate_friction("mu_i", args.mu_i)
     phi = parse_angle_over_pi(args.phi, "phi")
-    if not 0.0 < phi < 1.0:
-        raise InputError("phi", args.phi, "0 < phi < 1 (Φ/π; the arch must be an open arc)")
+    validate_arch_phi(phi)
     record = predict_arch(phi * math.pi, args.mu_i).to_dict()
     if args.json:
         a.print_json(record, out)
@@ -96,11 +96,13 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import quasistatic
     from ..scenario.friction import SIDE_OVERRIDES
 
-    if args.until == "extract":
-        return _extraction(args, out)
     sides = {name: getattr(args, name) for name in SIDE_OVERRIDES if getattr(args, name, None) is not None}
+    if args.cavity_radius is not None and args.until != "extract":
+        raise InputError("cavity_radius", args.cavity_radius, "--cavity-radius with --until extract only")
+    if args.until == "extract":
+        return _extraction(args, sides, out)
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
-                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, eps_max=a.eps_max(args),
+                       kinetic_ratio=a.kinetic(args), eps_max=a.eps_max(args),
                        points=args.points or 61, sides=sides)
     if sides:
         return _whole(path, args, out)
@@ -150,12 +152,12 @@ def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
     return 0
 
 
-def _extraction(args: argparse.Namespace, out: TextIO) -> int:
+def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
     """``quasistatic --until extract``: the pull-out's path from the shell at rest in the cavity."""
     from ..api import quasistatic
 
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
-                       kinetic_ratio=None if args.no_kinetic else args.kinetic_ratio, points=args.points,
+                       kinetic_ratio=a.kinetic(args), points=args.points, sides=sides,
                        until="extract", cavity_radius=1.0 if args.cavity_radius is None else args.cavity_radius)
     op = path.opening
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
@@ -175,6 +177,8 @@ def _extraction(args: argparse.Namespace, out: TextIO) -> int:
                   f"{s.end.name}\n")
     for e in path.events:
         out.write(f"  {e.kind} at a travel of {e.travel:.4f} R: {e.detail}\n")
+    if peak is None:
+        return 0
     out.write(f"  extraction: peak F = {peak:.4f} B/R² at a travel of {where:.4f} R; work {path.work:.4g} B/R "
               f"(friction {path.dissipated:.4g}, unaccounted {path.unaccounted:+.2g})\n")
     return 0

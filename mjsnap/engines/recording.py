@@ -132,9 +132,10 @@ class Insertion:
     ``snap_eps``: the indentation at which the shell snapped in: where both tips passed the mouth
     during the push (``during_push``), or the deepest the indenter went, if it snapped in on release;
     None if it did not snap in.
-    ``at_rest``: the shell then came to rest in the cavity, after ``settle_time`` (time units) with the
-    indenter withdrawn; ``final_vertices`` (N+1, 2) is its shape then.  ``energy``: the account at the
-    end of the settling (``engines.mujoco.energy``, B/R); ``extraction`` if the scenario pulls it out.
+    ``at_rest``: the shell then came to rest in the cavity, ``settle_time`` (time units) after the indenter
+    began to withdraw (the withdrawal itself takes RETREAT / speed); ``final_vertices`` (N+1, 2) is its shape
+    then.  ``energy``: the account at the end of the settling (``engines.mujoco.energy``, B/R); ``extraction``
+    if the scenario pulls it out.
     """
 
     snap_eps: float | None

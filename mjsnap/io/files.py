@@ -45,8 +45,15 @@ def writable_folder(path: str | Path, parameter: str = "out") -> Path:
     return folder
 
 
+#: Folders whose entries are the process's streams (/dev/stdout is one, a file when the shell redirects it).
+STREAM_FOLDERS = (Path("/dev"), Path("/dev/fd"), Path("/proc/self/fd"))
+
+
 def is_stream(path: Path) -> bool:
-    """A FIFO or a character device: written straight into, never renamed over."""
+    """A FIFO, a character device, or a name in /dev (``/dev/stdout`` redirected to a file is a regular file):
+    written straight into, never renamed over, and nothing written beside it."""
+    if Path(path).absolute().parent in STREAM_FOLDERS:
+        return True
     try:
         mode = os.stat(path).st_mode
     except OSError:
@@ -113,8 +120,20 @@ def write_bytes(target: Path, content: bytes) -> Path:
     return target
 
 
+def json_ready(value):
+    """``value`` with every NaN or infinity as None (JSON's null): JSON has no NaN, and a reader that meets one
+    (``NaN`` is Python's own extension) refuses the file."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_ready(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_ready(v) for v in value]
+    return value
+
+
 def write_json(target: Path, record: dict) -> Path:
-    return write_text(target, json.dumps(record, indent=2, sort_keys=False, allow_nan=False) + "\n")
+    return write_text(target, json.dumps(json_ready(record), indent=2, sort_keys=False, allow_nan=False) + "\n")
 
 
 def csv_text(columns: dict, format_value) -> str:

@@ -99,15 +99,21 @@ def _save_shapes(path: Path, result, scene) -> Path:
     return save_figure(path, plots.run_shapes_figure(result, scene))
 
 
+#: The lock file of mjsnap 0.3 and earlier: removed where found (the lock is now on the folder itself).
 LOCK_NAME = ".mjsnap-run.lock"
+#: Every file a run may write into its folder: a new run removes those it does not write itself, so the folder
+#: holds one run's files (never anything else of the folder's).
+RUN_FILES = ("summary.json", "curve.csv", "curve.columns.json", "force.png", "shapes.png", "run.mcap",
+             "insertion.png", "extraction.csv", "extraction.columns.json")
 
 
 class StagedFolder:
-    """A locked run folder whose files are written into ``path`` (staging) and moved into place by ``commit``."""
+    """A locked run folder whose files are written into ``path`` (staging) and moved into place by ``commit``.
+    The lock is an ``flock`` on the folder's own descriptor: it leaves no file behind."""
 
     def __init__(self, folder: Path) -> None:
         self.folder = Path(folder)
-        self._lock = os.open(self.folder / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o666)
+        self._lock = os.open(self.folder, os.O_RDONLY)
         try:
             fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
@@ -121,7 +127,7 @@ class StagedFolder:
         """What a killed run left behind; safe, since the lock says no run is writing here."""
         for leftover in self.folder.glob(".staging-*"):
             shutil.rmtree(leftover, ignore_errors=True)
-        for leftover in self.folder.glob(".*.part"):
+        for leftover in [*self.folder.glob(".*.part"), self.folder / LOCK_NAME]:
             with contextlib.suppress(OSError):
                 leftover.unlink()
 
@@ -139,4 +145,9 @@ class StagedFolder:
             target = self.folder / Path(path).name
             os.replace(path, target)
             final.append(target)
+        names = {p.name for p in final}
+        for stale in RUN_FILES:   # an earlier run's file this run did not write (its MCAP, its extraction)
+            if stale not in names:
+                with contextlib.suppress(FileNotFoundError):
+                    (self.folder / stale).unlink()
         return final

@@ -45,7 +45,7 @@ def insertion_figure(result) -> Figure:
             ax.plot([out["smoothed_peak_travel"]], [out["smoothed_peak_force"]], "^", color="C2", markersize=7,
                     label=rf"peak {out['smoothed_peak_force']:.3g} $B/R^2${ratio}")
         path = (result.theory.extraction if result.theory is not None else None) or {}
-        if "travel" in path:
+        if path.get("peak_force") is not None:
             ax.plot(path["travel"], path["hook_force"], color="k", linestyle="--", linewidth=1.0,
                     label=rf"quasi-static path (peak {path['peak_force']:.3g})")
         ax.axhline(0.0, color="0.6", linewidth=0.6)

@@ -21,6 +21,20 @@ UNTIL = ("eps_max", "snap", "extract")
 ARCH_INDENTER_PSI, ARCH_INDENTER_MU = 0.01, 1000.0
 
 
+#: The largest corner radius (units of R): a rounded edge, not a second cylinder.
+MAX_CORNER_RADIUS = 0.1
+
+
+#: The shallowest arch (Φ/π): below it the closed form's terms cancel to round-off (at 1e-5 it is off by 1e7, at
+#: 1e-6 it divides by zero), and an arch that shallow is a flat strip.
+ARCH_MIN_PHI = 0.05
+
+
+def validate_arch_phi(phi_over_pi: float) -> None:
+    if not (isinstance(phi_over_pi, (int, float)) and ARCH_MIN_PHI <= phi_over_pi < 1.0):
+        raise InputError("phi", phi_over_pi, f"{ARCH_MIN_PHI:g} <= phi < 1 (Φ/π) for the arch: an open arc, not flat")
+
+
 def arch_scenario(phi_over_pi: float, mu: float, *, kinetic_ratio: float | None = 0.8,
                   material: Material | None = None, loading: DisplacementRamp | None = None) -> "Scenario":
     """Yoshida & Wada's arch on a substrate of friction ``mu``, pushed at its middle (arXiv:2311.11504).
@@ -28,6 +42,7 @@ def arch_scenario(phi_over_pi: float, mu: float, *, kinetic_ratio: float | None 
     Upside down, it is the hole problem with the mouth closed: the flat indenter is the substrate
     (relative motion is all that matters without gravity), and the corners merge into the indenter.
     """
+    validate_arch_phi(phi_over_pi)
     opening = Opening.from_over_pi(phi_over_pi, ARCH_INDENTER_PSI, warn=False)
     return Scenario(opening, material or Material(), Friction(mu, ARCH_INDENTER_MU, kinetic_ratio),
                     loading or DisplacementRamp(), setup="arch")
@@ -82,8 +97,12 @@ class Scenario:
     until: str = "eps_max"
 
     def __post_init__(self) -> None:
-        if not (math.isfinite(self.corner_radius) and self.corner_radius > 0):
-            raise InputError("corner_radius", self.corner_radius, "corner_radius > 0")
+        # pins wider than this overlap under the mouth (their centres are (1 + t/2R + r) sin Ψ off the axis)
+        widest = (1.0 + self.material.half_thickness) * math.sin(self.opening.psi) / (1.0 - math.sin(self.opening.psi))
+        widest = min(widest, MAX_CORNER_RADIUS)
+        if not (math.isfinite(self.corner_radius) and 0 < self.corner_radius <= widest):
+            raise InputError("corner_radius", self.corner_radius, f"0 < corner_radius <= {widest:.4g} (R): pins no wider "
+                             "than a tenth of R, and apart under the mouth")
         if self.setup not in SETUPS:
             raise InputError("scenario", self.setup, f"one of {', '.join(SETUPS)}")
         if self.offset != 0.0 and self.setup != "hole":
@@ -99,6 +118,9 @@ class Scenario:
         if self.cavity_radius is not None:
             self._check_cavity()
         validate_eps_max(self.loading.eps_max, self.opening)
+        if self.until != "eps_max" and self.loading.eps_max > self.plate_eps + 1e-12:
+            raise InputError("eps_max", self.loading.eps_max, f"eps_max <= {self.plate_eps:.4g} with until = "
+                             f"{self.until}: the indenter one strip thickness above the plate (the default)")
 
     def _check_cavity(self) -> None:
         if self.setup != "hole":

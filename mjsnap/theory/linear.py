@@ -96,8 +96,10 @@ def linear_response(psi, phi) -> LinearResponse:
     (a, b, c), (d, e, f), (g, h, i) = _elements(psi, phi)
     cof_g, cof_h, cof_i = b * f - c * e, c * d - a * f, a * e - b * d  # third-row cofactors
     det = g * cof_g + h * cof_h + i * cof_i
-    kbar_x, k_x, k_y = -cof_g / det, -cof_h / det, -cof_i / det
-    eta_i, eta_e = slip_ratios(kbar_x, k_x, k_y, corner_angle=psi)
+    # a degenerate opening (Ψ ≈ 1e-9: the system is singular to round-off) gives NaN, said by its value, not a warning
+    with np.errstate(divide="ignore", invalid="ignore"):
+        kbar_x, k_x, k_y = -cof_g / det, -cof_h / det, -cof_i / det
+        eta_i, eta_e = slip_ratios(kbar_x, k_x, k_y, corner_angle=psi)
     return LinearResponse(psi=psi, phi=phi, kbar_x=kbar_x, k_x=k_x, k_y=k_y, eta_i=eta_i, eta_e=eta_e)
 
 

@@ -69,7 +69,8 @@ def after_push(session, status: RunStatus, message: str, started: float) -> Engi
                               f"indenter withdrew: {_tips_depth(session)}{not_pulled}", started,
                               Insertion(None, True, settle_time, final, energy))
     when = f"at eps = {deepest:.4g}" if during_push else f"when the indenter withdrew from eps = {deepest:.4g}"
-    message = f"snapped in {when}; at rest in the cavity {settle_time:.3g} time units after the indenter withdrew"
+    message = (f"snapped in {when}; at rest in the cavity {settle_time:.3g} time units after the indenter began to "
+               f"withdraw (calm for {REST_WINDOW:g} from then)")
     extraction = None
     if session.params.scenario.until == "extract":
         extraction = _extract(session)
@@ -120,7 +121,9 @@ def _settle(session) -> tuple[str | None, float | None]:
             if elapsed >= retreat_time and _kinetic(model, data) < rest_energy:
                 calm_since = data.time if calm_since is None else calm_since
                 if data.time - calm_since >= REST_WINDOW:
-                    return None, calm_since - began - retreat_time
+                    # measured from the start of the withdrawal: a shell calm by the time the indenter is clear
+                    # would otherwise read one control interval, whatever the run
+                    return None, calm_since - began
             else:
                 calm_since = None
         mocap[1] = m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time))

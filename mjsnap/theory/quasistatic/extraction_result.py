@@ -71,8 +71,10 @@ class ExtractionPath:
         return np.array([s.hook_force for s in self.states])
 
     @property
-    def peak(self) -> tuple[float, float]:
-        """The largest pull and the travel where it is."""
+    def peak(self) -> tuple[float | None, float | None]:
+        """The largest pull and the travel where it is (None, None for a path that could not start)."""
+        if not self.states:
+            return None, None
         k = int(np.argmax(self.force))
         return float(self.force[k]), float(self.travel[k])
 
@@ -113,13 +115,16 @@ class ExtractionPath:
     def unaccounted(self) -> float:
         """The hook's work less the bending energy gained, friction's work along the path and the jumps' loss:
         zero on an equilibrium path up to its discretisation."""
+        if not self.states:
+            return 0.0
         return self.work - (self.states[-1].energy - self.states[0].energy) - self.dissipated - self.snap_loss
 
     def summary(self, *, curve: bool = False) -> dict:
         """Its peak, how it ended, its energy and events; with ``curve``, the hook's travel and force too."""
         peak_force, peak_travel = self.peak
         arrays = {"travel": self.travel.tolist(), "hook_force": self.force.tolist()} if curve else {}
-        return arrays | {"peak_force": peak_force, "peak_travel": peak_travel, "rest_height": self.states[0].y0,
+        rest = self.states[0].y0 if self.states else None
+        return arrays | {"peak_force": peak_force, "peak_travel": peak_travel, "rest_height": rest,
                          "status": self.status.value,
                 "message": self.message, "release_travel": self.release_travel, "work": self.work,
                 "dissipated": self.dissipated, "snap_loss": self.snap_loss, "unaccounted": self.unaccounted,
@@ -137,9 +142,10 @@ class ExtractionPath:
 
     def __repr__(self) -> str:
         peak_force, peak_travel = self.peak
+        peak = "no peak" if peak_force is None else f"peak {peak_force:.4g} B/R² at travel {peak_travel:.4g} R"
         return (f"ExtractionPath(phi={self.opening.phi / math.pi:.4g}π, psi={self.opening.psi / math.pi:.4g}π, "
-                f"mu_e={self.friction.mu_e:g}, status={self.status.value!r}, peak {peak_force:.4g} B/R² at travel "
-                f"{peak_travel:.4g} R, {len(self.states)} states, {len(self.events)} events)")
+                f"mu_e={self.friction.mu_e:g}, status={self.status.value!r}, {peak}, {len(self.states)} states, "
+                f"{len(self.events)} events)")
 
 
 __all__ = ["ExtractionEvent", "ExtractionPath", "ExtractionState", "ExtractionStatus"]

@@ -195,13 +195,15 @@ class HalfShell:
     # ------------------------------------------------------------------ what a solution says
 
     def ratios(self, z: np.ndarray) -> tuple[float, float, float]:
-        """η_i = f_Lx/f_Ly, η_e = f_c·t̂ / f_c·n̂ and the corner's normal force f_c·n̂."""
+        """η_i = f_Lx/f_Ly, η_e = f_c·t̂ / f_c·n̂ and the corner's normal force f_c·n̂ (a ratio of a contact that
+        carries nothing is NaN, without a warning)."""
         a, b, f0x, f_lx, f_ly, s_c, x_tip = self.split(z)
         corner = b[0]
         fcx, fcy = -(f_lx + f0x), f_ly
         tangential = fcx * np.cos(corner) + fcy * np.sin(corner)
         normal = -fcx * np.sin(corner) + fcy * np.cos(corner)
-        return float(f_lx / f_ly), float(tangential / normal), float(normal)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return float(f_lx / f_ly), float(tangential / normal), float(normal)
 
     def bending_energy(self, z: np.ndarray) -> float:
         """½ ∫ (ϑ' − 1)² dτ over the half shell (units B/R)."""

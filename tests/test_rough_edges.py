@@ -1,0 +1,57 @@
+"""Rough edges a new user met (issues 26 and 28), each checked by what a user would see."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import mjsnap
+from mjsnap.cli import main
+
+
+def test_an_axis_that_starts_below_zero_is_a_value_not_an_option(tmp_path):
+    """``sweep --offset -0.1:0.1:3``, the README's own form (argparse took -0.1:… for an option)."""
+    db = tmp_path / "o.db"
+    assert main(["sweep", "--phi", "0.75", "--psi", "0.15", "--offset", "-0.1:0.1:3", "--eps-max", "0.01",
+                 "--db", str(db), "--quiet"]) == 0
+    offsets = sorted(r.params.scenario.offset for r in mjsnap.load_sweep(db).results)
+    assert offsets == pytest.approx([-0.1, 0.0, 0.1])
+
+
+def test_json_holds_null_where_a_theory_has_no_number(capsys):
+    """A degenerate opening (Ψ = 1e-9) has no finite ratios: the JSON says null, and no numpy warning leaks."""
+    assert main(["quasistatic", "--phi", "0.6", "--psi", "1e-9", "--json"]) == 0
+    captured = capsys.readouterr()
+    record = json.loads(captured.out)   # json's default parser accepts NaN: refuse it here
+    assert "NaN" not in captured.out and record["eta_i"][0] is None
+    assert "invalid value" not in captured.err
+
+
+@pytest.mark.skipif(not os.path.islink("/dev/stdout"), reason="needs /dev/stdout as the usual symlink")
+def test_a_csv_to_standard_output_leaves_dev_alone(tmp_path):
+    """``export --csv /dev/stdout > file``: /dev/stdout is then a regular file; the CSV goes into it whole, the
+    report goes to stderr, nothing is written beside it in /dev, and /dev/stdout stays a link."""
+    db = tmp_path / "e.db"
+    assert main(["sweep", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--db", str(db), "--quiet"]) == 0
+    with open(tmp_path / "out.csv", "w") as handle:
+        done = subprocess.run([sys.executable, "-m", "mjsnap", "export", str(db), "--csv", "/dev/stdout"],
+                              stdout=handle, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert done.returncode == 0
+    assert (tmp_path / "out.csv").read_text().startswith("phi,psi,")
+    assert "wrote /dev/stdout" in done.stderr
+    assert not Path("/dev/stdout.columns.json").exists() and os.path.islink("/dev/stdout")
+
+
+def test_the_api_takes_false_for_no_mcap_and_refuses_a_folder_before_the_run(tmp_path):
+    assert mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, mcap=False).status.value == "completed"
+    with pytest.raises(mjsnap.InputError, match="mcap"):
+        mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, mcap=tmp_path)
+    with pytest.raises(mjsnap.InputError, match="out"):
+        mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, out=5)
+    mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, out=tmp_path / "r", mcap=True)
+    assert (tmp_path / "r" / "run.mcap").stat().st_size > 0
