@@ -157,8 +157,16 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
         from .engines.mujoco.numerics import Numerics
         from .params import RunParams
 
-        if until != "eps_max" or cavity_radius is not None:
-            raise InputError("until", until, "until='eps_max' and no cavity with scenario='arch' (it has no hole)")
+        if until != "eps_max":
+            raise InputError("until", until, "until='eps_max' with scenario='arch' (it has no hole to snap into)")
+        if cavity_radius is not None:
+            raise InputError("cavity_radius", cavity_radius, "None with scenario='arch' (it has no hole)")
+        if sides:
+            raise InputError("sides", sides, "None with scenario='arch' (both ends stand on one substrate, mu_i)")
+        if mu_e != 0.2:
+            raise InputError("mu_e", mu_e, "the default with scenario='arch' (its crown's indenter holds the crown)")
+        if corner_radius != 0.005:
+            raise InputError("corner_radius", corner_radius, "the default with scenario='arch' (it has no corners)")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed))
         return RunParams(built, Numerics(**_numerics(segments, timestep)))

@@ -186,6 +186,12 @@ BAD = [
     (["run", *GEOMETRY, "--cavity-radius", "nan", "--out", "{tmp}/out"], "cavity_radius", "nan"),
     (["run", *GEOMETRY, "--corner-radius", "-1", "--out", "{tmp}/out"], "corner_radius", "-1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--until", "snap", "--out", "{tmp}/out"], "until", "snap"),
+    # issue 28: what the arch does not use is refused, named by itself
+    (["run", "--scenario", "arch", "--phi", "0.9", "--cavity-radius", "1", "--out", "{tmp}/out"], "cavity_radius", "1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-i-left", "0.1", "--out", "{tmp}/out"], "mu_i_left", "0.1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-e", "0.5", "--out", "{tmp}/out"], "mu_e", "0.5"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--corner-radius", "0.01", "--out", "{tmp}/out"], "corner_radius",
+     "0.01"),
     (["run", *GEOMETRY, "--until", "snap", "--eps-max", "2", "--out", "{tmp}/out"], "eps_max", "2"),
     (["sweep", *GRID, "--until", "snap", "--eps-max", "0.5", "--db", "{tmp}/new.db"], "eps_max", "0.5"),
 ]

@@ -55,3 +55,16 @@ def test_the_api_takes_false_for_no_mcap_and_refuses_a_folder_before_the_run(tmp
         mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, out=5)
     mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, out=tmp_path / "r", mcap=True)
     assert (tmp_path / "r" / "run.mcap").stat().st_size > 0
+
+
+def test_run_json_lists_the_files_it_wrote(tmp_path, capsys):
+    assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--out", str(tmp_path / "r"),
+                 "--no-mcap", "--json"]) == 0
+    written = json.loads(capsys.readouterr().out)["written"]
+    assert sorted(Path(p).name for p in written) == sorted(p.name for p in (tmp_path / "r").iterdir())
+
+
+def test_the_api_refuses_what_the_arch_does_not_use():
+    for keyword, value in (("mu_e", -5), ("corner_radius", -1), ("sides", {"bogus": 1}), ("cavity_radius", 1.0)):
+        with pytest.raises(mjsnap.InputError, match=keyword):
+            mjsnap.run_params(phi=0.9, scenario="arch", **{keyword: value})

@@ -294,8 +294,20 @@ def arch_params(args: argparse.Namespace):
         raise InputError("phi", None, "--phi (the arch's half opening angle over π), e.g. --phi 0.9")
     if getattr(args, "offset", None) or getattr(args, "offset_mm", None):
         raise InputError("offset", args.offset or args.offset_mm, "no --offset with --scenario arch (it has no hole to miss)")
-    if getattr(args, "until", "eps_max") != "eps_max" or getattr(args, "cavity_radius", None) is not None:
-        raise InputError("until", args.until, "--until eps_max and no --cavity-radius with --scenario arch (it has no hole)")
+    if getattr(args, "until", "eps_max") != "eps_max":
+        raise InputError("until", args.until, "--until eps_max with --scenario arch (it has no hole to snap into)")
+    if getattr(args, "cavity_radius", None) is not None:
+        raise InputError("cavity_radius", args.cavity_radius, "no --cavity-radius with --scenario arch (it has no hole)")
+    # what the arch does not use is refused, not ignored (issue 28): one substrate, one crown indenter
+    for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right"):
+        if getattr(args, name, None) is not None:
+            raise InputError(name, getattr(args, name), "no per-side friction with --scenario arch (both ends stand "
+                                                        "on one substrate of friction --mu-i)")
+    if getattr(args, "mu_e", 0.2) != 0.2:
+        raise InputError("mu_e", args.mu_e, "no --mu-e with --scenario arch (its crown's indenter holds the crown)")
+    if getattr(args, "corner_radius", 0.005) != 0.005:
+        raise InputError("corner_radius", args.corner_radius, "no --corner-radius with --scenario arch (it has no "
+                                                              "corners)")
     return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i,
                           kinetic_ratio=friction(args).kinetic_ratio, eps_max=eps_max(args), speed=args.speed,
                           segments=args.segments, timestep=args.timestep, material=material(args))

@@ -44,7 +44,7 @@ def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         written = staged.commit([path for sink in sinks for path in sink.written])
     record = result.to_dict()
     if args.json:
-        a.print_json(record, out)
+        a.print_json(record | {"written": [str(p) for p in written]}, out)   # as every command that writes
         return 0
     _print_run(record, out)
     a.print_written(written, out)

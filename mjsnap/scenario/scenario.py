@@ -98,8 +98,9 @@ class Scenario:
 
     def __post_init__(self) -> None:
         # pins wider than this overlap under the mouth (their centres are (1 + t/2R + r) sin Ψ off the axis)
-        widest = (1.0 + self.material.half_thickness) * math.sin(self.opening.psi) / (1.0 - math.sin(self.opening.psi))
-        widest = min(widest, MAX_CORNER_RADIUS)
+        sin_psi = math.sin(self.opening.psi)
+        apart = (1.0 + self.material.half_thickness) * sin_psi / (1.0 - sin_psi) if sin_psi < 1.0 else math.inf
+        widest = min(apart, MAX_CORNER_RADIUS)
         if not (math.isfinite(self.corner_radius) and 0 < self.corner_radius <= widest):
             raise InputError("corner_radius", self.corner_radius, f"0 < corner_radius <= {widest:.4g} (R): pins no wider "
                              "than a tenth of R, and apart under the mouth")

@@ -24,7 +24,7 @@ import numpy as np
 from ...scenario import ContactKind
 from ..recording import EngineRun, Extraction, Insertion, LoadCell, RunStatus
 from .build import HOOK, HOOK_BODY
-from .loop import CONTROL_INTERVAL
+from .numerics import CONTROL_INTERVAL
 
 #: How far the indenter withdraws after the snap (R): clear of a shell that springs back up in the cavity.
 RETREAT = 0.2

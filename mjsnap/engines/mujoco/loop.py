@@ -24,9 +24,8 @@ from .contacts import ContactIndex, ContactSnapshot, measure
 from .energy import EnergyAccount
 from .layout import ModelLayout
 from .messages import caught_warnings
+from .numerics import CONTROL_INTERVAL  # noqa: F401 - the loop's cadence, also read from here
 
-#: Steps between contact checks (friction switching and slip detection).
-CONTROL_INTERVAL = 10
 #: A contact slides when its tangential speed exceeds a fraction of the indenter speed, by contact kind.
 #: Each sits above MuJoCo's creep well inside the cone (measured with mu = 5: tips 3-4 % of the indenter
 #: speed, p95 6.5 %; corners exactly 0) and below the slowest real slide: a corner on its cone at small Psi

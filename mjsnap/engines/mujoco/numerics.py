@@ -7,6 +7,10 @@ from dataclasses import dataclass
 
 from ...errors import InputError
 
+#: Steps between contact checks (friction switching and slip detection): the control loop's cadence, shared by
+#: the push (``loop``) and the settling and pull-out (``insertion``).
+CONTROL_INTERVAL = 10
+
 #: The largest time step accepted: above it the explicit joint springs go unstable.
 MAX_TIMESTEP = 5e-3
 #: The most capsules accepted.  The chain nests one body per capsule: from about 900 MuJoCo's recursive
