@@ -70,10 +70,18 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
     validate_eps_max(eps_max, opening)
+    points = _integer(points)
     if not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
         raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
     path = follow_path(opening, eps_max, points=points)
     return ElasticaPrediction(path, find_slip_onset(path, friction.mu_i, friction.mu_e), friction.mu_i, friction.mu_e)
+
+
+def _integer(value):
+    """A numpy integer as an int (a bool stays a bool, refused by the check that follows)."""
+    import numbers
+
+    return int(value) if isinstance(value, numbers.Integral) and not isinstance(value, bool) else value
 
 
 #: The most points a theory path takes (10,000: about 10–20 s; more resolves nothing the events do not).
@@ -111,6 +119,7 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}))
     if until not in ("eps_max", "extract"):
         raise InputError("until", until, "'eps_max' or 'extract'")
+    points = _integer(points)
     if points is not None and not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
         raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
     if until == "extract":
@@ -323,6 +332,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     axes = {name: _axis(v, name) for name, v in (("phi", phi), ("psi", psi), ("mu_i", mu_i), ("mu_e", mu_e))}
     if executor not in ("local", "dask"):
         raise InputError("executor", executor, "'local' or 'dask'")
+    jobs = _integer(jobs)
     if not (isinstance(jobs, int) and jobs >= 1):
         raise InputError("jobs", jobs, "jobs >= 1")
     # The template's opening is replaced at every point; it only has to admit eps_max.

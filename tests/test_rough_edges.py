@@ -68,3 +68,36 @@ def test_the_api_refuses_what_the_arch_does_not_use():
     for keyword, value in (("mu_e", -5), ("corner_radius", -1), ("sides", {"bogus": 1}), ("cavity_radius", 1.0)):
         with pytest.raises(mjsnap.InputError, match=keyword):
             mjsnap.run_params(phi=0.9, scenario="arch", **{keyword: value})
+
+
+def test_every_result_has_a_short_repr(tmp_path):
+    """A notebook echoes a result: a line or two, never the arrays (issue 26: 66,513 and 77,589 characters)."""
+    results = [mjsnap.elastica(phi=0.75, psi=0.15), mjsnap.quasistatic(phi=0.75, psi=0.15),
+               mjsnap.quasistatic(phi=0.6, psi=0.15, sides={"mu_i_left": 0.1}),
+               mjsnap.quasistatic(phi=0.6, psi=0.35, until="extract"), mjsnap.theory(phi=0.75, psi=0.15)]
+    runs = [mjsnap.run(phi=phi, psi=0.15, eps_max=0.01) for phi in (0.6, 0.75)]
+    results += [*runs, mjsnap.compare(runs)]
+    for result in results:
+        assert len(repr(result)) < 300, (type(result).__name__, len(repr(result)))
+
+
+@pytest.mark.parametrize("call, keywords, parameter", [
+    ("theory", {"phi": None, "psi": 0.15}, "phi"),
+    ("theory", {"phi": [0.75], "psi": 0.15}, "phi"),
+    ("theory", {"phi": 0.75, "psi": 0.15, "mu_i": "0.2"}, "mu_i"),
+    ("theory", {"phi": 0.75, "psi": 0.15, "mu_e": True}, "mu_e"),
+    ("run_params", {"phi": 0.75, "psi": 0.15, "segments": True}, "segments"),
+    ("quasistatic", {"phi": 0.75, "psi": 0.15, "points": 10**9}, "points"),
+    ("quasistatic", {"phi": 0.75, "psi": 0.15, "sides": {"bogus": 1}}, "sides"),
+])
+def test_the_apis_bad_input_names_the_parameter(call, keywords, parameter):
+    with pytest.raises(mjsnap.InputError, match=f"^{parameter} = "):
+        getattr(mjsnap, call)(**keywords)
+
+
+def test_numpy_numbers_are_numbers():
+    import numpy as np
+
+    assert mjsnap.theory(phi=np.float32(0.75), psi=np.float64(0.15)).mode == mjsnap.theory(phi=0.75, psi=0.15).mode
+    assert mjsnap.run_params(phi=0.75, psi=0.15, segments=np.int64(20)).numerics.segments == 20
+    assert len(mjsnap.elastica(phi=0.75, psi=0.15, points=np.int64(5)).path.states) == 5

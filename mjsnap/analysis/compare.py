@@ -120,6 +120,10 @@ class Comparison:
         """Points whose simulated mode differs from the paper's rule (diverged points included)."""
         return tuple(p for p in self.points if p.sim != p.linear)
 
+    def __repr__(self) -> str:
+        agreement = ", ".join(f"{name} {v['all'].text()}" for name, v in self.agreement.items())
+        return f"Comparison({len(self.points)} points; agreement with the simulation: {agreement})"
+
     def to_dict(self) -> dict:
         return {
             "point_count": len(self.points), "near_boundary_distance": self.near,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 import re
 
 from ..errors import InputError
@@ -18,7 +19,10 @@ def parse_angle_over_pi(text: str | float, parameter: str) -> float:
     >>> parse_angle_over_pi("135deg", "--phi")
     0.75
     """
-    if isinstance(text, (int, float)):
+    if isinstance(text, bool) or not isinstance(text, (str, numbers.Real)):
+        raise InputError(parameter, repr(text), "a number (angle over π, numpy scalars too) or a string with a unit, "
+                                                "e.g. 0.75, \"135deg\"")
+    if isinstance(text, numbers.Real):
         value = float(text)
         if not math.isfinite(value):
             raise InputError(parameter, text, "a finite number")

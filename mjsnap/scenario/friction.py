@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 from ..errors import InputError
@@ -16,6 +17,8 @@ MU_MAX = 1e3
 
 
 def validate_friction(name: str, mu: float) -> None:
+    if isinstance(mu, bool) or not isinstance(mu, numbers.Real):   # "0.2", True, None: named, not a TypeError
+        raise InputError(name, repr(mu), f"a number, 0 <= {name} <= {MU_MAX:g}")
     if not (math.isfinite(mu) and 0.0 <= mu <= MU_MAX):
         raise InputError(name, mu, f"0 <= {name} <= {MU_MAX:g} (a friction coefficient; above {MU_MAX:g} nothing slips)")
 

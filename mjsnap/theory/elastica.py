@@ -254,6 +254,11 @@ class ElasticaPath:
     #: max |residual| of the last Newton attempt: the failed one if the path did not converge
     last_residual: float = 0.0
 
+    def __repr__(self) -> str:
+        return (f"ElasticaPath(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
+                f"status={self.status.value!r}, {len(self.states)} states to eps = "
+                f"{self.states[-1].eps if self.states else 0.0:.4g})")
+
     @property
     def eps(self) -> np.ndarray:
         return np.array([s.eps for s in self.states])

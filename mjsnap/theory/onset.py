@@ -97,6 +97,10 @@ class ElasticaPrediction:
     mu_i: float
     mu_e: float
 
+    def __repr__(self) -> str:
+        first = "nothing slips" if self.onset is None else f"first slip {self.onset.slip.value} at eps = {self.onset.eps:.4g}"
+        return f"ElasticaPrediction(mu_i={self.mu_i:g}, mu_e={self.mu_e:g}, {first}; {self.path!r})"
+
     @property
     def status(self) -> str:
         return self.path.status.value

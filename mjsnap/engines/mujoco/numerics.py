@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 
 from ...errors import InputError
@@ -67,6 +68,10 @@ class Numerics:
     facets: int = 3
 
     def __post_init__(self) -> None:
+        for name in ("segments", "noslip_iterations", "facets"):   # numpy integers are integers; a bool is not
+            value = getattr(self, name)
+            if isinstance(value, numbers.Integral) and not isinstance(value, bool):
+                object.__setattr__(self, name, int(value))
         if not (isinstance(self.segments, int) and 8 <= self.segments <= MAX_SEGMENTS and self.segments % 2 == 0):
             raise InputError("segments", self.segments, f"an even integer from 8 to {MAX_SEGMENTS}")
         for name in ("timestep", "record_spacing"):

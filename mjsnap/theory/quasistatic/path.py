@@ -156,6 +156,11 @@ class QuasiStaticPath:
     def first_event(self) -> QuasiStaticEvent | None:
         return self.events[0] if self.events else None
 
+    def __repr__(self) -> str:
+        return (f"{type(self).__name__}(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
+                f"status={self.status.value!r}, {len(self.states)} states to eps = {self.states[-1].eps:.4g}, "
+                f"{len(self.events)} events)")
+
     def to_dict(self) -> dict:
         s = self.states
         return {

@@ -55,7 +55,7 @@ class WholeState:
         return self.contacts[contact][2]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)   # the half shell's short repr
 class WholePath(QuasiStaticPath):
     """Equilibria from ε = 0 to ``eps_max`` (or to where the path stopped), and the events on the way; its
     ``states`` are ``WholeState``s, each contact on its own."""
@@ -70,10 +70,6 @@ class WholePath(QuasiStaticPath):
         return {"eps": [x.eps for x in s], "force": [x.force for x in s], **per_contact,
                 "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message}
 
-    def __repr__(self) -> str:
-        return (f"WholePath(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
-                f"status={self.status.value!r}, {len(self.states)} states to eps = {self.states[-1].eps:.4g}, "
-                f"{len(self.events)} events)")
 
 
 def _static(friction: Friction) -> tuple[float, ...]:
