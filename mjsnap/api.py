@@ -142,19 +142,25 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     return follow_quasistatic(opening, friction, eps_max, points=points or 61)
 
 
-def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
+def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
                kinetic_ratio: float | None = 0.8, eps_max: float | None = None, speed: float | None = None,
                segments: int | None = None, timestep: float | None = None, material: Material | None = None,
                scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
-               cavity_radius: float | None = None, corner_radius: float = 0.005):
+               cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
+               mouth_mm: float | None = None, offset_mm: float | None = None):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
     friction, e.g. ``{"mu_i_left": 0.1, "mu_i_right": 0.3}``.  ``offset``: the shell's axis that far
-    (units of R) to the right of the hole's.  ``until``: "eps_max" (default), "snap" or "extract" (the
-    cavity of ``cavity_radius``, R by default; ``eps_max`` then defaults to the plate's depth).
+    (units of R) to the right of the hole's (or ``offset_mm``).  ``until``: "eps_max" (default), "snap" or
+    "extract" (the cavity of ``cavity_radius``, R by default; ``eps_max`` then defaults to the plate's depth).
+    ``length_mm`` and ``mouth_mm`` (the shell's half length L and the mouth's half width W, with the
+    material's R) instead of ``phi`` and ``psi``, as the command line's ``--length-mm`` and ``--mouth-mm``.
     """
     from .scenario import SETUPS, arch_scenario
+
+    phi, psi = _si_geometry(phi, psi, length_mm, mouth_mm, material or Material())
+    offset = _si_offset(offset, offset_mm, material or Material())
 
     if scenario not in SETUPS:
         raise InputError("scenario", scenario, f"one of {', '.join(SETUPS)}")
@@ -184,6 +190,34 @@ def run_params(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e:
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
                    offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
+
+
+def _si_geometry(phi, psi, length_mm, mouth_mm, material: Material):
+    """(Φ/π, Ψ/π) from the angles, or from L and W in mm on the strip's radius R (not both)."""
+    if length_mm is None and mouth_mm is None:
+        if phi is None:
+            raise InputError("phi", None, "the shell's half opening angle over π (e.g. phi=0.75), or length_mm")
+        return phi, psi
+    if phi is not None or psi is not None or length_mm is None or mouth_mm is None:
+        raise InputError("geometry", f"phi={phi} psi={psi} length_mm={length_mm} mouth_mm={mouth_mm}",
+                         "either phi and psi, or length_mm and mouth_mm")
+    radius_mm = 1e3 * material.radius
+    for name, value in (("length_mm", length_mm), ("mouth_mm", mouth_mm)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0):
+            raise InputError(name, value, f"{name} > 0 (mm)")
+    if not mouth_mm < radius_mm:
+        raise InputError("mouth_mm", mouth_mm, f"0 < mouth_mm < R = {radius_mm:g} mm")
+    return length_mm / radius_mm / math.pi, math.asin(mouth_mm / radius_mm) / math.pi
+
+
+def _si_offset(offset, offset_mm, material: Material) -> float:
+    if offset_mm is None:
+        return offset
+    if offset:
+        raise InputError("offset", f"offset={offset} offset_mm={offset_mm}", "either offset or offset_mm")
+    if isinstance(offset_mm, bool) or not isinstance(offset_mm, (int, float)) or not math.isfinite(offset_mm):
+        raise InputError("offset_mm", offset_mm, "a finite offset in mm")
+    return offset_mm * 1e-3 / material.radius
 
 
 def _numerics(segments, timestep) -> dict:
@@ -226,12 +260,13 @@ def arch(*, phi: Angle, mu: float = 0.2):
     return predict_arch(math.pi * value, mu)
 
 
-def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
+def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,
         kinetic_ratio: float | None = 0.8, eps_max: float | None = None, speed: float | None = None,
         segments: int | None = None, timestep: float | None = None, material: Material | None = None,
         out: str | Path | None = None, mcap: str | Path | bool | None = None, frame_interval: float = 0.1,
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
-        cavity_radius: float | None = None, corner_radius: float = 0.005) -> RunResult:
+        cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
+        mouth_mm: float | None = None, offset_mm: float | None = None) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -274,7 +309,7 @@ def run(*, phi: Angle, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float 
     params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
-                        corner_radius=corner_radius)
+                        corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval), theory_beside=True)
 
 
@@ -319,11 +354,17 @@ def _axis(values, name: str) -> tuple[float, ...]:
 
 def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, executor: str = "local",
           scheduler: str | None = None, mcap: str | Path | None = None, kinetic_ratio: float | None = 0.8,
-          eps_max: float = 0.3, speed: float | None = None, segments: int | None = None,
-          timestep: float | None = None, material: Material | None = None):
+          eps_max: float | None = None, speed: float | None = None, segments: int | None = None,
+          timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
+          offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
+          frame_interval: float = 0.1, progress: bool = True):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
-    ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT".
+    ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
+    ``sides``' values (per-side friction axes, ``{"mu_i_left": "0.05:0.35:4"}``) and ``offset`` (units of R).
+    ``until`` "snap" or "extract": each point pushes to its own plate (no ``eps_max``), into a cavity of
+    ``cavity_radius``.  ``mcap``: a folder, one MCAP a point, a frame every ``frame_interval``.  ``progress``: a
+    bar over the points (``tqdm.auto``: a widget in a notebook, text on a terminal); False for none.
     Returns the ``SweepReport`` (plan, outcome, modes); read the points back with ``load_sweep(db)``.
     """
     from .batch.grid import SweepGrid
@@ -335,16 +376,49 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     jobs = _integer(jobs)
     if not (isinstance(jobs, int) and jobs >= 1):
         raise InputError("jobs", jobs, "jobs >= 1")
+    from .scenario.friction import SIDE_OVERRIDES
+
+    if until != "eps_max" and eps_max is not None:
+        raise InputError("eps_max", eps_max, "None with until in a sweep (each point pushes to its own plate)")
+    unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
+    if unknown:
+        raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
     # The template's opening is replaced at every point; it only has to admit eps_max.
     template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
-                       kinetic_ratio=kinetic_ratio, eps_max=eps_max, speed=speed, segments=segments, timestep=timestep,
-                       material=material)
+                       kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
+                       segments=segments, timestep=timestep, material=material, until=until,
+                       cavity_radius=cavity_radius, corner_radius=corner_radius)
     for name in ("mu_i", "mu_e"):
         for value in axes[name]:
             Friction(**{name: value})
-    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template)
-    return execute_sweep(grid, Path(db), jobs=jobs, executor=executor, scheduler=scheduler,
-                         mcap=None if mcap is None else Path(mcap))
+    asymmetry = tuple((name, _axis(values, name)) for name, values in (sides or {}).items())
+    for name, values in asymmetry:
+        for value in values:
+            Friction(**{name: value})
+    if offset is not None:
+        asymmetry += (("offset", _axis(offset, "offset")),)
+    if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):
+        raise InputError("frame_interval", frame_interval, "frame_interval > 0")
+    grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, asymmetry)
+    bar: dict = {}
+
+    def on_plan(plan) -> None:
+        if progress and plan.tasks:
+            from tqdm.auto import tqdm
+
+            bar["bar"] = tqdm(total=len(plan.tasks), desc="mjsnap.sweep", unit="pt")
+
+    def on_point(_) -> None:
+        if "bar" in bar:
+            bar["bar"].update(1)
+
+    try:
+        return execute_sweep(grid, Path(db), jobs=jobs, executor=executor, scheduler=scheduler,
+                             mcap=None if mcap is None else Path(mcap), frame_interval=frame_interval,
+                             on_plan=on_plan, on_point=on_point)
+    finally:
+        if "bar" in bar:
+            bar["bar"].close()
 
 
 @dataclass(frozen=True)

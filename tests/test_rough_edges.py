@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import mjsnap
@@ -101,3 +102,46 @@ def test_numpy_numbers_are_numbers():
     assert mjsnap.theory(phi=np.float32(0.75), psi=np.float64(0.15)).mode == mjsnap.theory(phi=0.75, psi=0.15).mode
     assert mjsnap.run_params(phi=0.75, psi=0.15, segments=np.int64(20)).numerics.segments == 20
     assert len(mjsnap.elastica(phi=0.75, psi=0.15, points=np.int64(5)).path.states) == 5
+
+
+#: The command line's options that the API spells another way (keyword: how), and those that are about output.
+API_SPELLING = {"mu_i_left": "sides", "mu_i_right": "sides", "mu_e_left": "sides", "mu_e_right": "sides",
+                "no_kinetic": "kinetic_ratio", "no_mcap": "mcap", "radius_mm": "material", "thickness_mm": "material",
+                "width_mm": "material", "youngs_gpa": "material"}
+OUTPUT_ONLY = {"json", "quiet", "progress", "help"}
+
+
+@pytest.mark.parametrize("command", ["run", "sweep"])
+def test_every_command_line_option_has_its_api_keyword(command):
+    """Walks the parser: each option of ``run`` and ``sweep`` is a keyword of ``mjsnap.run`` / ``mjsnap.sweep``, or is
+    spelled through one (``sides``, ``material``), or is the command line's own output (issue 26)."""
+    import inspect
+
+    from mjsnap.cli import build_parser
+
+    parser = build_parser()
+    commands = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction").choices
+    keywords = set(inspect.signature(getattr(mjsnap, command)).parameters)
+    for action in commands[command]._actions:
+        if action.dest in OUTPUT_ONLY:
+            continue
+        assert action.dest in keywords or API_SPELLING.get(action.dest) in keywords, action.dest
+
+
+def test_the_api_runs_what_the_command_line_runs(tmp_path):
+    """The SI geometry and offset, and a sweep over the offset with per-side friction, as the command line."""
+    si = mjsnap.run_params(length_mm=45.0, mouth_mm=8.6, offset_mm=0.5)
+    assert si.opening.phi_over_pi == pytest.approx(45.0 / 19.0 / np.pi)
+    assert si.scenario.offset == pytest.approx(0.5 / 19.0)
+    report = mjsnap.sweep(phi=0.75, psi=0.15, db=tmp_path / "s.db", eps_max=0.01, offset="-0.05,0.05",
+                          sides={"mu_i_left": [0.1, 0.3]})
+    assert report.outcome.ran == 4
+    with pytest.raises(mjsnap.InputError, match="^geometry"):
+        mjsnap.run_params(phi=0.75, length_mm=25.0, mouth_mm=8.6)
+
+
+def test_a_sweep_from_python_shows_progress_unless_asked_not_to(tmp_path, capsys):
+    mjsnap.sweep(phi=[0.6, 0.75], psi=0.15, db=tmp_path / "a.db", eps_max=0.01)
+    assert "2/2" in capsys.readouterr().err            # tqdm's count, on stderr
+    mjsnap.sweep(phi=[0.6, 0.75], psi=0.15, db=tmp_path / "b.db", eps_max=0.01, progress=False)
+    assert "mjsnap.sweep" not in capsys.readouterr().err
