@@ -406,6 +406,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
         if progress and plan.tasks:
             from tqdm.auto import tqdm
 
+            tqdm.monitor_interval = 0   # no monitor thread (a thread alive keeps Beside from forking)
             bar["bar"] = tqdm(total=len(plan.tasks), desc="mjsnap.sweep", unit="pt")
 
     def on_point(_) -> None:

@@ -7,8 +7,9 @@ prepares (imports matplotlib, say) while the run steps and is handed its work wh
 Forking copies this process as it is, so the child imports nothing again and never re-runs the
 caller's script (which a spawned child would).
 
-The answer never depends on where it was computed: with no spare core, no ``fork`` (Windows), inside a
-daemonic worker, or when the child dies, ``result()`` calls ``fn`` here instead.  An exception that
+The answer never depends on where it was computed: with no spare core, no ``fork`` (Windows), another
+thread alive (forking it is unsafe), inside a daemonic worker, or when the child dies, ``result()`` calls
+``fn`` here instead.  An exception that
 ``fn`` raises in the child is raised again by ``result()``.
 """
 
@@ -17,6 +18,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import threading
 from typing import Any, Callable
 
 #: Seconds ``result()`` waits for a child's answer before taking it for stuck and doing the work here: the
@@ -66,7 +68,9 @@ class Beside:
     def __init__(self, fn: Callable | None = None, *args: Any, prepare: Callable[[], None] | None = None) -> None:
         self._task = None if fn is None else (fn, args)
         self._process = self._connection = None
-        if spare_cores() < 1 or "fork" not in multiprocessing.get_all_start_methods():
+        # fork copies one thread only: with another alive (a Jupyter kernel's), the child may deadlock on a lock
+        # that thread held, and Python 3.12 warns of it; then the work is done here
+        if spare_cores() < 1 or "fork" not in multiprocessing.get_all_start_methods() or threading.active_count() > 1:
             return
         context = multiprocessing.get_context("fork")
         here, there = context.Pipe()

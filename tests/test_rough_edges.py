@@ -145,3 +145,46 @@ def test_a_sweep_from_python_shows_progress_unless_asked_not_to(tmp_path, capsys
     assert "2/2" in capsys.readouterr().err            # tqdm's count, on stderr
     mjsnap.sweep(phi=[0.6, 0.75], psi=0.15, db=tmp_path / "b.db", eps_max=0.01, progress=False)
     assert "mjsnap.sweep" not in capsys.readouterr().err
+
+
+def test_a_script_that_starts_workers_without_a_main_guard_is_told_at_once(tmp_path):
+    """Spawned workers import the script again: unguarded, every point was lost after minutes (issue 26)."""
+    unguarded = tmp_path / "unguarded.py"
+    unguarded.write_text("import mjsnap\nmjsnap.sweep(phi=[0.6, 0.75], psi=0.15, db='u.db', eps_max=0.01, jobs=2, "
+                         "progress=False)\n")
+    guarded = tmp_path / "guarded.py"
+    guarded.write_text("import mjsnap\nif __name__ == '__main__':\n    r = mjsnap.sweep(phi=[0.6, 0.75], psi=0.15, "
+                       "db='g.db', eps_max=0.01, jobs=2, progress=False)\n    print(r.outcome.ran)\n")
+    done = subprocess.run([sys.executable, str(unguarded)], cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1 and 'if __name__ == "__main__":' in done.stderr.splitlines()[-1]
+    done = subprocess.run([sys.executable, str(guarded)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0 and done.stdout.strip() == "2"
+
+
+def test_a_run_with_another_thread_alive_does_not_fork(tmp_path):
+    """In a Jupyter kernel other threads are alive: forking then may deadlock (Python 3.12 warns); the figures are
+    drawn in the process instead, and the run is the same."""
+    import threading
+    import warnings
+
+    stop = threading.Event()
+    thread = threading.Thread(target=stop.wait, daemon=True)
+    thread.start()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", DeprecationWarning)   # 3.12's fork-with-threads warning
+            result = mjsnap.run(phi=0.75, psi=0.15, eps_max=0.01, out=tmp_path / "t")
+    finally:
+        stop.set()
+    assert result.status.value == "completed" and (tmp_path / "t" / "force.png").stat().st_size > 0
+
+
+def test_progress_bars_leave_no_thread_behind(tmp_path):
+    """tqdm's monitor thread would keep every later run in the process from drawing its figures beside it."""
+    import threading
+
+    before = threading.active_count()
+    mjsnap.sweep(phi=0.75, psi=0.15, db=tmp_path / "m.db", eps_max=0.01)
+    assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--out", str(tmp_path / "r"),
+                 "--no-mcap", "--progress"]) == 0
+    assert threading.active_count() == before

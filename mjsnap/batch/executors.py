@@ -85,6 +85,53 @@ def _exit_text(code: int | None) -> str:
     return f"the worker process exited with status {code}"
 
 
+def require_main_guard() -> None:
+    """Refuse at once a pool started from a script's top level outside ``if __name__ == "__main__":``.
+
+    Spawned workers import the caller's script again (as ``__mp_main__``); unguarded, each would start the same
+    sweep, die, and leave the parent with every point lost and no exception (issue 26).  A notebook, the REPL,
+    ``python -c`` and ``python -m package`` (whose ``__main__`` multiprocessing does not import again) pass.
+    """
+    import ast
+    import sys
+    from pathlib import Path
+
+    main = sys.modules.get("__main__")
+    path = getattr(main, "__file__", None)
+    spec = getattr(main, "__spec__", None)
+    if path is None or not str(path).endswith(".py") or (spec is not None and spec.name.endswith("__main__")):
+        return
+    frame, outer = sys._getframe(), None
+    while frame is not None:   # the script's own module-level frame, the outermost of the calls
+        if frame.f_code.co_name == "<module>" and frame.f_globals.get("__name__") == "__main__":
+            outer = frame
+        frame = frame.f_back
+    if outer is None:
+        return
+    try:
+        tree = ast.parse(Path(path).read_text())
+    except (OSError, SyntaxError, ValueError):
+        return
+    line = outer.f_lineno
+    for node in tree.body:
+        if isinstance(node, ast.If) and node.lineno <= line <= (node.end_lineno or node.lineno) and _is_main_test(node.test):
+            return
+    raise RuntimeError(f"{Path(path).name}, line {line}: worker processes import this script again; put the call "
+                       "under `if __name__ == \"__main__\":` (or use jobs=1)")
+
+
+def _is_main_test(test) -> bool:
+    """``__name__ == "__main__"`` (either way round)."""
+    import ast
+
+    if not (isinstance(test, ast.Compare) and len(test.ops) == 1 and isinstance(test.ops[0], ast.Eq)):
+        return False
+    sides = [test.left, test.comparators[0]]
+    names = [isinstance(x, ast.Name) and x.id == "__name__" for x in sides]
+    mains = [isinstance(x, ast.Constant) and x.value == "__main__" for x in sides]
+    return (names[0] and mains[1]) or (names[1] and mains[0])
+
+
 class LocalPool:
     """A pool of ``jobs`` worker processes (started with spawn: no state inherited, on any OS).
 
@@ -95,6 +142,7 @@ class LocalPool:
     """
 
     def __init__(self, jobs: int) -> None:
+        require_main_guard()
         self.jobs = jobs
         self.pool = self._start(jobs)
         self.futures: list[cf.Future] = []

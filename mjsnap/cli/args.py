@@ -347,6 +347,9 @@ def progress_bar(total: float, label: str, show: bool, unit: str = "ε"):
     """A tqdm bar on stderr and its update function (ε-valued work, or counted with unit 'pt')."""
     from tqdm import tqdm
 
+    # no monitor thread: with a thread alive, Beside must not fork, and the run would draw its figures serially
+    tqdm.monitor_interval = 0
+
     quiet = not show
     if unit == "ε":
         bar = tqdm(total=round(total, 6), desc=label, unit="ε", file=sys.stderr, disable=quiet,
