@@ -188,3 +188,12 @@ def test_progress_bars_leave_no_thread_behind(tmp_path):
     assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--out", str(tmp_path / "r"),
                  "--no-mcap", "--progress"]) == 0
     assert threading.active_count() == before
+
+
+def test_a_sweep_skips_and_lists_an_offset_one_geometry_cannot_take(tmp_path, capsys):
+    """Issue 28: one geometry's offset bound refused the whole grid, while Ψ ≥ Φ combinations are skipped."""
+    assert main(["sweep", "--phi", "0.6,0.75", "--psi", "0.15,0.35", "--offset", "0,0.3", "--eps-max", "0.01",
+                 "--db", str(tmp_path / "k.db"), "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["ran"] + len(record["skipped"]) == 8 and record["skipped"]
+    assert all("offset = 0.3" in s and "needs |offset| <" in s for s in record["skipped"])

@@ -19,6 +19,7 @@ import numpy as np
 from ..errors import InputError
 from ..params import RunParams
 from ..scenario import Friction, Opening
+from ..scenario.scenario import max_offset
 
 #: The most points a sweep takes.  At about 1.5 s a run on 2 cores that is a day of computing; a bigger grid
 #: is almost surely a typo (planning 1e7 points took 90 s and 2.9 GB before any run), and it can be split.
@@ -107,6 +108,12 @@ class SweepGrid:
                     skipped.append(f"phi = {phi:g}, psi = {psi:g}: {reason}")
                     continue
                 opening = Opening.from_over_pi(phi, psi, warn=False)  # the CLI warns once per axis
+                if offset:   # its bound depends on the geometry: a point beyond it is skipped and listed
+                    bound = max_offset(opening, base.material.half_thickness + base.scenario.corner_radius)
+                    if not abs(offset) < bound:
+                        skipped.append(f"phi = {phi:g}, psi = {psi:g}, offset = {offset:g}: needs |offset| < "
+                                       f"{bound:.4g} (both corners under the shell)")
+                        continue
                 if until_snap:   # each point pushes as deep as its plate lets the indenter
                     runs.append(_to_plate(base, opening, friction, offset))
                 else:
