@@ -197,3 +197,24 @@ def test_a_sweep_skips_and_lists_an_offset_one_geometry_cannot_take(tmp_path, ca
     record = json.loads(capsys.readouterr().out)
     assert record["ran"] + len(record["skipped"]) == 8 and record["skipped"]
     assert all("offset = 0.3" in s and "needs |offset| <" in s for s in record["skipped"])
+
+
+def test_out_of_memory_is_one_line_and_no_spin():
+    """Under a 250 MB address-space limit (issue 28): OpenBLAS's thread pool spun forever, or a raw ImportError."""
+    def limit() -> None:
+        import resource
+
+        resource.setrlimit(resource.RLIMIT_AS, (250_000_000, 250_000_000))
+
+    done = subprocess.run([sys.executable, "-m", "mjsnap", "quasistatic", "--phi", "0.75", "--psi", "0.15"],
+                          capture_output=True, text=True, timeout=120, preexec_fn=limit,
+                          env={k: v for k, v in os.environ.items() if not k.endswith("_NUM_THREADS")})
+    assert done.returncode in (0, 1)
+    if done.returncode == 1:
+        assert len(done.stderr.strip().splitlines()) == 1 and "out of memory" in done.stderr
+
+
+def test_the_command_line_loads_numpy_only_when_a_command_runs():
+    """Its BLAS thread count is set on import, which works only while nothing imported there loads numpy."""
+    code = "import sys, mjsnap.cli; print('numpy' in sys.modules)"
+    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"

@@ -7,6 +7,7 @@ command validates through the library's constructors, so a value is checked once
 from __future__ import annotations
 
 import io
+import os
 import re
 import sqlite3
 import sys
@@ -17,6 +18,12 @@ from .._version import __version__
 from ..errors import InputError, Interrupted, OutputError
 from . import paper_command, run_commands, snapfit_command, sweep_commands, theory_commands
 from .args import Parser
+
+# One BLAS thread, set before numpy loads (nothing above imports it; the commands import it when they run):
+# MuJoCo and the theory's small solves use one core per process (a sweep's parallelism is its processes), and
+# OpenBLAS's thread pool spun forever at start under ulimit -v (issue 28).  A user's own setting wins.
+for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
 
 
 def build_parser() -> Parser:
@@ -100,6 +107,10 @@ def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
             return 2
         except OSError as error:   # a write the system refused (full disk, file size limit, ...): the cause, in one line
             print(f"mjsnap {args.command}: error: {_os_error_text(error)}", file=sys.stderr)
+            return 1
+        except (ImportError, MemoryError) as error:   # out of memory (ulimit -v) while a library loads or works
+            print(f"mjsnap {args.command}: error: out of memory, or a library could not load: "
+                  f"{str(error).splitlines()[0] if str(error) else type(error).__name__}", file=sys.stderr)
             return 1
         except KeyboardInterrupt:
             print("mjsnap: interrupted", file=sys.stderr)
