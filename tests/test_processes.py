@@ -134,6 +134,20 @@ def test_ctrl_c_on_a_dask_sweep_lets_the_running_points_finish(tmp_path):
         assert connection.execute("PRAGMA integrity_check").fetchone()[0] == "ok"
 
 
+def test_ctrl_c_on_a_local_sweep_finishes_only_the_points_running(tmp_path):
+    """Issue 28: with two workers, Ctrl-C after the first point went on to run four more (the pool had queued
+    them beyond cancelling).  Now at most the two points running then finish."""
+    db = tmp_path / "c.db"
+    sweep = subprocess.Popen([*SWEEP, "--db", str(db), "--jobs", "2"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True, start_new_session=True)
+    assert _wait_for(lambda: db.exists() and _points(db) >= 1, 120)
+    before = _points(db)
+    os.killpg(sweep.pid, signal.SIGINT)
+    sweep.communicate(timeout=120)
+    assert sweep.returncode == 130
+    assert _points(db) <= before + 2
+
+
 def test_a_full_disk_during_a_sweep_keeps_what_was_saved_and_says_so(tmp_path):
     """A file size limit stands in for a full disk: SQLite reports both as 'database or disk is full'."""
     db = tmp_path / "f.db"

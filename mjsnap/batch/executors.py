@@ -85,6 +85,9 @@ def _exit_text(code: int | None) -> str:
     return f"the worker process exited with status {code}"
 
 
+_NO_TASK = object()
+
+
 def require_main_guard() -> None:
     """Refuse at once a pool started from a script's top level outside ``if __name__ == "__main__":``.
 
@@ -160,22 +163,45 @@ class LocalPool:
         self.pool = self._start(workers)
 
     def results(self, run, tasks, lost=None):
-        submitted = {self.pool.submit(run, task): task for task in tasks}
-        self.futures = list(submitted)
+        """Each task's result as it completes.  At most ``jobs`` tasks are handed to the pool at a time: the pool
+        queues what it is given where it can no longer be cancelled, so an interrupted sweep went on to run
+        four more points with two workers (issue 28); now only the points running then finish."""
+        pending = iter(tasks)
+        in_flight: dict[cf.Future, object] = {}
+        self.futures = []
+
+        def fill() -> None:
+            while len(in_flight) < self.jobs:
+                task = next(pending, _NO_TASK)
+                if task is _NO_TASK:
+                    return
+                future = self.pool.submit(run, task)
+                in_flight[future] = task
+                self.futures.append(future)
+
         broken = False
         try:
-            for future in cf.as_completed(self.futures):
-                result = future.result()   # raises for every point in flight once a worker has died
-                self.yielded.add(future)
-                yield result
+            fill()
+            while in_flight:
+                done, _ = cf.wait(in_flight, return_when=cf.FIRST_COMPLETED)
+                for future in done:
+                    result = future.result()   # raises for every point in flight once a worker has died
+                    del in_flight[future]
+                    self.yielded.add(future)
+                    yield result
+                fill()
         except BrokenProcessPool:
             broken = True
         if broken:
-            in_flight = [task for future, task in submitted.items() if future not in self.yielded]
+            # the points in flight when a worker died, one at a time (one of them killed it), then the rest
+            stranded = [task for future, task in in_flight.items() if future not in self.yielded]
             self._restart(1)
-            for task in in_flight:
+            for task in stranded:
                 yield self._alone(run, task, lost)
             self._restart(self.jobs)
+            rest = list(pending)
+            if rest:
+                yield from self.results(run, rest, lost)
 
     def _alone(self, run, task, lost):
         """Run one task on a pool of its own; a worker that dies now died of this task."""
