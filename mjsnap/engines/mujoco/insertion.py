@@ -90,7 +90,7 @@ def tips_below_corners(vertices: np.ndarray, corner_height: float) -> tuple[floa
 def _tips_depth(session) -> str:
     corner = max(p.centre[1] for p in session.m.layout.primitives if p.role.kind is ContactKind.EDGE)
     left, right = tips_below_corners(session.vertices, corner)
-    return f"its tips {left:+.3g} R and {right:+.3g} R below the corners (left, right)"
+    return f"its tips {left:+.3g} R and {right:+.3g} R below the corners (left, right; negative: above them)"
 
 
 def _kinetic(model: mujoco.MjModel, data: mujoco.MjData) -> float:

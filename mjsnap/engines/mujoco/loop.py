@@ -260,7 +260,9 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
         mujoco.mj_step(model, data)
         session.step += 1
     if params.scenario.until != "eps_max":
-        message = f"the indenter reached eps = {eps_max:g} (one strip thickness above the plate) before the shell snapped in"
+        at_plate = abs(eps_max - params.scenario.plate_eps) < 1e-9
+        where = "one strip thickness above the plate" if at_plate else "the eps_max asked for, above the plate"
+        message = f"the indenter reached eps = {eps_max:g} ({where}) before the shell snapped in"
     return status, message
 
 
