@@ -179,7 +179,7 @@ BAD = [
     (["run", *GEOMETRY, "--offset-mm", "20", "--out", "{tmp}/out"], "offset", "1.05"),
     (["run", *GEOMETRY, "--offset", "0.1", "--offset-mm", "1", "--out", "{tmp}/out"], "offset", "offset_mm=1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--offset", "0.1", "--out", "{tmp}/out"], "offset", "0.1"),
-    (["sweep", *GRID, "--offset", "0,0.7", "--db", "{tmp}/new.db"], "offset", "0.7"),
+    (["sweep", *GRID, "--offset", "0.7", "--db", "{tmp}/new.db"], "offset", "0.7"),   # no point can take it
     # the cavity and the run until the snap
     (["run", *GEOMETRY, "--until", "sideways", "--out", "{tmp}/out"], "until", "sideways"),
     (["run", "--phi", "0.6", "--psi", "0.35", "--cavity-radius", "0.5", "--out", "{tmp}/out"], "cavity_radius", "0.5"),

@@ -68,7 +68,11 @@ def _grid(args: argparse.Namespace):
             if name != "offset":   # an offset's range depends on the point: the grid checks it there
                 Friction(**{name: value})
     grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, asymmetry)
-    if not grid.points()[0]:
+    runs, skipped = grid.points()
+    if not runs:
+        offsets = [note for note in skipped if "offset =" in note]
+        if offsets:   # every point skipped, some for the offset: that is the value at fault
+            raise InputError("offset", args.offset, f"an offset some point can take ({offsets[0]})")
         raise InputError("grid", f"phi={list(grid.phi)} psi={list(grid.psi)}",
                          "at least one point with psi < phi and eps_max below its tip height")
     for name, (low, high) in (("phi", PAPER_PHI_RANGE), ("psi", PAPER_PSI_RANGE)):   # warn once all is valid

@@ -1,0 +1,117 @@
+"""The Python API's inputs, checked where they come in: angles, SI lengths, integers (numpy's too), the run's
+parameters, its output sinks and a sweep's axes.  Each bad value is an ``InputError`` naming its parameter."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from .errors import InputError
+from .scenario import DisplacementRamp, Friction, Material, Opening
+from .scenario.angles import parse_angle_over_pi
+
+Angle = float | str
+
+
+def _opening(phi: Angle, psi: Angle) -> Opening:
+    return Opening.from_over_pi(parse_angle_over_pi(phi, "phi"), parse_angle_over_pi(psi, "psi"))
+
+
+def _integer(value):
+    """A numpy integer as an int (a bool stays a bool, refused by the check that follows)."""
+    import numbers
+
+    return int(value) if isinstance(value, numbers.Integral) and not isinstance(value, bool) else value
+
+
+def _si_geometry(phi, psi, length_mm, mouth_mm, material: Material):
+    """(Φ/π, Ψ/π) from the angles, or from L and W in mm on the strip's radius R (not both)."""
+    if length_mm is None and mouth_mm is None:
+        if phi is None:
+            raise InputError("phi", None, "the shell's half opening angle over π (e.g. phi=0.75), or length_mm")
+        return phi, psi
+    if phi is not None or psi is not None or length_mm is None or mouth_mm is None:
+        raise InputError("geometry", f"phi={phi} psi={psi} length_mm={length_mm} mouth_mm={mouth_mm}",
+                         "either phi and psi, or length_mm and mouth_mm")
+    radius_mm = 1e3 * material.radius
+    for name, value in (("length_mm", length_mm), ("mouth_mm", mouth_mm)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not (math.isfinite(value) and value > 0):
+            raise InputError(name, value, f"{name} > 0 (mm)")
+    if not mouth_mm < radius_mm:
+        raise InputError("mouth_mm", mouth_mm, f"0 < mouth_mm < R = {radius_mm:g} mm")
+    return length_mm / radius_mm / math.pi, math.asin(mouth_mm / radius_mm) / math.pi
+
+
+def _si_offset(offset, offset_mm, material: Material) -> float:
+    if offset_mm is None:
+        return offset
+    if offset:
+        raise InputError("offset", f"offset={offset} offset_mm={offset_mm}", "either offset or offset_mm")
+    if isinstance(offset_mm, bool) or not isinstance(offset_mm, (int, float)) or not math.isfinite(offset_mm):
+        raise InputError("offset_mm", offset_mm, "a finite offset in mm")
+    return offset_mm * 1e-3 / material.radius
+
+
+def _numerics(segments, timestep) -> dict:
+    return {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
+
+
+def _loading(eps_max, speed) -> DisplacementRamp:
+    return DisplacementRamp(**({} if eps_max is None else {"eps_max": eps_max}), **({} if speed is None else {"speed": speed}))
+
+
+def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
+            offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005):
+    from .engines.mujoco.numerics import Numerics
+    from .params import RunParams
+    from .scenario.friction import SIDE_OVERRIDES
+
+    unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
+    if unknown:
+        raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
+    params = RunParams.of(opening, material=material or Material(),
+                          friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
+                          loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
+                          offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
+    if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
+        params = params.to_plate()
+    return params
+
+
+def _sinks(out, mcap, frame_interval: float) -> list:
+    from .io.files import writable_folder
+
+    if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):
+        raise InputError("frame_interval", frame_interval, "frame_interval > 0")
+    sinks = []
+    if out is not None:
+        from .io.runfolder import RunFolder
+
+        if not isinstance(out, (str, Path)):
+            raise InputError("out", out, "a folder's path (str or Path), or None")
+        sinks.append(RunFolder(writable_folder(out)))
+    if mcap is True:   # the run folder's run.mcap, as the command line writes it
+        if out is None:
+            raise InputError("mcap", mcap, "a file's path, or True with out= (the run folder's run.mcap), or None")
+        mcap = Path(out) / "run.mcap"
+    if mcap is not None and mcap is not False:
+        from .io.mcap_writer import McapSink
+
+        if not isinstance(mcap, (str, Path)):
+            raise InputError("mcap", mcap, "a file's path (str or Path), True (into out=) or None/False (none)")
+        target = Path(mcap)
+        if target.is_dir():   # checked before the run, not after it
+            raise InputError("mcap", mcap, "a file's path, not a folder's")
+        writable_folder(target.parent if target.parent != Path("") else Path("."), "mcap")
+        sinks.append(McapSink(target, frame_interval=frame_interval))
+    return sinks
+
+
+def _axis(values, name: str) -> tuple[float, ...]:
+    from .batch.grid import parse_axis
+
+    if isinstance(values, str):
+        return parse_axis(values, name)
+    if isinstance(values, (int, float)):
+        return (float(values),)
+    return parse_axis(",".join(repr(float(v)) for v in values), name)
