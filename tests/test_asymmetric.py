@@ -163,3 +163,21 @@ def test_an_offset_sweep_is_one_option_set_with_the_offset_per_point(tmp_path):
     runs, _ = grid.points()
     assert [r.scenario.offset for r in runs] == [-0.05, 0.0, 0.05]
     assert len({options_id(r, versions()) for r in runs}) == 1
+
+
+@pytest.mark.parametrize("offset", [0.05, 0.1])
+def test_offsets_of_either_sign_mirror_at_the_size_that_did_not(offset):
+    """Issue 28, 18: at (0.75, 0.15), ε_max 0.05, offset −0.1 gave pinning and +0.1 folding, and ±0.05 did not mirror
+    either (mjsnap 0.3).  With 0.4's contacts (the pairs and facets of issue 24) they mirror: the same mode, each
+    slip on the mirrored contact in the same direction (measured: ε equal, or 0.036 against 0.040 for the far
+    corner's late outward slip at ±0.05: two records of 0.002 apart, under the 0.01 asked here)."""
+    point = Opening.from_over_pi(0.75, 0.15)
+
+    def at(x: float):
+        return run(RunParams.of(point, loading=DisplacementRamp(eps_max=0.05), offset=x))
+
+    right, left = at(offset), at(-offset)
+    assert right.mode == left.mode
+    mirrored = [(_mirrored(e.contact), e.direction) for e in left.events]
+    assert [(e.contact, e.direction) for e in right.events] == mirrored
+    assert all(abs(a.eps - b.eps) < 0.01 for a, b in zip(right.events, left.events))
