@@ -202,11 +202,16 @@ def cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
     out.write(f"canonical points, mu_i = {args.mu_i:g}, mu_e = {args.mu_e:g}\n")
     out.write(f"  {'psi':>5} {'phi':>5} | {'dF/deps':>8} {'eta_i':>7} {'eta_e':>7} {'linear mode':>11} {'slip':>12} | "
               f"{'elastica first slip (to eps 0.3)':<34}\n")
+    at_once = False
     for psi_t, phi_t, p, onset in rows:
-        nonlinear = "none" if onset is None else f"{onset.where} {onset.direction} at eps = {onset.eps:.4f}"
+        at_once |= onset is not None and onset.eps == 0.0
+        where = "" if onset is None else ("at once (eps = 0*)" if onset.eps == 0.0 else f"at eps = {onset.eps:.4f}")
+        nonlinear = "none" if onset is None else f"{onset.where} {onset.direction} {where}"
         out.write(f"  {psi_t:5.2f} {phi_t:5.2f} | {p.force_slope:8.3f} {p.eta_i:+7.3f} "
                   f"{p.eta_e:+7.3f} {p.mode.value:>11} {(p.slip.value if p.slip else '-'):>12} | "
                   f"{nonlinear:<34}\n")
+    if at_once:
+        out.write("  * the contact needs more friction than it has from the first touch (|eta| > mu as eps -> 0)\n")
     return 0
 
 
