@@ -7,6 +7,7 @@ neither hold nor slide, or a step with no equilibrium after ``MAX_HALVINGS``, en
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -92,8 +93,14 @@ class _Follower:
         z, residual, ok = self.system.solve(guess, eps, states, mu)
         if not (ok or near_singular and residual < RESIDUAL_TOLERANCE):
             return None
-        sign = int(np.linalg.slogdet(self.system.jacobian(z, eps, states, mu)[1])[0])
-        return WholeState(eps, z, self.system.contacts(z), states, self.system.bending_energy(z), residual, sign)
+        return WholeState(eps, z, self.system.contacts(z), states, self.system.bending_energy(z), residual)
+
+    def signed(self, state: WholeState) -> WholeState:
+        """``state`` with its Jacobian's determinant sign: only the states kept on the path and the bisection's need
+        it, not every trial solve (a Brent iterate, a rejected contact set)."""
+        mu = tuple(k if s.sliding else m for k, m, s in zip(self.kinetic, self.static, state.states))
+        sign = int(np.linalg.slogdet(self.system.jacobian(state.z, state.eps, state.states, mu)[1])[0])
+        return dataclasses.replace(state, stiffness_sign=sign)
 
     def null_mode(self, state: WholeState) -> str:
         """Whether the Jacobian's null vector at ``state`` (its smallest singular vector) is antisymmetric
@@ -158,6 +165,7 @@ def _advance(follower: _Follower, states: list, eps: float, events: list):
         if after is None:
             return snapped(before.eps, cycling, events)
         found = events[count:]
+        after = follower.signed(after)
         if not found and after.states == before.states and after.stiffness_sign * before.stiffness_sign < 0:
             events.append(_singular(follower, before, after))
         states.append(after)
@@ -179,6 +187,7 @@ def _singular(follower: _Follower, before: WholeState, after: WholeState) -> Qua
         middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states, near_singular=True)
         if middle is None:
             break
+        middle = follower.signed(middle)
         nearest = middle
         low, high = (middle, high) if middle.stiffness_sign == before.stiffness_sign else (low, middle)
     mode = follower.null_mode(nearest)
