@@ -8,7 +8,8 @@ into the cavity and prints, beside the quasi-static path followed to the plate (
   averaged over 0.02 in ε (``smoothed_peak_force``: the ringing averaged out), with its value (target: within 5 %);
 - where the indenter lets the shell go (``release_eps``: the first record past the peak from which F stays below
   2 % of the peak for 0.02 in ε) against the path's ``end_eps`` (target: within 0.02);
-- the energy account's remainder over the work (target: ≤ 1 %);
+- the energy account's remainder over the work (target: ≤ 1 %), with what friction and the contacts' softness
+  (the impacts: the snap into the cavity) took;
 each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the smoothed peak by ≤ 3 %).
 """
 
@@ -56,7 +57,9 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         lost_text = f"{lost:.3f}" if lost is not None else "never"
         print(f"  {label:<32} {name:<8} peak {peak / theory['peak_force']:.3f}, smoothed {smooth:.4f} / path "
               f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  indenter lost at "
-              f"{lost_text} / path {theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.2f} %"
+              f"{lost_text} / path {theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
+              f"(friction {100 * energy['friction_dissipated'] / energy['work']:.1f} %, contacts' softness "
+              f"{100 * energy['contact_dissipated'] / energy['work']:.1f} %)"
               f"  {result.status.value}", flush=True)
 
 

@@ -93,10 +93,14 @@ def _bending_energy(vertices: np.ndarray, layout: ModelLayout) -> float:
 
 
 def test_the_work_of_insertion_pays_for_the_final_energy_the_rest_dissipated(snapped):
+    """Work = energy held + friction + the contacts' softness + damping, step by step: what is left is the
+    integrator's error, within the 1 % target (0.02 % here: benchmarks/insertion.py prints every variant)."""
     energy = snapped.to_dict()["insertion"]["energy"]
     held = energy["elastic"] + energy["kinetic"]
     assert energy["work"] > 0 and energy["work"] >= held                      # the second law
-    assert energy["friction_dissipated"] > 0 and energy["damping_dissipated"] > 0
+    for name in ("friction_dissipated", "contact_dissipated", "damping_dissipated"):
+        assert energy[name] > 0                                              # each one takes energy out
+    assert abs(energy["unaccounted"]) <= 0.01 * energy["work"]
     # MuJoCo's spring energy is the bending energy of the final shape, computed here from its turning angles
     layout = ModelLayout.of(snapped.params)
     assert energy["elastic"] == pytest.approx(_bending_energy(snapped.insertion.final_vertices, layout), rel=1e-6)
@@ -150,6 +154,12 @@ def test_the_snapped_shell_is_pulled_out_by_its_middle(tmp_path):
     assert row["extraction_peak_force"] == pulled["peak_force"] and row["snap_eps"] == record["insertion"]["snap_eps"]
     # the pull-out's quasi-static path (benchmarks/extraction.py: the paper's strip 1.9-2.0 % above it here, the
     # thin strip 0.4-1.1 %): the target is 5 %
+    # the pull-out's own energy account: the hook's work, step by step from its connect's force, against the
+    # load cell's records of that force integrated over the travel (a different sampling of the same force)
+    account = pulled["energy"]
+    assert account["hook_work"] == pytest.approx(pulled["work"], rel=0.01) and account["indenter_work"] == 0
+    assert abs(account["unaccounted"]) <= 0.01 * account["work"]
+    assert account["contact_dissipated"] < 0.01 * account["friction_dissipated"]   # it slides out: no impacts
     path = record["theory"]["extraction"]
     assert path["status"] == "released"
     assert pulled["smoothed_peak_force"] == pytest.approx(path["smoothed_peak_force"], rel=0.05)

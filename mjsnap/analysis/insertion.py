@@ -11,8 +11,10 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
   ``indenter_lost`` (None if F never falls so far);
 - ``work``: what the indenter did on the shell over the whole run (in, and back out of the way);
 - ``snap_eps``: where the shell snapped in (None if it did not); ``snapped_in``, ``at_rest``;
-- ``energy``: the account (``engines.mujoco.energy``): work = elastic + kinetic + dissipated + unaccounted;
-- ``extraction``: the hook's pull-out: its peak force and where, its work, whether the shell came out,
+- ``energy``: the account of the push and the settling (``engines.mujoco.energy``): work = elastic + kinetic +
+  friction + contact (the contacts' softness: impacts) + damping + unaccounted (the integrator's error);
+- ``extraction``: the hook's pull-out: its peak force and where, its work, whether the shell came out, its own
+  energy account (the hook's work and the changes of the energy held),
   ``smoothed_peak_force`` and ``smoothed_peak_travel`` (F under a Hann window of ``EXTRACTION_SMOOTHING`` of the
   hook's travel), and ``ratio``, the extraction's smoothed peak over the insertion's.
 """
@@ -116,7 +118,8 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
     rest = _number(vertices[0][len(vertices[0]) // 2][1]) if len(vertices) else None
     return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
             "smoothed_peak_travel": smooth_where, "rest_height": rest, "work": work, "extracted": extraction.extracted,
-            "message": extraction.message, "ratio": ratio}
+            "message": extraction.message, "ratio": ratio,
+            "energy": None if extraction.energy is None else {k: float(v) for k, v in extraction.energy.items()}}
 
 
 def insertion_summary(curve: Curve, insertion: Insertion) -> dict:

@@ -5,22 +5,21 @@ from __future__ import annotations
 import argparse
 import functools
 import os
+import sys
 from typing import TextIO
 
-from ..errors import InputError
+from ..errors import InputError, Interrupted
 from . import args as a
 
 
 def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
-    from ..batch.executors import make_executor
     from ..batch.grid import MAX_POINTS, parse_axis
-    from ..io.columns import write_dictionary
-    from ..io.files import cell_text, csv_text, save_figure, writable_folder, write_json, write_text
+    from ..io.files import writable_folder
+    from ..io.runfolder import lock_folder
     from ..params import RunParams
-    from ..plots import extraction_ratio_figure
     from ..scenario import Opening
     from ..scenario.angles import parse_angle_over_pi
-    from ..studies.snapfit import COLUMNS, SnapFitPlan, figure_name, ratio_points, report_text, snapfit_row
+    from ..studies.snapfit import SnapFitPlan
 
     if args.jobs < 1:
         raise InputError("jobs", args.jobs, "jobs >= 1")
@@ -34,17 +33,60 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
                             numerics=a.numerics(args))
     points = SnapFitPlan(template, psi, mu_e).points()   # every point validated before any runs
     folder = writable_folder(args.out, "out")
-    bar, update = a.progress_bar(len(points), "mjsnap snapfit", a.show_progress(args), unit="point")
-    executor = make_executor("local", jobs=min(args.jobs, len(points)))
-    rows = []
+    lock = lock_folder(folder)   # one snapfit per folder: a second one into it is refused
     try:
-        for row in executor.results(functools.partial(snapfit_row, figures=folder, suffix=args.format), points):
-            rows.append(row)
-            update(1)
+        rows = _points(args, folder, points)
+        return _write(args, folder, points, rows, out)
+    finally:
+        os.close(lock)
+
+
+def _points(args: argparse.Namespace, folder, points) -> list[dict]:
+    """Every point's row: those a stopped run of the same command saved (``io.pointstore``), then the rest, each
+    saved the moment it finishes."""
+    from ..batch.executors import make_executor
+    from ..batch.grid import point_key
+    from ..io.pointstore import PointStore
+    from ..io.versions import versions
+    from ..studies.snapfit import snapfit_keyed
+
+    store, version = PointStore(folder), versions()
+    keyed = {point_key(p, version): p for p in points}
+    rows = {key: row for key, p in keyed.items() if (row := store.finished(key, p.to_dict())) is not None}
+    todo = [(key, p) for key, p in keyed.items() if key not in rows]
+    if rows and not args.quiet:
+        print(f"mjsnap snapfit: {len(rows)} of {len(points)} points already finished in {store.folder}; "
+              f"running the other {len(todo)}", file=sys.stderr)
+    bar, update = a.progress_bar(len(points), "mjsnap snapfit", a.show_progress(args), unit="point")
+    update(len(rows))
+    executor = make_executor("local", jobs=max(1, min(args.jobs, len(todo))))
+
+    def keep(key: str, row: dict) -> None:
+        store.save(key, keyed[key].to_dict(), row)
+        rows[key] = store.finished(key, keyed[key].to_dict())   # as a resumed run reads it (NaN as None)
+        update(1)
+
+    try:
+        try:
+            for key, row in executor.results(functools.partial(snapfit_keyed, figures=folder, suffix=args.format), todo):
+                keep(key, row)
+        except KeyboardInterrupt:   # the points running finish and are kept; the others are not started
+            for key, row in executor.drain():
+                keep(key, row)
+            raise Interrupted(f"interrupted: {len(rows)} of {len(points)} points are saved in {store.folder}; "
+                              f"run the same command again to resume") from None
     finally:
         executor.close()
         bar.close()
-    rows.sort(key=lambda r: (r["psi"], r["mu_e"]))
+    return sorted(rows.values(), key=lambda r: (r["psi"], r["mu_e"]))
+
+
+def _write(args: argparse.Namespace, folder, points, rows: list[dict], out: TextIO) -> int:
+    from ..io.columns import write_dictionary
+    from ..io.files import cell_text, csv_text, save_figure, write_json, write_text
+    from ..plots import extraction_ratio_figure
+    from ..studies.snapfit import COLUMNS, figure_name, ratio_points, report_text
+
     table = {name: [r[name] for r in rows] for name in COLUMNS}
     written = [write_json(folder / "snapfit.json", {"points": rows}),   # first: the plain record of what was computed
                write_text(folder / "snapfit.csv", csv_text(table, cell_text)),
@@ -70,7 +112,8 @@ def add_commands(commands) -> None:
         description=("Push the shell until it snaps into the hole's cavity, let it come to rest, pull it out by a "
                      "hook at its middle, at every (Ψ, μ_e); write snapfit.csv, extraction_ratio.png (the "
                      "extraction's peak force over the insertion's, simulated and from the quasi-static paths), "
-                     "each point's curves beside its paths, and report.md. About 25 s a point on one core."))
+                     "each point's curves beside its paths, and report.md. About 25 s a point on one core. Each "
+                     "point is saved under OUT/points as it finishes: the same command, stopped, resumes there."))
     parser.add_argument("--phi", required=True, metavar="ANGLE", help="shell half opening angle Φ/π, e.g. 0.6")
     parser.add_argument("--psi", default="0.3,0.35", metavar="SPEC", help="hole angles Ψ/π (default 0.3,0.35)")
     parser.add_argument("--mu-i", type=a.number, default=0.2, metavar="MU", help="indenter friction (default 0.2)")

@@ -116,13 +116,15 @@ class Frame:
 class Extraction:
     """The pull-out by the hook at the shell's middle: ``travel`` up (R) and the ``force`` it pulls with
     (B/R², up on the shell), one sample per record spacing of travel, with the shell's ``vertices``
-    (n, N+1, 2) then; ``extracted``: the whole shell came out."""
+    (n, N+1, 2) then; ``extracted``: the whole shell came out; ``energy``: the pull-out's own account
+    (``engines.mujoco.energy``: the hook's work, the change of the energy held, what was dissipated, B/R)."""
 
     travel: np.ndarray
     force: np.ndarray
     vertices: np.ndarray
     extracted: bool
     message: str
+    energy: dict[str, float] | None = None
 
 
 @dataclass(frozen=True)

@@ -107,19 +107,26 @@ RUN_FILES = ("summary.json", "curve.csv", "curve.columns.json", "force.png", "sh
              "insertion.png", "extraction.csv", "extraction.columns.json")
 
 
+def lock_folder(folder: Path) -> int:
+    """An exclusive ``flock`` on the folder's own descriptor (released by the kernel if the process dies): the
+    descriptor, to ``os.close`` when done.  A folder another mjsnap command holds is refused (``--out``)."""
+    descriptor = os.open(folder, os.O_RDONLY)
+    try:
+        fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        os.close(descriptor)
+        raise InputError("out", str(folder), "a folder no other mjsnap run is writing into (one is running "
+                                             "there now: wait for it, or use another --out)") from None
+    return descriptor
+
+
 class StagedFolder:
     """A locked run folder whose files are written into ``path`` (staging) and moved into place by ``commit``.
     The lock is an ``flock`` on the folder's own descriptor: it leaves no file behind."""
 
     def __init__(self, folder: Path) -> None:
         self.folder = Path(folder)
-        self._lock = os.open(self.folder, os.O_RDONLY)
-        try:
-            fcntl.flock(self._lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            os.close(self._lock)
-            raise InputError("out", str(folder), "a folder no other mjsnap run is writing into (one is running "
-                                                 "there now: wait for it, or use another --out)") from None
+        self._lock = lock_folder(self.folder)
         self._remove_leftovers()
         self.path = Path(tempfile.mkdtemp(dir=self.folder, prefix=".staging-"))
 

@@ -58,6 +58,12 @@ def snapfit_row(params: RunParams, figures: Path | None = None, suffix: str = "p
     return row
 
 
+def snapfit_keyed(task: tuple[str, RunParams], figures: Path | None = None, suffix: str = "png") -> tuple[str, dict]:
+    """``snapfit_row`` of a (key, params) task, with its key: the points come back as they finish."""
+    key, params = task
+    return key, snapfit_row(params, figures, suffix)
+
+
 def _cell(value, digits: int = 3) -> str:
     return "–" if value is None else f"{value:.{digits}g}"
 

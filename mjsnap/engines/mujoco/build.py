@@ -227,5 +227,18 @@ euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
 {_link_geom(lay, "r", 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
   </worldbody>
-{_pairs(lay, params)}{hook_equality}</mujoco>
+{_pairs(lay, params)}{hook_equality}{_indenter_sensor(params)}</mujoco>
 """
+
+
+#: The sensor of the force the indenter exerts on the shell, every step (world frame): the energy account's work.
+INDENTER_FORCE = "indenter_force"
+
+
+def _indenter_sensor(params: RunParams) -> str:
+    """MuJoCo's contact sensor on the indenter, for a run with an energy account (``until`` past the push): it
+    sums the indenter's contacts in C every step, where reading them from Python cost 65 µs a step."""
+    if params.scenario.until == "eps_max":
+        return ""
+    return (f'  <sensor>\n    <contact name="{INDENTER_FORCE}" body1="{MOVING_BODY}" data="force" reduce="netforce"/>\n'
+            f'  </sensor>\n')

@@ -16,6 +16,7 @@ The protocol, in the simulator's units:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import mujoco
@@ -116,8 +117,6 @@ def _settle(session) -> tuple[str | None, float | None]:
             reason = session.contacts(travel, -load.speed if elapsed < retreat_time else 0.0)
             if reason is not None:
                 return reason, None
-            session.energy.indenter(travel, session.snapshot.indenter_force)
-            session.energy.dissipation(model, data, session.snapshot)
             if elapsed >= retreat_time and _kinetic(model, data) < rest_energy:
                 calm_since = data.time if calm_since is None else calm_since
                 if data.time - calm_since >= REST_WINDOW:
@@ -126,8 +125,9 @@ def _settle(session) -> tuple[str | None, float | None]:
                     return None, calm_since - began
             else:
                 calm_since = None
-        mocap[1] = m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time))
-        mujoco.mj_step(model, data)
+        moved = m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time)) - mocap[1]
+        mocap[1] += moved
+        session.energy.advance(model, data, m.mocap, moved)
         session.step += 1
     return None, None
 
@@ -145,12 +145,22 @@ def hook_force(model: mujoco.MjModel, data: mujoco.MjData, equality: int) -> flo
 
 
 def _extract(session) -> Extraction:
-    """Pull the resting shell out of the cavity by its middle vertex."""
+    """Pull the resting shell out of the cavity by its middle vertex, with the pull-out's own energy account
+    (the whole run's account at its end less the account at rest before it)."""
+    model, data = session.m.model, session.m.data
+    before = session.energy.balance(model, data)
+    extraction = _pull(session)
+    after = session.energy.balance(model, data)
+    return dataclasses.replace(extraction, energy={name: after[name] - before[name] for name in after})
+
+
+def _pull(session) -> Extraction:
     m, params = session.m, session.params
     load, num = params.loading, params.numerics
     model, data = m.model, m.data
     equality = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, HOOK)
-    hook = data.mocap_pos[int(model.body(HOOK_BODY).mocapid[0])]
+    hook_mocap = int(model.body(HOOK_BODY).mocapid[0])
+    hook = data.mocap_pos[hook_mocap]
     root = m.chain[1][0]
     # the indenter, withdrawn only RETREAT above the snap, is lifted out of the way (it does not touch the shell at
     # rest: the shell is inside the cavity); a shell pulled up would otherwise be jammed against it
@@ -158,6 +168,7 @@ def _extract(session) -> Extraction:
     hook[:] = data.xpos[root]
     start_y = float(hook[1])
     data.eq_active[equality] = 1
+    session.energy.hook_on()
     plate_top = max(p.centre[1] + getattr(p, "radius", 0.0) for p in m.layout.primitives if not p.moving)
     clear = plate_top + m.layout.capsule_radius
     cell = LoadCell(0.5 * num.record_spacing)
@@ -183,8 +194,6 @@ def _extract(session) -> Extraction:
             if reason is not None:
                 return _extraction(travels, shapes, forces, False, f"diverged while pulling out, at {rise:.3g} R: {reason}")
             force = hook_force(model, data, equality)
-            session.energy.hook(rise, force)
-            session.energy.dissipation(model, data, session.snapshot)
             if rise >= next_record - 1e-12:
                 cell.expect(len(travels), rise)
                 travels.append(rise)
@@ -198,8 +207,9 @@ def _extract(session) -> Extraction:
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
                 return _extraction(travels, shapes, forces, False,
                                    f"still in the hole after {EXTRACT_LIMIT:g} R of the hook's travel")
-        hook[1] = start_y + load.travel(data.time + num.timestep - began)
-        mujoco.mj_step(model, data)
+        moved = start_y + load.travel(data.time + num.timestep - began) - hook[1]
+        hook[1] += moved
+        session.energy.advance(model, data, hook_mocap, moved)
         session.step += 1
 
 

@@ -154,7 +154,7 @@ class _Session:
         self.next_frame = 0.0
         self.step = 0
         # only a run until the snap reports its energy: the default push does not pay for the account
-        self.energy = EnergyAccount() if params.scenario.until != "eps_max" else None
+        self.energy = EnergyAccount(self.m.model, self.m.mocap) if params.scenario.until != "eps_max" else None
         mujoco.mj_forward(self.m.model, self.m.data)
 
     def control(self, eps: float, speed: float, due: bool) -> str | None:
@@ -244,9 +244,6 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
             reason = session.control(eps, load.speed_at(data.time), due)
             if reason is not None:
                 return RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"
-            if account is not None:
-                account.indenter(travel, session.snapshot.indenter_force)
-                account.dissipation(model, data, session.snapshot)
         if due:
             session.record(eps)
             if any(o.snapped_in(session.vertices, layout) for o in obstacles):
@@ -256,8 +253,13 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
         if step >= total_steps:
             break
         travel = load.travel(data.time + dt)
-        mocap[1] = m.start_y - travel
-        mujoco.mj_step(model, data)
+        if account is None:
+            mocap[1] = m.start_y - travel
+            mujoco.mj_step(model, data)
+        else:
+            moved = m.start_y - travel - mocap[1]
+            mocap[1] += moved
+            account.advance(model, data, m.mocap, moved)
         session.step += 1
     if params.scenario.until != "eps_max":
         at_plate = abs(eps_max - params.scenario.plate_eps) < 1e-9
