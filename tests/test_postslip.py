@@ -3,6 +3,8 @@
 The CI variant of benchmarks/post_slip.py: the issue's two cases at the shipped numerics.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -68,3 +70,30 @@ def test_stick_slip_swings_by_the_static_kinetic_gap_of_the_quasistatic_path():
         assert low < -0.5 * gap and high > 0.5 * gap   # it swings both ways about the kinetic path
         swings[ratio] = (high - low) / gap
     assert 1.5 < swings[0.9] < 3.5 and 1.5 < swings[0.8] < 3.5   # peak to peak: about twice the gap
+
+
+def test_where_the_corner_slides_inward_the_force_follows_the_facets_it_crosses():
+    """Part of what keeps the folding point (0.35, 0.9) off its path (issue 24, part 4): the corner slides
+    inward over the links' facets, and each facet is flat, so the contact normal jumps by the facet's angle at
+    every kink (0.032 rad at N = 60, 3 facets: a friction-ratio step of ±0.017, ±2-4 % of F on the path).  The
+    explanation, tested: F/F_qs − 1, grouped by where the corner is along its facet, is high at the kinks and low
+    in the middle (the speed, 0.0075, is the one where the kinks' period meets the shell's slowest swing)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params = RunParams.of(Opening.from_over_pi(0.9, 0.35), friction=Friction(0.2, 0.2, None),
+                          material=Material(thickness=0.05e-3))
+    params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.0075))
+    result = run(params)
+    path = result.theory.quasistatic
+    eps, force = result.curve.eps, result.curve.force
+    window = (eps >= 0.08) & (eps <= 0.3)
+    deviation = force[window] / np.interp(eps[window], path["eps"], path["force"]) - 1
+    layout = ModelLayout.of(params)
+    starts, arcs = np.asarray(layout.link_starts), np.asarray(layout.link_angles)
+    corner = np.abs(result.curve.arclength[window][:, 3])            # edge-right: where the corner touches the shell
+    link = np.searchsorted(starts, corner) - 1
+    phase = ((corner - starts[link]) / arcs[link] * params.numerics.facets) % 1.0   # 0 and 1: a kink
+    at_kinks = deviation[(phase < 0.2) | (phase > 0.8)]
+    mid_facet = deviation[(phase > 0.35) & (phase < 0.65)]
+    assert len(at_kinks) > 20 and len(mid_facet) > 20
+    assert np.mean(at_kinks) - np.mean(mid_facet) > 0.04

@@ -24,7 +24,8 @@ Every term is the power of a force on MuJoCo's own discrete trajectory, step by 
   changes with the shape): below 0.1 % of the work at the insertion benchmark's points, where the account
   sampled at the control steps without the contacts' softness left 3-28 % (benchmarks/insertion.py prints it).
 
-The account costs a run until the snap about 35 µs a step (15 %); a run to eps_max keeps none.
+The account costs about 35 µs a step (a step is about 250 µs), a whole run until the snap about 7 % (A/B, the
+CHANGELOG); a run to eps_max keeps none.
 """
 
 from __future__ import annotations
