@@ -97,9 +97,13 @@ def test_the_force_figure_marks_each_contacts_first_slip_and_ticks_every_slip(re
     first = results[0]
     fig = plots.run_force_figure(first)
     ax = fig.axes[0]
-    crosses = [line for line in ax.get_lines() if line.get_marker() == "x"]
+    firsts = [line for line in ax.get_lines() if str(line.get_label()).startswith("first slip")]
     contacts = {e.contact for e in first.events}
-    assert len(crosses) == len(contacts) >= 1
+    assert len(firsts) == len(contacts) >= 1
+    by_point: dict = {}
+    for line in firsts:   # first slips on the same point (left and right at once) get shapes of their own
+        by_point.setdefault((float(line.get_xdata()[0]), float(line.get_ydata()[0])), []).append(line.get_marker())
+    assert all(len(set(markers)) == len(markers) for markers in by_point.values())
     ticks = [line for line in ax.get_lines() if isinstance(line, Line2D) and len(line.get_xdata()) == 2
              and list(line.get_ydata()) == [0.0, 0.035]]
     assert len(ticks) == len(first.events)
@@ -113,3 +117,55 @@ def test_the_shapes_figure_shows_the_pins(results):
     ax = fig.axes[0]
     markers = [line for line in ax.get_lines() if line.get_marker() == "o"]
     assert markers and markers[0].get_markersize() >= 4      # a pin is drawn at least 4 points wide
+
+
+def test_the_simulated_phase_legend_lists_every_mode_any_panel_shows():
+    """Fig. 4c-e: a mode simulated in one panel only is in the legend (it was taken from the last panel), and
+    the symbols are not cut at the axes' edges."""
+    from matplotlib.collections import PathCollection
+
+    from mjsnap.analysis.compare import PointComparison
+
+    base = linear_phase_map(np.linspace(0.1, 0.35, 10), np.linspace(0.55, 0.9, 10), 0.2, 0.2)
+    def point(mode: str, psi: float) -> PointComparison:
+        return PointComparison(phi=0.9, psi=psi, mu_i=0.2, mu_e=0.2, sim=mode, linear="folding",
+                               linear_extended="folding", elastica="folding", quasistatic="folding", observable=mode,
+                               boundary_distance=0.1, nearest_boundary="", evidence={})
+
+    panels = [(base, [point("unfolding", 0.35)]), (base, [point("folding", 0.1)])]   # corners of the grid
+    fig = plots.sim_phase_figure(panels)
+    labels = [t.get_text() for legend in fig.findobj(Legend) for t in legend.get_texts()]
+    assert "simulation: unfolding" in labels and "simulation: folding" in labels
+    symbols = [c for ax in fig.axes for c in ax.collections if isinstance(c, PathCollection)]
+    assert symbols and not any(c.get_clip_on() for c in symbols)
+
+
+def test_the_ratio_surfaces_z_label_reads_upright():
+    fig = plots.ratio_surfaces_figure(linear_phase_map(np.linspace(0.1, 0.35, 8), np.linspace(0.55, 0.9, 8), 0.2, 0.2))
+    FigureCanvasAgg(fig)
+    fig.canvas.draw()
+    for ax in fig.axes:
+        assert ax.zaxis.label.get_rotation() == 90   # as drawn: reading upward, whatever the view
+
+
+def test_a_band_too_thin_to_see_is_not_drawn_nor_in_the_legend():
+    eps = np.linspace(0, 0.3, 151)
+    force = eps.copy()
+    low, high = force.copy(), force.copy()
+    high[10] += 0.05                                   # one wide record in 151: a sliver
+    thin = plots.force_curve_figure(eps, force, [], band=(low, high))
+    high[10:40] += 0.05                                # 30 records: a band one sees
+    wide = plots.force_curve_figure(eps, force, [], band=(low, high))
+    def entries(fig):
+        return [t.get_text() for legend in fig.findobj(Legend) for t in legend.get_texts()]
+    assert "min–max in each record" not in entries(thin) and "min–max in each record" in entries(wide)
+
+
+def test_a_cavity_runs_shapes_draw_the_cavity_wall():
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), until="snap", cavity_radius=1.0)
+    placed = scene(params)
+    vertices = np.zeros((1, params.numerics.segments + 1, 2))
+    fig = plots.shapes_figure(vertices, np.zeros(1), placed)
+    walls = [line for line in fig.axes[0].get_lines() if line.get_color() == "0.15"]
+    assert len(walls) == sum(p.role.kind == "wall" for p in placed.fixed)
+    assert any(line.get_label() == "cavity wall" for line in walls)

@@ -166,3 +166,15 @@ def test_a_progress_bar_shows_only_on_a_terminal_or_when_asked(tmp_path, made, c
     assert "ε" not in capsys.readouterr().err       # pytest's stderr is not a terminal
     assert main(argv + ["--progress"]) == 0
     assert "mjsnap run" in capsys.readouterr().err
+
+
+def test_an_sqlite_too_old_to_drop_columns_refuses_to_migrate_and_touches_nothing(tmp_path, monkeypatch, capsys):
+    """The migration from version 1 drops two columns (SQLite >= 3.35): an older SQLite gets one clear line."""
+    db = tmp_path / "old.db"
+    shutil.copy(V1_DATABASE, db)
+    monkeypatch.setattr(sqlite3, "sqlite_version_info", (3, 34, 1))
+    monkeypatch.setattr(sqlite3, "sqlite_version", "3.34.1")
+    assert main(["export", str(db), "--csv", str(tmp_path / "t.csv"), "--quiet"]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "db = schema version 1" in error and "SQLite >= 3.35.0" in error
+    assert _rows(db, "PRAGMA user_version") == [(1,)]       # untouched

@@ -1,9 +1,12 @@
 """Every check an MCAP file allows, before anything in it is believed.
 
-The ``mcap`` reader checks a chunk's CRC when it decompresses it, but not the data
-section's CRC (``DataEnd``), nor the summary's (``Footer``), nor that the message index
-and the chunk index point where they say; a flipped byte in any of those is read as data.
-``verify`` walks the file record by record (MCAP spec, mcap.dev/spec) and checks:
+What the ``mcap`` package (1.6) checks, and what it leaves: its ``StreamReader(validate_crcs=True)`` checks
+each chunk's CRC and the data section's (``DataEnd``); no reader of it checks the summary's CRC (``Footer``),
+an attachment's, that the message indexes list the messages their chunk holds, or that the chunk index points
+at chunks, and a flipped byte in any of those is read as data.  ``verify`` is for those: it walks the file
+record by record (MCAP spec, mcap.dev/spec).  It decompresses each chunk to compare it with its message
+index, so the two CRCs the library would check cost one ``zlib.crc32`` each here; running the library's reader
+as well would decompress every chunk twice.  It checks:
 
 - the magic at both ends and that every record fits in the file;
 - each chunk: its compression, its uncompressed size and CRC, and the records inside it;

@@ -13,6 +13,8 @@ import json
 import sqlite3
 from typing import Callable, Iterator
 
+from ..errors import InputError
+
 CURVES_TABLE = """
 CREATE TABLE curves (
     point_key TEXT NOT NULL REFERENCES points(key),
@@ -52,8 +54,18 @@ def _v1_to_v2(connection: sqlite3.Connection) -> None:
 MIGRATIONS: dict[int, Callable[[sqlite3.Connection], None]] = {1: _v1_to_v2}
 
 
+#: ``ALTER TABLE ... DROP COLUMN`` came with SQLite 3.35.0 (2021): the migration from version 1 needs it.
+DROP_COLUMN_SQLITE = (3, 35, 0)
+
+
 def migrate(connection: sqlite3.Connection, version: int) -> None:
-    """Bring the database from ``version`` up to the newest, one step per transaction."""
+    """Bring the database from ``version`` up to the newest, one step per transaction.  An SQLite too old to
+    migrate (``DROP_COLUMN_SQLITE``) is refused before anything is touched."""
+    if version in MIGRATIONS and sqlite3.sqlite_version_info < DROP_COLUMN_SQLITE:
+        needed = ".".join(map(str, DROP_COLUMN_SQLITE))
+        raise InputError("db", f"schema version {version}", f"a database this Python's SQLite "
+                         f"{sqlite3.sqlite_version} can migrate: it needs SQLite >= {needed}; open it once with a "
+                         f"newer Python (its sqlite3 module) to bring it up to date")
     while version in MIGRATIONS:
         with transaction(connection):
             MIGRATIONS[version](connection)

@@ -90,7 +90,8 @@ def ratio_surfaces_figure(phase_map: LinearPhaseMap) -> Figure:
                     linestyle="--")
         ax.set_xlabel(r"$\tilde\Psi$")
         ax.set_ylabel(r"$\tilde\Phi$")
-        ax.set_zlabel(label, labelpad=10)
+        ax.zaxis.set_rotate_label(False)   # matplotlib turns it with the view: at this azimuth it read upside down
+        ax.set_zlabel(label, labelpad=10, rotation=90)
         ax.set_zlim(*clip)
         ax.set_box_aspect(None, zoom=0.82)   # room for the z label inside the figure
         sign = "+" if planes[0] >= 0 else ""
@@ -165,12 +166,23 @@ def _draw_sim_points(ax, points, *, size: float = 34.0) -> None:
             continue
         # open symbols for the modes; "x" is a line marker, coloured by c (an edgecolor would be ignored, with a warning)
         colours = dict(c=style["color"]) if mode == "diverged" else dict(facecolors="none", edgecolors=style["color"])
+        # clip_on off: a point on the grid's edge is drawn whole, not cut by the axes
         ax.scatter([p.psi for p in chosen], [p.phi for p in chosen], s=size, marker=style["marker"], linewidths=1.4,
-                   label=f"simulation: {mode}", zorder=4, **colours)
+                   label=f"simulation: {mode}", zorder=4, clip_on=False, **colours)
     wrong = [p for p in points if p.sim != p.linear]
     if wrong:
         ax.scatter([p.psi for p in wrong], [p.phi for p in wrong], s=size * 3.2, marker="o", facecolors="none",
-                   edgecolors="k", linewidths=0.6, linestyle=":", label="differs from the paper's rule", zorder=3)
+                   edgecolors="k", linewidths=0.6, linestyle=":", label="differs from the paper's rule", zorder=3,
+                   clip_on=False)
+
+
+def _panel_handles(axes) -> list:
+    """The legend handles of all ``axes``, each label once, in the order they first appear."""
+    seen: dict[str, object] = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, handle)
+    return list(seen.values())
 
 
 def sim_phase_figure(panels: list[tuple[LinearPhaseMap, list]], *, title: str = "") -> Figure:
@@ -186,7 +198,7 @@ def sim_phase_figure(panels: list[tuple[LinearPhaseMap, list]], *, title: str = 
         _draw_sim_points(ax, points)
         ax.set_title(rf"$\mu_i={phase_map.mu_i:g}$, $\mu_e={phase_map.mu_e:g}$", fontsize=10)
         if k == count - 1:
-            handles, _ = ax.get_legend_handles_labels()
+            handles = _panel_handles(fig.axes)   # every panel's symbols: a mode may appear in one panel only
             handles += [Patch(facecolor=MODE_COLOURS[c], label=f"linear theory: {MODE_NAMES[c]}") for c in (0, 1, 2)]
             handles += [Line2D([], [], label=BOUNDARY_LABELS[n], **s) for n, s in BOUNDARY_STYLES.items()]
             handles.append(Patch(facecolor="none", edgecolor="k", hatch="///",

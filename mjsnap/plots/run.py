@@ -5,11 +5,16 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..scenario import Circle, Scene, Slab
+from ..scenario import Circle, Rod, Scene, Slab
 
 _CONTACT_COLOURS = {"tip-left": "#1f77b4", "tip-right": "#17becf", "edge-left": "#d62728", "edge-right": "#ff7f0e"}
 #: Colours of any other contact role, in the order its first event appears.
 _OTHER_COLOURS = ("#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22")
+#: The min–max band is drawn when at least this share of the records is wider than the line.
+BAND_SHOWN = 0.02
+#: Markers of first slips that fall on the same point (the left and right contacts of a symmetric run at once):
+#: each its own shape, so that the second does not hide the first.
+_FIRST_SLIP_MARKERS = ("x", "+", "1", "2", "3", "4")
 
 
 def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
@@ -32,7 +37,7 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
     if band is not None and len(eps):
         low, high = band
         wide = (high - low) > 0.004 * max(float(np.nanmax(force)), 1e-9)   # wider than the line (≈ 0.4 % of the axis)
-        if wide.any():
+        if wide.mean() >= BAND_SHOWN:   # a few slivers are not a band anyone sees: no legend entry for them
             ax.fill_between(eps, low, high, where=wide, color="0.75", linewidth=0, label="min–max in each record")
     ax.plot(eps, force, color="k", linewidth=1.6, label="MuJoCo (mean over each record)" if band is not None else "MuJoCo")
     if quasistatic is not None:
@@ -68,12 +73,15 @@ def _draw_slips(ax, eps, force, events) -> None:
 
     rug = blended_transform_factory(ax.transData, ax.transAxes)   # x in ε, y in axes fraction
     order: list[str] = []
+    placed: list[float] = []   # the ε of each first-slip marker so far
     for e, contact, direction, *censored in events:
         if contact not in order:
             order.append(contact)
             colour = _contact_colour(contact, order)
             at = rf"$\varepsilon\leq{e:.2f}$" if censored and censored[0] else rf"$\varepsilon={e:.3f}$"
-            ax.plot(e, np.interp(e, eps, force), "x", color=colour, markersize=10, mew=2,
+            marker = _FIRST_SLIP_MARKERS[sum(abs(e - p) < 1e-9 for p in placed) % len(_FIRST_SLIP_MARKERS)]
+            placed.append(e)
+            ax.plot(e, np.interp(e, eps, force), marker, color=colour, markersize=10, mew=2,
                     label=f"first slip: {contact} {direction} ({at})")
         ax.plot([e, e], [0.0, 0.035], color=_contact_colour(contact, order), linewidth=1.0, transform=rug,
                 solid_capstyle="butt")
@@ -111,6 +119,10 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
         ax.plot([p.centre[0] for p in pins], [p.centre[1] for p in pins], "o", markersize=5, color="k",
                 markerfacecolor="white", markeredgewidth=1.2, zorder=5,
                 label=f"corner pin (r = {pins[0].radius:g} R, marked enlarged)")
+    rods = [p for p in scene.fixed if isinstance(p, Rod)]
+    for rank, rod in enumerate(rods):   # the cavity's wall: a dark line, so the hole reads apart from the plate
+        ax.plot(*zip(rod.start, rod.end), color="0.15", linewidth=1.2, solid_capstyle="round", zorder=1,
+                label="cavity wall" if rank == 0 else None)
     for primitive in scene.fixed:
         if isinstance(primitive, Circle):
             continue
