@@ -202,7 +202,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         out: str | Path | None = None, mcap: str | Path | bool | None = None, frame_interval: float = 0.1,
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
         cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
-        mouth_mm: float | None = None, offset_mm: float | None = None) -> RunResult:
+        mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -221,6 +221,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         Also write summary.json, curve.csv, force.png and shapes.png into this folder.
     mcap : path or bool, optional
         Also log the run to this MCAP file for Foxglove; ``True``: ``out``'s run.mcap; None or False: no MCAP.
+    movie : bool
+        Also write ``out``'s run.gif: the shell over the hole and the force curve beside it, over ε.
     scenario : str
         ``"hole"`` (default) or ``"arch"`` (the arch on a substrate of friction ``mu_i``; no ``psi``).
     sides : dict, optional
@@ -246,7 +248,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
                         corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm)
-    return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval), theory_beside=True)
+    return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval, movie), theory_beside=True)
 
 
 def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, executor: str = "local",

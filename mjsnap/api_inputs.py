@@ -78,18 +78,20 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     return params
 
 
-def _sinks(out, mcap, frame_interval: float) -> list:
+def _sinks(out, mcap, frame_interval: float, movie: bool = False) -> list:
     from .io.files import writable_folder
 
     if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):
         raise InputError("frame_interval", frame_interval, "frame_interval > 0")
+    if not isinstance(movie, bool) or (movie and out is None):
+        raise InputError("movie", movie, "True (run.gif into out=, which it needs) or False")
     sinks = []
     if out is not None:
         from .io.runfolder import RunFolder
 
         if not isinstance(out, (str, Path)):
             raise InputError("out", out, "a folder's path (str or Path), or None")
-        sinks.append(RunFolder(writable_folder(out)))
+        sinks.append(RunFolder(writable_folder(out), movie=movie))
     if mcap is True:   # the run folder's run.mcap, as the command line writes it
         if out is None:
             raise InputError("mcap", mcap, "a file's path, or True with out= (the run folder's run.mcap), or None")

@@ -33,7 +33,7 @@ def cmd_run(args: argparse.Namespace, out: TextIO) -> int:
         raise InputError("frame_interval", args.frame_interval, "frame_interval > 0")
     folder = writable_folder(args.out)
     with StagedFolder(folder) as staged:
-        sinks = [RunFolder(staged.path)]
+        sinks = [RunFolder(staged.path, movie=args.movie)]
         if not args.no_mcap:
             from ..io.mcap_writer import McapSink
 
@@ -152,6 +152,8 @@ def add_commands(commands) -> None:
     a.add_run_options(run)
     run.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     run.add_argument("--no-mcap", action="store_true", help="do not write run.mcap")
+    run.add_argument("--movie", action="store_true",
+                     help="also write run.gif: the shell over the hole and the force curve beside it, over ε")
     run.add_argument("--frame-interval", type=a.number, default=0.1, metavar="T",
                      help="simulated time between 3D frames in run.mcap (default 0.1)")
     a.add_output(run, json_help="print the summary as one JSON object", progress=True)

@@ -153,6 +153,22 @@ def save_figure(target: Path, fig, dpi: int = 150) -> Path:
     return target
 
 
+def save_gif(target: Path, frames: list, fps: int) -> Path:
+    """Write RGB frames ((h, w, 3) uint8 arrays) as a looping GIF with Pillow, atomically."""
+    from PIL import Image
+
+    if not frames:
+        raise ValueError("a movie needs at least one frame")
+    # one palette for the whole movie, from its last frame (it shows every colour the others do): mapping each
+    # frame onto it is a tenth of the cost of quantising each frame on its own, and the file is smaller
+    palette = Image.fromarray(frames[-1]).quantize(colors=256, method=Image.Quantize.MEDIANCUT)
+    images = [Image.fromarray(frame).quantize(palette=palette, dither=Image.Dither.NONE) for frame in frames]
+    with atomic_path(target) as temporary:
+        images[0].save(temporary, format="GIF", save_all=True, append_images=images[1:], duration=round(1000 / fps),
+                       loop=0, optimize=False)
+    return target
+
+
 def cell_text(value) -> str:
     """A table cell: empty for None, text as it is, numbers by ``format_value``."""
     if value is None:

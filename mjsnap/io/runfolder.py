@@ -5,7 +5,7 @@ Files written (each atomically):
 - ``curve.csv``: the force curve and the per-contact records, with its column dictionary
   ``curve.columns.json`` (name, unit, meaning);
 - ``force.png`` and ``shapes.png``; for a run until the snap ``insertion.png``, and ``extraction.csv``
-  (with its dictionary) if the shell was pulled out.
+  (with its dictionary) if the shell was pulled out; ``run.gif`` (the run animated) if asked for.
 ``run.mcap`` is its own sink (``mcap_writer.McapSink``).
 
 ``StagedFolder`` is where the command line points both sinks: the files of one run are
@@ -36,8 +36,9 @@ class RunFolder:
 
     frame_interval = None
 
-    def __init__(self, folder: Path) -> None:
+    def __init__(self, folder: Path, movie: bool = False) -> None:
         self.folder = Path(folder)
+        self.movie = movie          # also write run.gif, the run animated (plots.movie)
         self.written: list[Path] = []
         self.scene = None
         self._drawers: list = []
@@ -81,6 +82,8 @@ class RunFolder:
                                  *write_dictionary(self.folder / "extraction.csv", columns,
                                                    title="the hook's pull-out of the shell")]
         self.written += [force.result(), shapes.result()]
+        if self.movie:
+            self.written.append(_save_movie(self.folder / "run.gif", result, self.scene))
 
 
 def _import_plots() -> None:
@@ -91,6 +94,14 @@ def _save_force(path: Path, result) -> Path:
     from .. import plots
 
     return save_figure(path, plots.run_force_figure(result))
+
+
+def _save_movie(path: Path, result, scene) -> Path:
+    from ..plots.movie import FPS, movie_frames
+    from ..plots.run import run_title
+    from .files import save_gif
+
+    return save_gif(path, movie_frames(result, scene, title=run_title(result, friction=True)), FPS)
 
 
 def _save_shapes(path: Path, result, scene) -> Path:
@@ -104,7 +115,7 @@ LOCK_NAME = ".mjsnap-run.lock"
 #: Every file a run may write into its folder: a new run removes those it does not write itself, so the folder
 #: holds one run's files (never anything else of the folder's).
 RUN_FILES = ("summary.json", "curve.csv", "curve.columns.json", "force.png", "shapes.png", "run.mcap",
-             "insertion.png", "extraction.csv", "extraction.columns.json")
+             "insertion.png", "extraction.csv", "extraction.columns.json", "run.gif")
 
 
 def lock_folder(folder: Path) -> int:

@@ -182,7 +182,8 @@ def _panel_handles(axes) -> list:
     for ax in axes:
         for handle, label in zip(*ax.get_legend_handles_labels()):
             seen.setdefault(label, handle)
-    return list(seen.values())
+    # the simulated modes together, then the rest (a mode met first in a later panel would come after them)
+    return sorted(seen.values(), key=lambda handle: not handle.get_label().startswith("simulation:"))
 
 
 def sim_phase_figure(panels: list[tuple[LinearPhaseMap, list]], *, title: str = "") -> Figure:

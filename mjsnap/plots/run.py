@@ -145,7 +145,7 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
     return fig
 
 
-def _title(result, *, friction: bool) -> str:
+def run_title(result, *, friction: bool) -> str:
     """The run's set-up in the title: the hole's angles and friction, or the arch's Φ and substrate μ
     (its indenter's pins at Ψ_a and their μ are not the user's parameters)."""
     from ..analysis.result import mode_name
@@ -164,7 +164,7 @@ def run_force_figure(result) -> Figure:
     p = result.params
     path = result.theory.path
     events = [(e.eps, e.contact, e.direction, e.censored) for e in result.events]
-    title = _title(result, friction=True)
+    title = run_title(result, friction=True)
     sliding = result.theory.quasistatic
     curve = result.curve
     band = (curve.force_min, curve.force_max) if curve.force_min is not None else None
@@ -176,6 +176,6 @@ def run_force_figure(result) -> Figure:
 
 def run_shapes_figure(result, scene: Scene) -> Figure:
     """One run's shapes over the obstacles of ``scene``."""
-    title = _title(result, friction=False)
+    title = run_title(result, friction=False)
     at_rest = result.insertion.final_vertices if result.insertion is not None else None
     return shapes_figure(result.curve.vertices, result.curve.eps, scene, title=title, at_rest=at_rest)
