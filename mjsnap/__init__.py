@@ -4,7 +4,7 @@ The public API (keyword-only; angles over π, or strings with a unit)::
 
     import mjsnap
     r = mjsnap.run(phi=0.75, psi=0.15, eps_max=0.05)     # MuJoCo run -> RunResult
-    mjsnap.theory(phi=0.75, psi=0.15).eta_e                # linear theory -> LinearPrediction
+    mjsnap.linear(phi=0.75, psi=0.15).eta_e                # linear theory -> LinearPrediction
     mjsnap.elastica(phi=0.75, psi=0.15)                    # pinned elastica -> ElasticaPrediction
     mjsnap.quasistatic(phi=0.6, psi=0.15)                  # contacts that slide -> QuasiStaticPath
     mjsnap.sweep(phi="0.55:0.9:4", psi=0.15, db="s.db")    # many runs into a database
@@ -14,22 +14,21 @@ The layers behind it: ``scenario`` (what is simulated), ``theory``, ``engines``,
 ``analysis``, ``io``, ``batch``, ``studies``, ``plots``, ``cli``.
 """
 
-# ``mjsnap.theory`` is both the theory layer's package and, being a callable module, the public
-# function ``theory(phi=..., psi=...)`` (see theory/__init__.py).
+# ``mjsnap.theory`` is the theory layer's package (callable until 0.5, deprecated: see theory/__init__.py)
 from . import theory
 from ._version import __version__
 from .errors import InputError
 
 __all__ = [
     "Comparison", "InputError", "Material", "Mode", "RunResult", "SweepResults", "__version__", "arch", "compare",
-    "elastica", "load_sweep", "quasistatic", "run", "run_params", "sweep", "theory",
+    "elastica", "linear", "load_sweep", "quasistatic", "run", "run_params", "sweep", "theory",
 ]
 
 #: Where each public name lives, imported on first use (PEP 562): ``import mjsnap`` and the command line's
 #: ``--help`` then load neither scipy nor matplotlib nor MuJoCo.
 _LAZY = {"Comparison": "analysis.compare", "RunResult": "analysis.result", "Material": "scenario", "Mode": "scenario",
-         **{name: "api" for name in ("SweepResults", "arch", "compare", "elastica", "load_sweep", "quasistatic", "run",
-                                     "run_params", "sweep")}}
+         **{name: "api" for name in ("SweepResults", "arch", "compare", "elastica", "linear", "load_sweep", "quasistatic",
+                                     "run", "run_params", "sweep")}}
 
 
 def __getattr__(name: str):

@@ -1,7 +1,7 @@
 """The public Python API: keyword-only, validated, angles over π like the command line (or with a unit).
 
 >>> import mjsnap
->>> round(mjsnap.theory(phi=0.75, psi=0.15).eta_e, 4)
+>>> round(mjsnap.linear(phi=0.75, psi=0.15).eta_e, 4)
 -1.1631
 
 Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg"``,
@@ -29,7 +29,7 @@ if TYPE_CHECKING:   # imported where used: the linear theory alone needs neither
 Angle = float | str
 
 
-def theory(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> LinearPrediction:
+def linear(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> LinearPrediction:
     """The linear-response theory at one point: stiffnesses, slip ratios η_i and η_e, and the paper's mode.
 
     Parameters

@@ -24,15 +24,15 @@ def short_run():
 def test_theory_takes_phi_and_psi_by_name_in_either_order():
     """The old trap: predict(psi, phi) took Ψ first.  By name the order cannot be wrong."""
     reference = linear_response(0.15 * np.pi, 0.75 * np.pi)   # Ψ = 0.15π, Φ = 0.75π, straight from the closed form
-    for prediction in (mjsnap.theory(phi=0.75, psi=0.15), mjsnap.theory(psi=0.15, phi=0.75),
-                       mjsnap.theory(phi="135deg", psi="27deg")):
+    for prediction in (mjsnap.linear(phi=0.75, psi=0.15), mjsnap.linear(psi=0.15, phi=0.75),
+                       mjsnap.linear(phi="135deg", psi="27deg")):
         assert prediction.eta_e == pytest.approx(float(reference.eta_e), rel=1e-12)
         assert prediction.k_y == pytest.approx(float(reference.k_y), rel=1e-12)
-    assert round(mjsnap.theory(phi=0.75, psi=0.15).eta_e, 4) == -1.1631   # the issue's number
+    assert round(mjsnap.linear(phi=0.75, psi=0.15).eta_e, 4) == -1.1631   # the issue's number
 
 
 @pytest.mark.parametrize("call", [
-    lambda: mjsnap.theory(0.75, 0.15),
+    lambda: mjsnap.linear(0.75, 0.15),
     lambda: mjsnap.elastica(0.75, 0.15),
     lambda: mjsnap.run(0.75, 0.15),
     lambda: mjsnap.run_params(0.75, 0.15),
@@ -49,14 +49,14 @@ def test_angles_passed_positionally_are_a_type_error(call):
 ])
 def test_bad_values_raise_the_documented_error_naming_the_parameter(kwargs, parameter):
     with pytest.raises(InputError) as error:
-        mjsnap.theory(**kwargs)
+        mjsnap.linear(**kwargs)
     assert error.value.parameter == parameter and "is not allowed" in str(error.value)
 
 
 def test_elastica_at_small_eps_tends_to_the_linear_slope():
     """F/ε → dF/dε of the linear theory as ε → 0, with an error linear in ε (the next order)."""
     prediction = mjsnap.elastica(phi=0.75, psi=0.15, eps_max=4e-4, points=3)
-    slope = mjsnap.theory(phi=0.75, psi=0.15).force_slope
+    slope = mjsnap.linear(phi=0.75, psi=0.15).force_slope
     error = prediction.path.force[1:] / prediction.path.eps[1:] / slope - 1
     assert abs(error[0]) < 1e-3 and error[1] / error[0] == pytest.approx(2.0, rel=0.05)
     assert json.loads(json.dumps(prediction.to_dict()))["status"] == "complete"
@@ -135,3 +135,19 @@ def test_the_new_scenarios_from_python():
         with pytest.raises(InputError) as refused:
             mjsnap.run_params(**kwargs)
         assert refused.value.parameter == parameter
+
+
+def test_the_linear_theory_is_a_plain_function_and_the_callable_package_is_deprecated():
+    """``help(mjsnap.linear)`` shows its parameters (the callable module's help showed the package's docstring);
+    ``mjsnap.theory(...)`` still works for a release, with a DeprecationWarning naming its successor."""
+    import inspect
+    import pydoc
+
+    assert list(inspect.signature(mjsnap.linear).parameters) == ["phi", "psi", "mu_i", "mu_e"]
+    assert "mu_e" in pydoc.render_doc(mjsnap.linear) and "LinearPrediction" in pydoc.render_doc(mjsnap.linear)
+    with pytest.warns(DeprecationWarning, match="mjsnap.linear"):
+        old = mjsnap.theory(phi=0.75, psi=0.15)
+    assert old == mjsnap.linear(phi=0.75, psi=0.15)
+    from mjsnap.theory.linear import predict  # the layer's modules are where they were
+
+    assert callable(predict)

@@ -75,7 +75,7 @@ def test_every_result_has_a_short_repr(tmp_path):
     """A notebook echoes a result: a line or two, never the arrays (issue 26: 66,513 and 77,589 characters)."""
     results = [mjsnap.elastica(phi=0.75, psi=0.15), mjsnap.quasistatic(phi=0.75, psi=0.15),
                mjsnap.quasistatic(phi=0.6, psi=0.15, sides={"mu_i_left": 0.1}),
-               mjsnap.quasistatic(phi=0.6, psi=0.35, until="extract"), mjsnap.theory(phi=0.75, psi=0.15)]
+               mjsnap.quasistatic(phi=0.6, psi=0.35, until="extract"), mjsnap.linear(phi=0.75, psi=0.15)]
     runs = [mjsnap.run(phi=phi, psi=0.15, eps_max=0.01) for phi in (0.6, 0.75)]
     results += [*runs, mjsnap.compare(runs)]
     for result in results:
@@ -99,7 +99,7 @@ def test_the_apis_bad_input_names_the_parameter(call, keywords, parameter):
 def test_numpy_numbers_are_numbers():
     import numpy as np
 
-    assert mjsnap.theory(phi=np.float32(0.75), psi=np.float64(0.15)).mode == mjsnap.theory(phi=0.75, psi=0.15).mode
+    assert mjsnap.linear(phi=np.float32(0.75), psi=np.float64(0.15)).mode == mjsnap.linear(phi=0.75, psi=0.15).mode
     assert mjsnap.run_params(phi=0.75, psi=0.15, segments=np.int64(20)).numerics.segments == 20
     assert len(mjsnap.elastica(phi=0.75, psi=0.15, points=np.int64(5)).path.states) == 5
 

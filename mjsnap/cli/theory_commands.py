@@ -33,11 +33,11 @@ def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
-    from ..api import theory
+    from ..api import linear
 
     if a.check_scenario(args) == "arch":
         return cmd_arch_theory(args, out)
-    prediction = theory(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e)
+    prediction = linear(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e)
     result = prediction.to_dict()
     if args.json:
         a.print_json(result, out)
@@ -66,16 +66,17 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
-    from ..api import elastica, theory
+    from ..api import elastica, linear
 
     prediction = elastica(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, eps_max=a.eps_max(args),
                           points=args.points)
-    linear = theory(phi=args.phi, psi=args.psi)
+    linear_prediction = linear(phi=args.phi, psi=args.psi)
     path, onset = prediction.path, prediction.onset
     opening = path.opening
     result = {"phi": opening.phi_over_pi, "psi": opening.psi_over_pi, "phi_rad": opening.phi, "psi_rad": opening.psi,
               **prediction.to_dict(), "eps_max": a.eps_max(args),
-              "linear": {"force_slope": linear.force_slope, "eta_i": linear.eta_i, "eta_e": linear.eta_e}}
+              "linear": {"force_slope": linear_prediction.force_slope, "eta_i": linear_prediction.eta_i,
+                         "eta_e": linear_prediction.eta_e}}
     if args.json:
         a.print_json(result, out)
         return 0
@@ -185,12 +186,12 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
 
 
 def cmd_canonical(args: argparse.Namespace, out: TextIO) -> int:
-    from ..api import elastica, theory
+    from ..api import elastica, linear
     from ..scenario import CANONICAL_POINTS
 
     rows = []
     for psi_t, phi_t in sorted(CANONICAL_POINTS, key=lambda p: (p[0], p[1])):
-        p = theory(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e)
+        p = linear(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e)
         onset = elastica(phi=phi_t, psi=psi_t, mu_i=args.mu_i, mu_e=args.mu_e).onset
         rows.append((psi_t, phi_t, p, onset))
     if args.json:

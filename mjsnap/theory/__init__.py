@@ -1,9 +1,9 @@
-"""Theory of the shell in the hole: linear response and the nonlinear elastica.
+"""Theory of the shell in the hole: linear response, the nonlinear elastica and the quasi-static paths.
 
-This subpackage never imports mujoco.  It is also the public function
-``mjsnap.theory(phi=..., psi=..., mu_i=..., mu_e=...)`` (``api.theory``): the
-package's module is callable, so the layer's folder and the API's name can be
-the same without one hiding the other (``import mjsnap.theory.linear`` still works).
+This subpackage never imports mujoco.  The linear theory at a point is the plain function
+``mjsnap.linear(phi=..., psi=...)``.  Until mjsnap 0.5 the package itself stays callable as it was in 0.3
+(``mjsnap.theory(phi=..., psi=...)``), with a DeprecationWarning: a callable module hid the function's
+parameters from ``help`` and surprised readers.
 """
 
 import importlib
@@ -33,10 +33,14 @@ class _CallableTheoryPackage(types.ModuleType):
         return value
 
     def __call__(self, *, phi, psi, mu_i: float = 0.2, mu_e: float = 0.2):
-        """The linear theory at one point: ``mjsnap.api.theory``."""
-        from ..api import theory
+        """Deprecated: ``mjsnap.linear``."""
+        import warnings
 
-        return theory(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e)
+        from ..api import linear
+
+        warnings.warn("mjsnap.theory(...) is deprecated and goes in mjsnap 0.5: call mjsnap.linear(...)",
+                      DeprecationWarning, stacklevel=2)
+        return linear(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e)
 
 
 sys.modules[__name__].__class__ = _CallableTheoryPackage
