@@ -237,3 +237,18 @@ def _keys_with_spaces(value) -> list[str]:
     if isinstance(value, list):
         return [k for v in value for k in _keys_with_spaces(v)]
     return []
+
+
+def test_the_time_estimate_counts_the_settling_and_the_pull_and_the_workers_start():
+    """A run until the snap simulates its settling after the push, a pull-out its hook's travel too: the
+    estimate grows with each, and a sweep of one short point still pays for a worker's start."""
+    from mjsnap.batch.sweep import WORKER_START_SECONDS, PointTask, estimated_seconds
+
+    def plan(until: str) -> tuple:
+        params = RunParams.of(Opening.from_over_pi(0.6, 0.35), until=until, cavity_radius=1.0 if until != "eps_max"
+                              else None)
+        params = params.to_plate() if until != "eps_max" else params
+        return (PointTask(params, "k", "o", None, 0.1),)
+
+    plain, snap, extract = (estimated_seconds(plan(u), jobs=1) for u in ("eps_max", "snap", "extract"))
+    assert WORKER_START_SECONDS < plain < snap < extract

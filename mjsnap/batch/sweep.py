@@ -124,10 +124,31 @@ def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[s
 SECONDS_PER_STEP, SECONDS_PER_RUN = 1.7e-4, 0.36
 
 
+#: A worker's start (its interpreter, numpy, MuJoCo, mjsnap), paid once per worker: the whole of a small sweep's
+#: surprise ("about 1 s" took 3.5 s, issue 26).
+WORKER_START_SECONDS = 1.5
+#: What a run until the snap simulates after its push, in time units: the withdrawal (0.2 R at the speed) and a
+#: typical wait for rest (17 at (0.35, 0.6), calm for 10 of it); and for the pull-out, the hook's travel until the
+#: shell is clear of the plate, about 1.6 R at the speed (benchmarks/extraction.py: 1.5-1.7 R).  Rough, as the
+#: estimate is: the settling runs 10 to 150 time units.
+SETTLE_TIME_ESTIMATE, PULL_TRAVEL_ESTIMATE = 17.0, 1.6
+
+
+def _simulated_time(params: RunParams) -> float:
+    load, until = params.loading, params.scenario.until
+    time = load.time_to(load.eps_max)
+    if until != "eps_max":
+        time += 0.2 / load.speed + SETTLE_TIME_ESTIMATE
+    if until == "extract":
+        time += PULL_TRAVEL_ESTIMATE / load.speed
+    return time
+
+
 def estimated_seconds(tasks: tuple[PointTask, ...], jobs: int) -> float:
-    """About how long the tasks take on ``jobs`` workers."""
-    steps = sum(t.params.loading.time_to(t.params.loading.eps_max) / t.params.numerics.timestep for t in tasks)
-    return (steps * SECONDS_PER_STEP + len(tasks) * SECONDS_PER_RUN) / max(1, min(jobs, len(tasks) or 1))
+    """Roughly how long the tasks take on ``jobs`` workers, from the project's 2-core VM's timings."""
+    workers = max(1, min(jobs, len(tasks) or 1))
+    steps = sum(_simulated_time(t.params) / t.params.numerics.timestep for t in tasks)
+    return (steps * SECONDS_PER_STEP + len(tasks) * SECONDS_PER_RUN) / workers + WORKER_START_SECONDS
 
 
 # ----------------------------------------------------------------------------- the sweep

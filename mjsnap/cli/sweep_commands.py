@@ -117,8 +117,9 @@ def run_with_bar(grid, db: Path, *, jobs: int, show: bool, quiet: bool = False, 
         if not quiet and sweep.tasks:
             workers = min(jobs, len(sweep.tasks))
             print(f"mjsnap {label}: {len(sweep.tasks)} points to run ({sweep.finished} already in {db}), "
-                  f"about {_duration(estimated_seconds(sweep.tasks, jobs))} on {workers} worker"
-                  f"{'s' if workers > 1 else ''}", file=sys.stderr)
+                  f"roughly {_duration(estimated_seconds(sweep.tasks, jobs))} on {workers} worker"
+                  f"{'s' if workers > 1 else ''} (from a 2-core VM's timings; the bar's estimate follows this "
+                  f"machine once points finish)", file=sys.stderr)
         state["bar"], _ = a.progress_bar(len(sweep.tasks), label, show, unit="pt")
 
     def on_point(result) -> None:
