@@ -342,7 +342,10 @@ class SweepResults:
             op, fr, t, first = r.params.opening, r.params.friction, r.theory, r.first_event
             rows.append({"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e,
                          "mode": r.mode.value if r.mode else None, "status": r.status.value,
-                         "eps_first_slip": r.eps_first_slip, "first_slip_contact": first.contact if first else None,
+                         "eps_first_slip": r.eps_first_slip,
+                         # True: the slip began before detection did (ε ≤ 0.01), and eps_first_slip is its bound
+                         "first_slip_censored": r.classification.first_slip_censored,
+                         "first_slip_contact": first.contact if first else None,
                          "first_slip_direction": first.direction if first else None, "peak_force": r.peak_force,
                          "linear_mode": t.linear_mode, "eta_i": t.eta_i, "eta_e": t.eta_e,
                          "elastica_slip": t.elastica_slip, "elastica_eps_first_slip": t.elastica_eps_first_slip})
@@ -350,7 +353,7 @@ class SweepResults:
 
     def to_pandas(self):
         """``rows()`` as a pandas DataFrame (pandas is the optional extra ``mjsnap[pandas]``)."""
-        from .engines.recording import dataframe
+        from .results import dataframe
 
         rows = self.rows()
         return dataframe({k: [row[k] for row in rows] for k in (rows[0] if rows else {})})

@@ -15,6 +15,7 @@ import numpy as np
 from ..engines.recording import Curve, Insertion, RunStatus
 from ..io.versions import versions
 from ..params import RunParams
+from ..results import Tabular
 from ..scenario import Direction, Mode, Slip
 from .classify import Classification, SlipEvent
 from .insertion import insertion_summary
@@ -45,7 +46,7 @@ def mode_of_name(name: str, setup: str = "hole") -> Mode:
 
 
 @dataclass(frozen=True, repr=False)
-class RunResult:
+class RunResult(Tabular):
     """The outcome of one run.
 
     ``curve`` holds the recorded samples (``Curve``; from a sweep database only ε and
@@ -156,6 +157,14 @@ class RunResult:
         return cls(params, RunStatus(record["status"]), record["message"], classification,
                    Curve(np.asarray(curve.eps, float), np.asarray(curve.force, float), params.scenario.roles),
                    TheoryAtPoint.from_dict(record["theory"]), record["steps"], wall_time)
+
+    UNITS = {"eps": "indenter displacement / R", "displacement_mm": "mm", "force": "F_y R^2/B (mean over the record)",
+             "force_N": "N", "force_min": "F_y R^2/B", "force_max": "F_y R^2/B", "tip_left_x": "R", "tip_left_y": "R",
+             "tip_right_x": "R", "tip_right_y": "R"}
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """curve.csv's table (``curve_columns``): the result pattern's name for it."""
+        return self.curve_columns()
 
     def curve_columns(self) -> dict[str, np.ndarray]:
         """The force curve with SI columns and the per-contact records, in curve.csv's fixed order."""

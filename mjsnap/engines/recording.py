@@ -11,6 +11,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
+from ..results import dataframe
 from ..scenario import ContactRole
 
 
@@ -230,13 +231,3 @@ class CurveRecorder:
                                                                 "tip_right": (0, 2), "vertices": (0, 0, 2)}
             arrays |= {name: np.zeros(shape, dtype=arrays[name].dtype) for name, shape in shapes.items()}
         return Curve(roles=self.roles, **arrays)
-
-
-def dataframe(columns: dict):
-    """A pandas DataFrame of ``columns``; ImportError saying how to get pandas if it is missing."""
-    try:
-        import pandas
-    except ImportError:
-        raise ImportError("to_pandas() needs pandas, an optional extra: pip install 'mjsnap[pandas]' "
-                          "(without it, .columns() gives the same table as a dict of numpy arrays)") from None
-    return pandas.DataFrame(columns)

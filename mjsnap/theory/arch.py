@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from scipy.optimize import brentq
 
+from ..results import ClosedForm
 from .linear import predict
 
 #: Thresholds as Yoshida & Wada report them (their linear theory and simulations).
@@ -57,7 +58,7 @@ THRESHOLD_MU = 4.0 / (3.0 * math.pi)
 
 
 @dataclass(frozen=True)
-class ArchPrediction:
+class ArchPrediction(ClosedForm):
     """The linear theory of the arch at one Φ and substrate friction μ."""
 
     phi: float          # radians

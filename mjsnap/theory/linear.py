@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..results import ClosedForm
 from ..scenario.modes import MODE_CODES, Mode, Slip, paper_mode_code
 
 
@@ -118,7 +119,7 @@ def slip_ratios(f0x, f_lx, f_ly, *, corner_angle):
 
 
 @dataclass(frozen=True)
-class LinearPrediction:
+class LinearPrediction(ClosedForm):
     """The linear theory's verdict at one (Ψ, Φ, μ_i, μ_e); the response's numbers as floats."""
 
     response: LinearResponse = field(repr=False)

@@ -11,8 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..results import Tabular
 from ..scenario.modes import Slip
-from .elastica import ElasticaPath, ElasticaState, solve_pinned
+from .elastica import ElasticaPath, ElasticaState, PathStatus, solve_pinned
 from .linear import violated_conditions
 
 #: Slip onsets are refined to this ε accuracy (the issue asks for 1e-4).
@@ -89,7 +90,7 @@ def _refine(path: ElasticaPath, before: ElasticaState, after: ElasticaState, sli
 
 
 @dataclass(frozen=True)
-class ElasticaPrediction:
+class ElasticaPrediction(Tabular):
     """The pinned elastica followed to ``eps_max`` and its first slip (None: nothing slips on the path)."""
 
     path: ElasticaPath
@@ -101,9 +102,26 @@ class ElasticaPrediction:
         first = "nothing slips" if self.onset is None else f"first slip {self.onset.slip.value} at eps = {self.onset.eps:.4g}"
         return f"ElasticaPrediction(mu_i={self.mu_i:g}, mu_e={self.mu_e:g}, {first}; {self.path!r})"
 
+    UNITS = {"eps": "indenter displacement / R", "force": "F_y R^2/B (both tips)", "eta_i": "f_Lx/f_Ly",
+             "eta_e": "f_c,t/f_c,n", "residual": "Newton's residual"}
+
     @property
     def status(self) -> str:
         return self.path.status.value
+
+    @property
+    def message(self) -> str:
+        return self.path.message
+
+    @property
+    def success(self) -> bool:
+        """False only if Newton's method failed; a contact turning tensile ends the path, as a result."""
+        return self.path.status is not PathStatus.NOT_CONVERGED
+
+    def columns(self) -> dict[str, np.ndarray]:
+        path = self.path
+        return {"eps": path.eps, "force": path.force, "eta_i": path.eta_i, "eta_e": path.eta_e,
+                "residual": np.array([s.residual for s in path.states])}
 
     def to_dict(self) -> dict:
         """The path (ε, F_y R²/B both tips, ratios, forces per half shell, residuals) and the onset."""

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...results import Tabular
 from ...scenario import Friction, Opening
 from .extraction_system import EndContact, Reach
 
@@ -50,7 +51,7 @@ class ExtractionEvent:
 
 
 @dataclass(frozen=True)
-class ExtractionPath:
+class ExtractionPath(Tabular):
     """Equilibria from the shell at rest to its release (or where the path stopped), and the events."""
 
     opening: Opening
@@ -61,6 +62,21 @@ class ExtractionPath:
     status: ExtractionStatus
     message: str
     release_travel: float | None
+
+    UNITS = {"travel": "hook displacement / R", "force": "hook pull R^2/B (both halves)",
+             "normal": "the end contact's normal force R^2/B", "ratio": "tangential / normal at the end contact",
+             "energy": "bending energy, both halves, B/R"}
+
+    @property
+    def success(self) -> bool:
+        """False where the model could not start or go on (``not_modelled``); a release, a snap or a shell
+        still held at the travel limit is a result."""
+        return self.status is not ExtractionStatus.NOT_MODELLED
+
+    def columns(self) -> dict[str, np.ndarray]:
+        s = self.states
+        return {"travel": self.travel, "force": self.force, "normal": np.array([x.normal for x in s]),
+                "ratio": np.array([x.ratio for x in s]), "energy": np.array([x.energy for x in s])}
 
     @property
     def travel(self) -> np.ndarray:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...results import Tabular
 from ...scenario import Friction, Opening
 from ..linear import linear_response
 from .system import ContactState, HalfShell
@@ -134,7 +135,7 @@ def _with(state_tip: ContactState, state_edge: ContactState, contact: str, new: 
 
 
 @dataclass(frozen=True)
-class QuasiStaticPath:
+class QuasiStaticPath(Tabular):
     """Equilibria from ε = 0 to ``eps_max`` (or to where the path stopped), and the events on the way."""
 
     opening: Opening
@@ -155,6 +156,21 @@ class QuasiStaticPath:
     @property
     def first_event(self) -> QuasiStaticEvent | None:
         return self.events[0] if self.events else None
+
+    UNITS = {"eps": "indenter displacement / R", "force": "F_y R^2/B (both tips)", "eta_i": "f_Lx/f_Ly",
+             "eta_e": "f_c,t/f_c,n", "tip_x": "R", "s_c": "arclength of the corner's contact / R",
+             "energy": "bending energy of a half shell, B/R"}
+
+    @property
+    def success(self) -> bool:
+        """False only if Newton's method failed; a lost contact or a snap ends the path, as a result."""
+        return self.status is not QuasiStaticStatus.NOT_CONVERGED
+
+    def columns(self) -> dict[str, np.ndarray]:
+        s = self.states
+        return {"eps": self.eps, "force": self.force, "eta_i": np.array([x.eta_i for x in s]),
+                "eta_e": np.array([x.eta_e for x in s]), "tip_x": np.array([x.tip_x for x in s]),
+                "s_c": np.array([x.s_c for x in s]), "energy": np.array([x.energy for x in s])}
 
     def __repr__(self) -> str:
         return (f"{type(self).__name__}(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
