@@ -15,7 +15,19 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
 
-from .api_inputs import _axis, _integer, _loading, _numerics, _opening, _params, _si_geometry, _si_offset, _sinks
+from .api_inputs import (
+    _axis,
+    _database,
+    _integer,
+    _loading,
+    _material,
+    _numerics,
+    _opening,
+    _params,
+    _si_geometry,
+    _si_offset,
+    _sinks,
+)
 from .errors import InputError
 from .scenario import Friction, Material, Opening
 from .scenario.angles import parse_angle_over_pi
@@ -149,6 +161,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     """
     from .scenario import SETUPS, arch_scenario
 
+    _material(material)
     phi, psi = _si_geometry(phi, psi, length_mm, mouth_mm, material or Material())
     offset = _si_offset(offset, offset_mm, material or Material())
 
@@ -269,6 +282,8 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     from .batch.grid import SweepGrid
     from .batch.sweep import execute_sweep
 
+    db = _database(db)
+    _material(material)
     axes = {name: _axis(v, name) for name, v in (("phi", phi), ("psi", psi), ("mu_i", mu_i), ("mu_e", mu_e))}
     if executor not in ("local", "dask"):
         raise InputError("executor", executor, "'local' or 'dask'")
@@ -363,6 +378,7 @@ def load_sweep(db: str | Path, *, options: str | None = None) -> SweepResults:
     """The finished points of a sweep database (the only option set, or ``options``: an id or its prefix)."""
     from .io.sweepdb import choose_option_set, open_existing, results
 
+    db = _database(db)
     connection = open_existing(db)
     try:
         chosen = choose_option_set(connection, db, options)
@@ -384,8 +400,14 @@ def compare(results: "SweepResults | Sequence[RunResult] | str | Path", *, near:
 
     if not (isinstance(near, (int, float)) and math.isfinite(near) and 0 <= near < 0.5):
         raise InputError("near", near, "0 <= near < 0.5 (a distance in the (Ψ/π, Φ/π) plane)")
+    from .analysis.result import RunResult
+
     if isinstance(results, (str, Path)):
         results = load_sweep(results, options=options)
     if isinstance(results, SweepResults):
         results = results.results
-    return compare_results(results, near)
+    listed = list(results) if hasattr(results, "__iter__") and not isinstance(results, bytes) else None
+    if listed is None or not all(isinstance(r, RunResult) for r in listed):
+        raise InputError("results", type(results).__name__, "RunResults (a list), a SweepResults, or a sweep "
+                                                            "database's path")
+    return compare_results(listed, near)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .errors import InputError
+from .errors import InputError, require_real
 from .scenario import DisplacementRamp, Friction, Material, Opening
 from .scenario.angles import parse_angle_over_pi
 
@@ -52,6 +52,11 @@ def _si_offset(offset, offset_mm, material: Material) -> float:
     return offset_mm * 1e-3 / material.radius
 
 
+def _material(material) -> None:
+    if material is not None and not isinstance(material, Material):
+        raise InputError("material", repr(material), "a mjsnap.Material(thickness=..., radius=..., ...) or None")
+
+
 def _numerics(segments, timestep) -> dict:
     return {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
 
@@ -69,6 +74,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     unknown = sorted(set(sides or {}) - set(SIDE_OVERRIDES))
     if unknown:
         raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
+    _material(material)
     params = RunParams.of(opening, material=material or Material(),
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
                           loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
@@ -114,6 +120,21 @@ def _axis(values, name: str) -> tuple[float, ...]:
 
     if isinstance(values, str):
         return parse_axis(values, name)
-    if isinstance(values, (int, float)):
+    if isinstance(values, (int, float)) and not isinstance(values, bool):
         return (float(values),)
-    return parse_axis(",".join(repr(float(v)) for v in values), name)
+    try:
+        listed = list(values)
+    except TypeError:
+        raise InputError(name, repr(values), "a number, a list of numbers, or a SPEC string such as '0.55:0.9:8'") from None
+    # each entry an angle over π or with a unit, as one point's is ("135deg"); the axis then checks the whole list
+    angles = [parse_angle_over_pi(v, name) for v in listed] if name in ("phi", "psi") else listed
+    for value in angles:
+        require_real(name, value, "a list of numbers")
+    return parse_axis(",".join(repr(float(v)) for v in angles), name)
+
+
+def _database(db, name: str = "db") -> Path:
+    """A sweep database's path (str or Path)."""
+    if not isinstance(db, (str, Path)):
+        raise InputError(name, repr(db), "a sweep database's path (str or Path)")
+    return Path(db)

@@ -22,6 +22,15 @@ class InputError(ValueError):
         super().__init__(f"{parameter} = {value} is not allowed: {allowed}")
 
 
+def require_real(parameter: str, value: object, allowed: str) -> None:
+    """A number (numpy's too), not a bool, a string or None: else an ``InputError`` naming ``parameter`` (the
+    checks of its range that follow would raise a TypeError from deep inside)."""
+    import numbers
+
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise InputError(parameter, repr(value), f"a number: {allowed}")
+
+
 class OutsidePaperRangeWarning(UserWarning):
     """A physically valid value outside the range the paper's experiments cover."""
 

@@ -51,6 +51,10 @@ class RunParams:
         load, dt = self.loading, self.numerics.timestep
         ramp_steps = 0.5 * load.ramp_time / dt
         if ramp_steps > MAX_STEPS:
+            if load.ramp_time == DisplacementRamp().ramp_time:   # the default ramp: the time step is what was changed
+                raise InputError("timestep", dt, f"timestep >= {0.5 * load.ramp_time / MAX_STEPS:.3g} (the loading's "
+                                                 f"ramp of {load.ramp_time:g} time units alone would take "
+                                                 f"{ramp_steps:.2g} steps; at most {MAX_STEPS:.0e} a run)")
             raise InputError("ramp_time", load.ramp_time, f"ramp_time <= {2 * MAX_STEPS * dt:.3g} "
                                                           f"(at most {MAX_STEPS:.0e} steps a run)")
         steps = load.eps_max / load.speed / dt + ramp_steps

@@ -16,7 +16,8 @@ from mjsnap.scenario import DisplacementRamp, Friction, Material, Opening
 
 
 def params(phi=0.75, psi=0.15, **numerics):
-    return RunParams.of(Opening.from_over_pi(phi, psi), numerics=Numerics(**numerics))
+    # warn=False: some cases here go outside the paper's range on purpose (Ψ/π = 0.02)
+    return RunParams.of(Opening.from_over_pi(phi, psi, warn=False), numerics=Numerics(**numerics))
 
 
 def compiled(p):

@@ -12,7 +12,7 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Protocol
 
-from ..errors import InputError
+from ..errors import InputError, require_real
 
 
 class Loading(Protocol):
@@ -42,6 +42,9 @@ class DisplacementRamp:
     eps_max: float = 0.3    # checked against the shell's tip height by the Scenario
 
     def __post_init__(self) -> None:
+        require_real("speed", self.speed, "speed > 0")
+        require_real("ramp_time", self.ramp_time, "ramp_time >= 0")
+        require_real("eps_max", self.eps_max, "eps_max > 0")
         if not (math.isfinite(self.speed) and self.speed > 0):
             raise InputError("speed", self.speed, "speed > 0")
         if not (math.isfinite(self.ramp_time) and self.ramp_time >= 0):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from ..errors import InputError
+from ..errors import InputError, require_real
 from .friction import Friction
 from .loading import DisplacementRamp
 from .obstacles import FlatIndenter, HoleCavity, HoleCorners, Obstacle, PointIndenter
@@ -101,6 +101,10 @@ class Scenario:
         sin_psi = math.sin(self.opening.psi)
         apart = (1.0 + self.material.half_thickness) * sin_psi / (1.0 - sin_psi) if sin_psi < 1.0 else math.inf
         widest = min(apart, MAX_CORNER_RADIUS)
+        require_real("corner_radius", self.corner_radius, f"0 < corner_radius <= {widest:.4g} (R)")
+        require_real("offset", self.offset, "the shell's axis off the hole's (R)")
+        if self.cavity_radius is not None:
+            require_real("cavity_radius", self.cavity_radius, "the cavity's radius over R, or None")
         if not (math.isfinite(self.corner_radius) and 0 < self.corner_radius <= widest):
             raise InputError("corner_radius", self.corner_radius, f"0 < corner_radius <= {widest:.4g} (R): pins no wider "
                              "than a tenth of R, and apart under the mouth")

@@ -11,7 +11,7 @@ import math
 import warnings
 from dataclasses import dataclass
 
-from ..errors import InputError, OutsidePaperRangeWarning
+from ..errors import InputError, OutsidePaperRangeWarning, require_real
 
 #: The ranges of the paper's experiments, as fractions of π.
 PAPER_PHI_RANGE = (0.55, 0.90)
@@ -70,6 +70,7 @@ def validate_over_pi(phi_over_pi: float, psi_over_pi: float, *, warn: bool = Tru
 
 def validate_eps_max(eps_max: float, opening: Opening) -> None:
     """ε_max must be positive and below the tip height Y/R (the tips would reach the corners)."""
+    require_real("eps_max", eps_max, f"0 < eps_max < Y/R = {opening.tip_height:.4g}")
     if not (math.isfinite(eps_max) and 0.0 < eps_max < opening.tip_height):
         raise InputError(
             "eps_max", eps_max, f"0 < eps_max < Y/R = {opening.tip_height:.4g} (the tips' height above the corners)"
