@@ -122,6 +122,8 @@ BAD = [
     # issue 15: outputs that are inputs, folders, or empty names
     (["export", "{db}", "--csv", "{db}"], "csv", "valid.db"),
     (["export", "{db}", "--csv", "{tmp}/p.csv", "--curves", "{db}"], "curves", "valid.db"),
+    # issue 28, 17: the message names what the clash is with (it said "the input" for --csv's file)
+    (["export", "{db}", "--csv", "{tmp}/p.csv", "--curves", "{tmp}/p.csv"], "curves", "other than --csv's"),
     (["inspect", "{tmp}/run/run.mcap", "--csv", "{tmp}/run/run.mcap"], "csv", "run.mcap"),
     (["export", "{db}", "--csv", "{tmp}"], "csv", "{tmp}"),
     (["export", "{db}", "--csv", "{tmp}/p.csv", "--curves", "{tmp}"], "curves", "{tmp}"),

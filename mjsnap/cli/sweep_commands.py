@@ -178,7 +178,8 @@ def cmd_export(args: argparse.Namespace, out: TextIO) -> int:
     from ..io.sweepdb import choose_option_set, open_existing, option_sets
 
     target = output_file(args.csv, "csv", inputs=(args.db,))
-    curve_target = output_file(args.curves, "curves", inputs=(args.db, args.csv)) if args.curves is not None else None
+    curve_target = (output_file(args.curves, "curves", inputs=(("the database", args.db), ("--csv's", args.csv)))
+                    if args.curves is not None else None)
     connection = open_existing(args.db)
     sets = [choose_option_set(connection, args.db, args.options)] if args.options else \
         [s for s in option_sets(connection) if s.points]

@@ -69,14 +69,16 @@ def _same_file(a: Path, b: Path) -> bool:
 
 
 def output_file(path: str | Path, parameter: str, *, inputs: tuple = ()) -> Path:
-    """Check an output file before any work: a name, not a folder, not one of ``inputs``, in a writable folder."""
+    """Check an output file before any work: a name, not a folder, not one of ``inputs``, in a writable folder.
+    ``inputs`` are paths (the command's input) or (what it is, path) pairs, named in the message."""
     _not_empty(path, parameter, "a file name")
     target = Path(path)
     if target.is_dir():
         raise InputError(parameter, str(path), "a file name (this is a folder)")
     for source in inputs:
+        what, source = source if isinstance(source, tuple) else ("the input", source)
         if _same_file(target, Path(source)):
-            raise InputError(parameter, str(path), f"a file other than the input {source} (it would be overwritten)")
+            raise InputError(parameter, str(path), f"a file other than {what} {source} (it would be overwritten)")
     if is_stream(target):
         return target
     if target.exists() and not target.is_file():
