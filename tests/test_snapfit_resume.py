@@ -43,7 +43,7 @@ def test_ctrl_c_keeps_the_finished_points_and_the_same_command_resumes(tmp_path)
     done = subprocess.run([sys.executable, "-m", "mjsnap.cli", *SNAPFIT, "--out", str(out), "--json"],
                           capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
-    assert "1 of 2 points already finished" in done.stderr and "running the other 1" in done.stderr
+    assert "1 of 2 already finished" in done.stderr and "1 point to run, roughly" in done.stderr
     assert first[0].stat().st_mtime_ns == kept  # the saved point was read back, not run again
     rows = json.loads((out / "snapfit.json").read_text())["points"]
     assert [r["psi"] for r in rows] == [0.3, 0.35] and len(_saved(out)) == 2

@@ -146,9 +146,14 @@ def _simulated_time(params: RunParams) -> float:
 
 def estimated_seconds(tasks: tuple[PointTask, ...], jobs: int) -> float:
     """Roughly how long the tasks take on ``jobs`` workers, from the project's 2-core VM's timings."""
-    workers = max(1, min(jobs, len(tasks) or 1))
-    steps = sum(_simulated_time(t.params) / t.params.numerics.timestep for t in tasks)
-    return (steps * SECONDS_PER_STEP + len(tasks) * SECONDS_PER_RUN) / workers + WORKER_START_SECONDS
+    return estimated_run_seconds([t.params for t in tasks], jobs)
+
+
+def estimated_run_seconds(runs: list[RunParams], jobs: int) -> float:
+    """Roughly how long these runs take on ``jobs`` workers (a sweep's points, a study's)."""
+    workers = max(1, min(jobs, len(runs) or 1))
+    steps = sum(_simulated_time(p) / p.numerics.timestep for p in runs)
+    return (steps * SECONDS_PER_STEP + len(runs) * SECONDS_PER_RUN) / workers + WORKER_START_SECONDS
 
 
 # ----------------------------------------------------------------------------- the sweep

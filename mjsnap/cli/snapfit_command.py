@@ -54,9 +54,15 @@ def _points(args: argparse.Namespace, folder, points) -> list[dict]:
     keyed = {point_key(p, version): p for p in points}
     rows = {key: row for key, p in keyed.items() if (row := store.finished(key, p.to_dict())) is not None}
     todo = [(key, p) for key, p in keyed.items() if key not in rows]
-    if rows and not args.quiet:
-        print(f"mjsnap snapfit: {len(rows)} of {len(points)} points already finished in {store.folder}; "
-              f"running the other {len(todo)}", file=sys.stderr)
+    if todo and not args.quiet:
+        from ..batch.sweep import estimated_run_seconds
+        from .sweep_commands import duration_text
+
+        done = f"{len(rows)} of {len(points)} already finished in {store.folder}; " if rows else ""
+        workers = max(1, min(args.jobs, len(todo)))
+        print(f"mjsnap snapfit: {done}{len(todo)} point{'s' if len(todo) != 1 else ''} to run, roughly "
+              f"{duration_text(estimated_run_seconds([p for _, p in todo], args.jobs))} on {workers} worker"
+              f"{'s' if workers > 1 else ''} (from a 2-core VM's timings)", file=sys.stderr)
     bar, update = a.progress_bar(len(points), "mjsnap snapfit", a.show_progress(args), unit="point")
     update(len(rows))
     executor = make_executor("local", jobs=max(1, min(args.jobs, len(todo))))

@@ -98,7 +98,7 @@ def _check_execution(args: argparse.Namespace) -> None:
         check_scheduler(args.scheduler)
 
 
-def _duration(seconds: float) -> str:
+def duration_text(seconds: float) -> str:
     if seconds < 90:
         return f"{seconds:.0f} s"
     return f"{seconds / 60:.0f} min" if seconds < 5400 else f"{seconds / 3600:.1f} h"
@@ -117,7 +117,7 @@ def run_with_bar(grid, db: Path, *, jobs: int, show: bool, quiet: bool = False, 
         if not quiet and sweep.tasks:
             workers = min(jobs, len(sweep.tasks))
             print(f"mjsnap {label}: {len(sweep.tasks)} points to run ({sweep.finished} already in {db}), "
-                  f"roughly {_duration(estimated_seconds(sweep.tasks, jobs))} on {workers} worker"
+                  f"roughly {duration_text(estimated_seconds(sweep.tasks, jobs))} on {workers} worker"
                   f"{'s' if workers > 1 else ''} (from a 2-core VM's timings; the bar's estimate follows this "
                   f"machine once points finish)", file=sys.stderr)
         state["bar"], _ = a.progress_bar(len(sweep.tasks), label, show, unit="pt")
