@@ -11,7 +11,6 @@ Angles are Φ/π and Ψ/π (``phi=0.75``), or strings with a unit (``phi="135deg
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Sequence
 
@@ -31,6 +30,7 @@ from .api_inputs import (
 from .errors import InputError
 from .scenario import Friction, Material, Opening
 from .scenario.angles import parse_angle_over_pi
+from .sweep_results import SweepResults
 
 if TYPE_CHECKING:   # imported where used: the linear theory alone needs neither scipy nor the analysis layer
     from .analysis.compare import Comparison
@@ -334,44 +334,6 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     finally:
         if "bar" in bar:
             bar["bar"].close()
-
-
-@dataclass(frozen=True)
-class SweepResults:
-    """The runs of one option set of a sweep database, each a RunResult (curves: ε and F only)."""
-
-    results: tuple[RunResult, ...]
-    option_set: str
-    options: dict
-
-    def __len__(self) -> int:
-        return len(self.results)
-
-    def __repr__(self) -> str:
-        return f"SweepResults({len(self.results)} runs, option set {self.option_set})"
-
-    def rows(self) -> list[dict]:
-        """One flat record per run: angles over π, friction, mode, status, first slip, theory."""
-        rows = []
-        for r in self.results:
-            op, fr, t, first = r.params.opening, r.params.friction, r.theory, r.first_event
-            rows.append({"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": fr.mu_i, "mu_e": fr.mu_e,
-                         "mode": r.mode.value if r.mode else None, "status": r.status.value,
-                         "eps_first_slip": r.eps_first_slip,
-                         # True: the slip began before detection did (ε ≤ 0.01), and eps_first_slip is its bound
-                         "first_slip_censored": r.classification.first_slip_censored,
-                         "first_slip_contact": first.contact if first else None,
-                         "first_slip_direction": first.direction if first else None, "peak_force": r.peak_force,
-                         "linear_mode": t.linear_mode, "eta_i": t.eta_i, "eta_e": t.eta_e,
-                         "elastica_slip": t.elastica_slip, "elastica_eps_first_slip": t.elastica_eps_first_slip})
-        return rows
-
-    def to_pandas(self):
-        """``rows()`` as a pandas DataFrame (pandas is the optional extra ``mjsnap[pandas]``)."""
-        from .results import dataframe
-
-        rows = self.rows()
-        return dataframe({k: [row[k] for row in rows] for k in (rows[0] if rows else {})})
 
 
 def load_sweep(db: str | Path, *, options: str | None = None) -> SweepResults:
