@@ -17,6 +17,12 @@ import pytest
 
 from mjsnap.batch.executors import LocalPool
 
+
+def _default_sigint() -> None:
+    """Ctrl-C's default action in the child, as a terminal gives it: a process started with SIGINT ignored (a
+    background job, a pytest-xdist worker) passes that on, and the sweep would then rightly ignore Ctrl-C."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
 SWEEP = [sys.executable, "-m", "mjsnap.cli", "sweep", "--phi", "0.55:0.9:6", "--psi", "0.15,0.3", "--eps-max", "0.05"]
 
 
@@ -121,7 +127,7 @@ def test_ctrl_c_on_a_dask_sweep_lets_the_running_points_finish(tmp_path):
     pytest.importorskip("distributed")
     db = tmp_path / "d.db"
     sweep = subprocess.Popen([*SWEEP, "--db", str(db), "--jobs", "2", "--executor", "dask"], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True, start_new_session=True)
+                             stderr=subprocess.PIPE, text=True, start_new_session=True, preexec_fn=_default_sigint)
     assert _wait_for(lambda: db.exists() and _points(db) >= 2, 120)
     os.killpg(sweep.pid, signal.SIGINT)       # Ctrl-C reaches the whole process group
     out, err = sweep.communicate(timeout=120)
@@ -139,7 +145,7 @@ def test_ctrl_c_on_a_local_sweep_finishes_only_the_points_running(tmp_path):
     them beyond cancelling).  Now at most the two points running then finish."""
     db = tmp_path / "c.db"
     sweep = subprocess.Popen([*SWEEP, "--db", str(db), "--jobs", "2"], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True, start_new_session=True)
+                             stderr=subprocess.PIPE, text=True, start_new_session=True, preexec_fn=_default_sigint)
     assert _wait_for(lambda: db.exists() and _points(db) >= 1, 120)
     before = _points(db)
     os.killpg(sweep.pid, signal.SIGINT)

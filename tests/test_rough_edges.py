@@ -83,10 +83,10 @@ def test_every_result_has_a_short_repr(tmp_path):
 
 
 @pytest.mark.parametrize("call, keywords, parameter", [
-    ("theory", {"phi": None, "psi": 0.15}, "phi"),
-    ("theory", {"phi": [0.75], "psi": 0.15}, "phi"),
-    ("theory", {"phi": 0.75, "psi": 0.15, "mu_i": "0.2"}, "mu_i"),
-    ("theory", {"phi": 0.75, "psi": 0.15, "mu_e": True}, "mu_e"),
+    ("linear", {"phi": None, "psi": 0.15}, "phi"),
+    ("linear", {"phi": [0.75], "psi": 0.15}, "phi"),
+    ("linear", {"phi": 0.75, "psi": 0.15, "mu_i": "0.2"}, "mu_i"),
+    ("linear", {"phi": 0.75, "psi": 0.15, "mu_e": True}, "mu_e"),
     ("run_params", {"phi": 0.75, "psi": 0.15, "segments": True}, "segments"),
     ("quasistatic", {"phi": 0.75, "psi": 0.15, "points": 10**9}, "points"),
     ("quasistatic", {"phi": 0.75, "psi": 0.15, "sides": {"bogus": 1}}, "sides"),
