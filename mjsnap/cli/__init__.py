@@ -16,7 +16,7 @@ from typing import Sequence, TextIO
 
 from .._version import __version__
 from ..errors import InputError, Interrupted, OutputError
-from . import paper_command, run_commands, snapfit_command, sweep_commands, theory_commands
+from . import paper_command, run_commands, snapfit_command, sweep_commands, theory_commands, view_command
 from .args import Parser
 
 # One BLAS thread, set before numpy loads (nothing above imports it; the commands import it when they run):
@@ -32,7 +32,7 @@ def build_parser() -> Parser:
         "nonlinear elastica, and MuJoCo simulation. Angles are given over π, as in the paper."))
     parser.add_argument("--version", action="version", version=f"mjsnap {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
-    for group in (theory_commands, run_commands, sweep_commands, snapfit_command, paper_command):
+    for group in (theory_commands, run_commands, sweep_commands, snapfit_command, paper_command, view_command):
         group.add_commands(commands)
     return parser
 
