@@ -1,7 +1,12 @@
 """Work on a spare core (``mjsnap.beside``): the answer is the one computed here, wherever it was computed."""
 
 import dataclasses
+import functools
 import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,6 +18,25 @@ from mjsnap.scenario import Friction, Opening
 
 needs_a_spare_core = pytest.mark.skipif(spare_cores() < 1 or not hasattr(os, "fork"), reason="no spare core to fork onto")
 PARENT = os.getpid()
+
+
+def in_a_process_of_its_own(test):
+    """Run a test that must see Beside fork where no other thread is alive.  Beside rightly does not fork beside
+    another thread, and a test process that other tests shared may hold one (a pytest-xdist worker after a test
+    that left a library's thread behind): the test then runs in a fresh interpreter, as it would alone."""
+    @functools.wraps(test)
+    def wrapper():
+        if threading.active_count() == 1:
+            return test()
+        # imported under a name of its own (in sys.modules), so that its functions pickle to a ready child
+        code = ("import importlib.util, sys\n"
+                f"spec = importlib.util.spec_from_file_location('beside_tests', {str(Path(__file__))!r})\n"
+                "module = sys.modules['beside_tests'] = importlib.util.module_from_spec(spec)\n"
+                "spec.loader.exec_module(module)\n"
+                f"module.{test.__name__}.__wrapped__()\n")
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr
+    return wrapper
 
 
 def _pid_and_square(x):
@@ -30,6 +54,7 @@ def _die_in_a_child(x):
 
 
 @needs_a_spare_core
+@in_a_process_of_its_own
 def test_the_work_runs_in_another_process_and_its_value_comes_back():
     beside = Beside(_pid_and_square, 7)
     assert beside.forked
@@ -76,6 +101,7 @@ def _prepared_in(x):
 
 
 @needs_a_spare_core
+@in_a_process_of_its_own
 def test_a_ready_child_prepares_first_then_does_the_work_handed_to_it():
     beside = Beside.ready(_prepare)
     beside.submit(_prepared_in, "late")
@@ -105,11 +131,15 @@ def _hang_in_a_child(x):
 
 
 @needs_a_spare_core
-def test_a_stuck_child_is_stopped_and_its_work_done_here(monkeypatch):
+@in_a_process_of_its_own
+def test_a_stuck_child_is_stopped_and_its_work_done_here():
     import mjsnap.beside as beside_module
 
-    monkeypatch.setattr(beside_module, "WAIT_LIMIT", 0.5)
-    beside = Beside(_hang_in_a_child, 21)
-    process = beside._process
-    assert beside.result() == 42
-    assert not process.is_alive()
+    waited, beside_module.WAIT_LIMIT = beside_module.WAIT_LIMIT, 0.5
+    try:
+        beside = Beside(_hang_in_a_child, 21)
+        process = beside._process
+        assert beside.result() == 42
+        assert not process.is_alive()
+    finally:
+        beside_module.WAIT_LIMIT = waited

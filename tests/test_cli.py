@@ -22,7 +22,7 @@ def run_json(capsys, *args):
 
 
 COMMANDS = ("theory", "elastica", "quasistatic", "canonical", "figures", "model", "run", "layout", "inspect",
-            "sweep", "export", "compare", "snapfit", "paper")
+            "sweep", "export", "compare", "snapfit", "paper", "view")
 
 
 def test_help_lists_every_subcommand():
