@@ -68,8 +68,7 @@ def _points(args: argparse.Namespace, folder, points) -> list[dict]:
     executor = make_executor("local", jobs=max(1, min(args.jobs, len(todo))))
 
     def keep(key: str, row: dict) -> None:
-        store.save(key, keyed[key].to_dict(), row)
-        rows[key] = store.finished(key, keyed[key].to_dict())   # as a resumed run reads it (NaN as None)
+        rows[key] = store.save(key, keyed[key].to_dict(), row)   # as a resumed run reads it (NaN as None)
         update(1)
 
     try:

@@ -41,5 +41,8 @@ class PointStore:
             return None
         return record["row"]
 
-    def save(self, key: str, params: dict, row: dict) -> Path:
-        return write_json(self._path(key), {"params": params, "row": row})
+    def save(self, key: str, params: dict, row: dict) -> dict:
+        """Write the point's file; the row as a resumed run will read it back (NaN as None, lists for tuples)."""
+        record = _plain({"params": params, "row": row})
+        write_json(self._path(key), record)
+        return record["row"]

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..scenario import Circle, Rod, Scene, Slab
+from ..scenario import Scene, Slab
+from .run import draw_fixed_obstacles
 
 #: The most frames of a movie: a run's records are sampled evenly down to this (a GIF of 120 frames at 15 per
 #: second is eight seconds, about 1-2 MB).
@@ -25,22 +26,6 @@ def frame_records(count: int, frames: int = MAX_FRAMES) -> np.ndarray:
     if count <= frames:
         return np.arange(count)
     return np.unique(np.linspace(0, count - 1, frames).round().astype(int))
-
-
-def _draw_obstacles(ax, scene: Scene) -> None:
-    from matplotlib.patches import Circle as CirclePatch
-    from matplotlib.patches import Polygon, Rectangle
-
-    for wall in scene.scenery:
-        ax.add_patch(Polygon(wall.outline, closed=True, color=wall.colour[:3], zorder=0))
-    for primitive in scene.fixed:
-        if isinstance(primitive, Circle):
-            ax.add_patch(CirclePatch(primitive.centre, max(primitive.radius, 0.012), color="k", zorder=3))
-        elif isinstance(primitive, Rod):
-            ax.plot(*zip(primitive.start, primitive.end), color="0.15", linewidth=1.2, zorder=1)
-        elif isinstance(primitive, Slab):
-            (x, y), (hx, hy) = primitive.centre, primitive.half_size
-            ax.add_patch(Rectangle((x - hx, y - hy), 2 * hx, 2 * hy, color="0.3", zorder=0))
 
 
 def movie_frames(result, scene: Scene, *, frames: int = MAX_FRAMES, title: str = "", dpi: int = 100) -> list[np.ndarray]:
@@ -58,7 +43,7 @@ def movie_frames(result, scene: Scene, *, frames: int = MAX_FRAMES, title: str =
     fig = Figure(figsize=(9.0, 4.2), dpi=dpi, layout="constrained")
     canvas = FigureCanvasAgg(fig)
     shell_ax, force_ax = fig.add_subplot(1, 2, 1), fig.add_subplot(1, 2, 2)
-    _draw_obstacles(shell_ax, scene)
+    draw_fixed_obstacles(shell_ax, scene)
     reach = float(np.nanmax(np.abs(vertices[..., 0]))) + 0.2
     shell_ax.set_xlim(-reach, reach)
     shell_ax.set_ylim(float(np.nanmin(vertices[..., 1])) - 0.1, float(np.nanmax(vertices[..., 1])) + 0.15)

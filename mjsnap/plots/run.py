@@ -97,8 +97,6 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
     scene's walls filled behind.
     """
     from matplotlib import colormaps
-    from matplotlib.patches import Circle as CirclePatch
-    from matplotlib.patches import Polygon, Rectangle
 
     fig = Figure(figsize=(6.4, 5.0), layout="constrained")
     ax = fig.add_subplot()
@@ -112,25 +110,7 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
                 label=f"ε = {eps[k]:.3f}")
         for face in faces:
             ax.plot([-x_extent, x_extent], [face - eps[k]] * 2, color=colour, linewidth=0.8, linestyle="--")
-    pins = [p for p in scene.fixed if isinstance(p, Circle)]
-    for primitive in pins:
-        ax.add_patch(CirclePatch(primitive.centre, primitive.radius, color="0.3"))
-    if pins:   # a pin of r = 0.005 R is below a pixel: mark where it is, at a size one can see
-        ax.plot([p.centre[0] for p in pins], [p.centre[1] for p in pins], "o", markersize=5, color="k",
-                markerfacecolor="white", markeredgewidth=1.2, zorder=5,
-                label=f"corner pin (r = {pins[0].radius:g} R, marked enlarged)")
-    rods = [p for p in scene.fixed if isinstance(p, Rod)]
-    for rank, rod in enumerate(rods):   # the cavity's wall: a dark line, so the hole reads apart from the plate
-        ax.plot(*zip(rod.start, rod.end), color="0.15", linewidth=1.2, solid_capstyle="round", zorder=1,
-                label="cavity wall" if rank == 0 else None)
-    for primitive in scene.fixed:
-        if isinstance(primitive, Circle):
-            continue
-        elif isinstance(primitive, Slab):
-            (x, y), (hx, hy) = primitive.centre, primitive.half_size
-            ax.add_patch(Rectangle((x - hx, y - hy), 2 * hx, 2 * hy, color="0.3"))
-    for wall in scene.scenery:
-        ax.add_patch(Polygon(wall.outline, closed=True, color=wall.colour[:3], zorder=0))
+    draw_fixed_obstacles(ax, scene)
     if at_rest is not None:   # a run until the snap: where the shell came to rest once the indenter withdrew
         ax.plot(at_rest[:, 0], at_rest[:, 1], color="k", linestyle=":", linewidth=1.6, label="at rest, indenter withdrawn")
     ax.set_xlim(-1.05 * x_extent, 1.05 * x_extent)
@@ -143,6 +123,32 @@ def shapes_figure(vertices: np.ndarray, eps: np.ndarray, scene: Scene, *, title:
         ax.plot([], [], color="0.4", linewidth=0.8, linestyle="--", label="indenter face")
     fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=3, fontsize=7, frameon=False)
     return fig
+
+
+def draw_fixed_obstacles(ax, scene: Scene) -> None:
+    """The scene's fixed obstacles as the shapes figure and the movie show them: the walls filled behind, the
+    plates, the cavity's wall as a dark line, and the corner pins marked at a size one can see (each labelled
+    once, for a legend)."""
+    from matplotlib.patches import Circle as CirclePatch
+    from matplotlib.patches import Polygon, Rectangle
+
+    pins = [p for p in scene.fixed if isinstance(p, Circle)]
+    for primitive in pins:
+        ax.add_patch(CirclePatch(primitive.centre, primitive.radius, color="0.3"))
+    if pins:   # a pin of r = 0.005 R is below a pixel: mark where it is, at a size one can see
+        ax.plot([p.centre[0] for p in pins], [p.centre[1] for p in pins], "o", markersize=5, color="k",
+                markerfacecolor="white", markeredgewidth=1.2, zorder=5,
+                label=f"corner pin (r = {pins[0].radius:g} R, marked enlarged)")
+    rods = [p for p in scene.fixed if isinstance(p, Rod)]
+    for rank, rod in enumerate(rods):   # the cavity's wall: a dark line, so the hole reads apart from the plate
+        ax.plot(*zip(rod.start, rod.end), color="0.15", linewidth=1.2, solid_capstyle="round", zorder=1,
+                label="cavity wall" if rank == 0 else None)
+    for primitive in scene.fixed:
+        if isinstance(primitive, Slab):
+            (x, y), (hx, hy) = primitive.centre, primitive.half_size
+            ax.add_patch(Rectangle((x - hx, y - hy), 2 * hx, 2 * hy, color="0.3"))
+    for wall in scene.scenery:
+        ax.add_patch(Polygon(wall.outline, closed=True, color=wall.colour[:3], zorder=0))
 
 
 def run_title(result, *, friction: bool) -> str:

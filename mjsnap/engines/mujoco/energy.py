@@ -70,6 +70,12 @@ class EnergyAccount:
         """The hook's connect is on from the next step: its rows are booked (its softness as ``contact``)."""
         self._hook_rows = 3
 
+    def step_to(self, model: mujoco.MjModel, data: mujoco.MjData, mover: int, y: float) -> None:
+        """Put the mocap body ``mover`` at height ``y`` (the loading's next position), then ``advance``."""
+        moved = y - float(data.mocap_pos[mover][1])
+        data.mocap_pos[mover][1] = y
+        self.advance(model, data, mover, moved)
+
     def advance(self, model: mujoco.MjModel, data: mujoco.MjData, mover: int = -1, moved: float = 0.0) -> None:
         """One physics step (``mj_step``), with its work and dissipation booked; the mocap body ``mover`` was
         moved by ``moved`` along y before it (R).

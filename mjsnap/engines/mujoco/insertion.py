@@ -125,9 +125,7 @@ def _settle(session) -> tuple[str | None, float | None]:
                     return None, calm_since - began
             else:
                 calm_since = None
-        moved = m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time)) - mocap[1]
-        mocap[1] += moved
-        session.energy.advance(model, data, m.mocap, moved)
+        session.energy.step_to(model, data, m.mocap, m.start_y - (start_travel - load.speed * min(elapsed + dt, retreat_time)))
         session.step += 1
     return None, None
 
@@ -207,9 +205,7 @@ def _pull(session) -> Extraction:
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
                 return _extraction(travels, shapes, forces, False,
                                    f"still in the hole after {EXTRACT_LIMIT:g} R of the hook's travel")
-        moved = start_y + load.travel(data.time + num.timestep - began) - hook[1]
-        hook[1] += moved
-        session.energy.advance(model, data, hook_mocap, moved)
+        session.energy.step_to(model, data, hook_mocap, start_y + load.travel(data.time + num.timestep - began))
         session.step += 1
 
 

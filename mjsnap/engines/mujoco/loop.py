@@ -257,9 +257,7 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
             mocap[1] = m.start_y - travel
             mujoco.mj_step(model, data)
         else:
-            moved = m.start_y - travel - mocap[1]
-            mocap[1] += moved
-            account.advance(model, data, m.mocap, moved)
+            account.step_to(model, data, m.mocap, m.start_y - travel)
         session.step += 1
     if params.scenario.until != "eps_max":
         at_plate = abs(eps_max - params.scenario.plate_eps) < 1e-9
