@@ -78,6 +78,19 @@ def _children(pid: int) -> set[int]:
     return found
 
 
+def _command_lines(pid: int) -> dict[int, str]:
+    lines = {}
+    for child in _children(pid):
+        with contextlib.suppress(OSError):
+            lines[child] = (Path("/proc") / str(child) / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+    return lines
+
+
+def _pool_workers(pid: int) -> set[int]:
+    """The sweep's spawned pool workers: not its resource tracker, nor any other child it may have."""
+    return {child for child, line in _command_lines(pid).items() if "spawn_main" in line}
+
+
 def _alive(pid: int) -> bool:
     with contextlib.suppress(OSError):
         return (Path("/proc") / str(pid) / "stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
@@ -114,12 +127,13 @@ def test_a_killed_pool_worker_loses_no_point(tmp_path):
     db = tmp_path / "k.db"
     sweep = subprocess.Popen([*SWEEP, "--db", str(db), "--jobs", "2"], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
-    assert _wait_for(lambda: len(_children(sweep.pid)) >= 3, 60)
+    assert _wait_for(lambda: len(_pool_workers(sweep.pid)) >= 2, 60)
     time.sleep(1.0)
-    workers = sorted(_children(sweep.pid))
-    os.kill(workers[-1], signal.SIGKILL)      # the last started: a pool worker, not the resource tracker
+    before = _command_lines(sweep.pid)
+    victim = max(_pool_workers(sweep.pid))     # a pool worker (by its command line, not by its pid's rank)
+    os.kill(victim, signal.SIGKILL)
     out, err = sweep.communicate(timeout=300)
-    assert sweep.returncode == 0 and "Traceback" not in err, err
+    assert sweep.returncode == 0 and "Traceback" not in err, f"killed {victim} of {before}:\n{err}"
     assert _points(db) == 12
 
 

@@ -75,7 +75,19 @@ def _writes_to_stdout(args) -> bool:
     return any(str(getattr(args, name, None)) in _STDOUT_NAMES for name in ("csv", "curves"))
 
 
+def _without_mujoco_gl() -> None:
+    """No OpenGL context for MuJoCo in this process nor in the workers it spawns (they inherit the environment).
+
+    ``import mujoco`` otherwise imports glfw, which probes its library in a child ``python -c``: 60-80 ms at
+    every start, and a worker ended while it starts (a pool restarted after a crash) left that child writing a
+    BrokenPipeError traceback onto the sweep's terminal.  mjsnap never renders with MuJoCo's GL; ``mjsnap view``
+    imports glfw itself through ``mujoco.viewer``, which this does not touch.  A user's own setting wins."""
+
+    os.environ.setdefault("MUJOCO_GL", "disable")
+
+
 def main(argv: Sequence[str] | None = None, out: TextIO | None = None) -> int:
+    _without_mujoco_gl()
     out = out or sys.stdout
     parser = build_parser()
     args = parser.parse_args(_negative_values(sys.argv[1:] if argv is None else list(argv)))
