@@ -26,6 +26,7 @@ from .api_inputs import (
     _si_geometry,
     _si_offset,
     _sinks,
+    _theory_offset,
 )
 from .errors import InputError
 from .scenario import Friction, Material, Opening
@@ -92,11 +93,13 @@ THEORY_MAX_POINTS = 10_000
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
                 eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0,
-                sides: dict | None = None):
+                sides: dict | None = None, offset: float = 0.0):
     """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
 
     ``sides``: per-side friction (``{"mu_i_left": 0.1, "mu_i_right": 0.3}``, as ``run``): the whole shell's path
-    then, each of its four contacts on its own (a ``WholePath``: ``normal("tip-left")`` etc.).
+    then, each of its four contacts on its own (a ``WholePath``: ``normal("tip-left")`` etc.).  ``offset``: the
+    shell's axis that far (R) to the right of the hole's, as ``run`` places it; the whole shell's path too, its far
+    corner open until the shell comes down on it (a ``touch`` event).
 
     ``until="extract"``: the pull-out's path instead, the shell lifted out of the hole's round cavity (of
     ``cavity_radius`` R) by a hook at its middle, from its rest in the cavity (``eps_max`` unused).
@@ -124,8 +127,12 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     points = _integer(points)
     if points is not None and not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
         raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
+    offset = _theory_offset(offset, opening)
     if until == "extract":
         from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
+
+        if offset:
+            raise InputError("offset", offset, "offset = 0 with until='extract' (the pull-out's path is the aligned shell's)")
 
         if not friction.symmetric:
             raise InputError("sides", sides, "no per-side friction with until='extract' (the pull-out's path is the "
@@ -137,10 +144,10 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
         return follow_extraction(opening, friction, cavity_radius=float(cavity_radius),
                                  points=points or DEFAULT_POINTS)
     validate_eps_max(eps_max, opening)
-    if not friction.symmetric:
+    if offset or not friction.symmetric:
         from .theory.quasistatic.whole import follow_whole
 
-        return follow_whole(opening, friction, eps_max, points=points or 61)
+        return follow_whole(opening, friction, eps_max, points=points or 61, offset=offset)
     return follow_quasistatic(opening, friction, eps_max, points=points or 61)
 
 

@@ -52,6 +52,17 @@ def _si_offset(offset, offset_mm, material: Material) -> float:
     return offset_mm * 1e-3 / material.radius
 
 
+def _theory_offset(offset, opening) -> float:
+    """The thin theory's offset (R): finite, and small enough that both corners are under the unloaded shell."""
+    from .scenario.scenario import max_offset
+
+    require_real("offset", offset, "the shell's axis off the hole's (R)")
+    bound = max_offset(opening, 0.0)
+    if not (math.isfinite(offset) and abs(offset) < bound):
+        raise InputError("offset", offset, f"|offset| < {bound:.4g} (R): both corners under the unloaded shell")
+    return float(offset)
+
+
 def _material(material) -> None:
     if material is not None and not isinstance(material, Material):
         raise InputError("material", repr(material), "a mjsnap.Material(thickness=..., radius=..., ...) or None")

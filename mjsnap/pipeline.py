@@ -43,16 +43,16 @@ class Sink(Protocol):
 def theory_at(params: RunParams) -> TheoryAtPoint:
     """The theory beside a run: it depends on the parameters only, never on the engine's run."""
     # The symmetric theories hold up to the first slip, which is on the weaker side; past it, the quasi-static
-    # path: the half shell's on a symmetric set-up, the whole shell's with per-side friction (an offset has none).
+    # path: the half shell's on a symmetric set-up, the whole shell's with per-side friction or an offset.
     # A run until the snap goes far past where the corners-only theories mean anything (the cavity): its theory
     # is the pinned one up to the first slip, to the paper's indentation.
     # The quasi-static path of a symmetric run until the snap goes as deep as the run: it is the insertion's theory.
     scenario = params.scenario
     if scenario.until == "eps_max":
-        # per-side friction on an aligned shell: the whole shell's path is the reference past the first slip
-        whole = params.friction if scenario.offset == 0.0 and not scenario.symmetric else None
+        # per-side friction or an offset: the whole shell's path is the reference past the first slip
+        whole = None if scenario.symmetric else params.friction
         return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
-                                sliding=scenario.symmetric, whole=whole)
+                                sliding=scenario.symmetric, whole=whole, offset=scenario.offset)
     # ... and a run until extract has the pull-out's path beside its extraction
     pulled = scenario.symmetric and scenario.until == "extract"
     return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),

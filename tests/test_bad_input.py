@@ -83,6 +83,8 @@ BAD = [
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--mu-e", "-1"], "mu_e", "-1"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--eps-max", "5"], "eps_max", "5"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "1"], "points", "1"),
+    (["quasistatic", "--phi", "0.75", "--psi", "0.15", "--offset", "5"], "offset", "5"),
+    (["quasistatic", "--phi", "0.75", "--psi", "0.15", "--offset", "0.1", "--until", "extract"], "offset", "0.1"),
     # issue 28: contradictory options, bounds
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--kinetic-ratio", "0.5", "--no-kinetic"], "kinetic_ratio", "0.5"),
     (["run", *GEOMETRY, "--kinetic-ratio", "0.5", "--no-kinetic", "--out", "{tmp}/out"], "kinetic_ratio", "0.5"),

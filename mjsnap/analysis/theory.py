@@ -59,10 +59,10 @@ class TheoryAtPoint:
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
            insertion_eps: float | None = None, cavity_radius: float | None = None,
-           whole: Friction | None = None) -> "TheoryAtPoint":
+           whole: Friction | None = None, offset: float = 0.0) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
-        friction), the whole shell's quasi-static path with it."""
+        friction, or an ``offset``), the whole shell's quasi-static path with it."""
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
         if insertion_eps is not None:
@@ -76,7 +76,7 @@ class TheoryAtPoint:
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
             from ..theory.quasistatic.whole import follow_whole
 
-            sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS)
+            sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS, offset=offset)
         return cls.from_parts(linear, path, friction, sliding_path)
 
     @classmethod
@@ -102,8 +102,10 @@ class TheoryAtPoint:
         """The mode of the quasi-static path's first slip; pinning if nothing slips; None if unresolved (or a snap)."""
         if self.quasistatic is None:
             return None
-        slips = [e for e in self.quasistatic["events"] if e["kind"] == "slip"]
-        if self.quasistatic["events"] and self.quasistatic["events"][0]["kind"] != "slip":
+        # an offset shell's far corner touching is not a mode: the first slip or snap after it is
+        events = [e for e in self.quasistatic["events"] if e["kind"] != "touch"]
+        slips = [e for e in events if e["kind"] == "slip"]
+        if events and events[0]["kind"] != "slip":
             return None
         if slips:   # the half shell's contacts are "tip", "edge"; the whole shell's "tip-left" ... "edge-right"
             kind = ContactKind(slips[0]["contact"].split("-")[0])

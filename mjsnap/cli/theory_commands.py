@@ -101,11 +101,13 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     if args.cavity_radius is not None and args.until != "extract":
         raise InputError("cavity_radius", args.cavity_radius, "--cavity-radius with --until extract only")
     if args.until == "extract":
+        if args.offset:
+            raise InputError("offset", args.offset, "--offset 0 with --until extract (the aligned shell's pull-out only)")
         return _extraction(args, sides, out)
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=a.kinetic(args), eps_max=a.eps_max(args),
-                       points=args.points or 61, sides=sides)
-    if sides:
+                       points=args.points or 61, sides=sides, offset=args.offset)
+    if sides or args.offset:
         return _whole(path, args, out)
     from ..theory.quasistatic import insertion_theory
 
@@ -137,8 +139,8 @@ def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
     from ..theory.quasistatic.whole_system import CONTACTS
 
     op, fr = path.opening, path.friction
-    record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "friction": fr.to_dict(), "whole_shell": True,
-              **path.to_dict()}
+    record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "friction": fr.to_dict(), "offset": args.offset,
+              "whole_shell": True, **path.to_dict()}
     if args.json:
         a.print_json(record, out)
         return 0
@@ -279,6 +281,9 @@ def add_commands(commands) -> None:
     a.add_friction(quasistatic)
     a.add_kinetic(quasistatic)
     a.add_side_friction(quasistatic)
+    quasistatic.add_argument("--offset", type=a.number, default=0.0, metavar="X",
+                             help="the shell's axis this far to the right of the hole's, over R (default 0: aligned): "
+                                  "the whole shell's path, its far corner open until the shell touches it")
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
     quasistatic.add_argument("--points", type=a.integer, default=None,
                              help="equally spaced eps values (default 61; with --until extract, hook travels "

@@ -45,6 +45,8 @@ class EventKind(enum.StrEnum):
     #: null vector (the shell can leave the symmetric path to one side) or a symmetric one
     BIFURCATION = "bifurcation"
     LIMIT = "limit"
+    #: the whole shell's path only: an open corner (an offset shell's far one) comes into contact
+    TOUCH = "touch"
 
 
 @dataclass(frozen=True)

@@ -35,10 +35,12 @@ NEWTON_MAX_ITERATIONS = 30
 @dataclass(frozen=True)
 class ContactState:
     """A contact holding (``sign`` 0, at ``held_at``: the tip's x, or the corner's material point s_c)
-    or sliding (``sign`` +1 inward, −1 outward)."""
+    or sliding (``sign`` +1 inward, −1 outward); or, the whole shell's corners only, ``open``: not touching yet
+    (an offset shell meets its far corner once it moves)."""
 
     sign: int = 0
     held_at: float = 0.0
+    open: bool = False
 
     @property
     def sliding(self) -> bool:
@@ -46,7 +48,7 @@ class ContactState:
 
     @property
     def name(self) -> str:
-        return {0: "held", 1: "sliding inward", -1: "sliding outward"}[self.sign]
+        return "open" if self.open else {0: "held", 1: "sliding inward", -1: "sliding outward"}[self.sign]
 
 
 class HalfShell:

@@ -26,7 +26,13 @@ from .path import (
     take_step,
 )
 from .system import ContactState
-from .whole_system import CONTACTS, SIDES, WholeShell
+from .whole_system import CONTACTS, SIDES, Corners, WholeShell
+
+#: An unloaded corner farther than this (R) from the centreline is open (the offset shell's far corner).
+GAP_TOLERANCE = 1e-12
+#: Contact loads (B/R²) below which a state with every contact sliding is a rigid-body slide, not an equilibrium:
+#: the solve's round-off, eight orders below the pushes of a loaded path.
+RIGID_SLIDE_FORCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -79,8 +85,8 @@ def _static(friction: Friction) -> tuple[float, ...]:
 
 
 class _Follower:
-    def __init__(self, opening: Opening, friction: Friction, nodes: int) -> None:
-        self.system = WholeShell(opening, nodes)
+    def __init__(self, opening: Opening, friction: Friction, nodes: int, offset: float = 0.0) -> None:
+        self.system = WholeShell(opening, nodes, Corners.of(opening, offset))
         self.static = _static(friction)
         ratio = friction.kinetic_ratio or 1.0
         self.kinetic = tuple(ratio * mu for mu in self.static)
@@ -116,7 +122,11 @@ class _Follower:
     def slips(self, state: WholeState) -> list[tuple[int, int]]:
         """Held contacts past their static cone: (index, slide sign)."""
         return [(k, 1 if state.ratio(name) > 0 else -1) for k, name in enumerate(CONTACTS)
-                if not state.states[k].sliding and abs(state.ratio(name)) > self.static[k]]
+                if not (state.states[k].sliding or state.states[k].open) and abs(state.ratio(name)) > self.static[k]]
+
+    def touches(self, state: WholeState) -> list[int]:
+        """Open corners that the shell has passed through (a negative gap)."""
+        return [k for k, name in enumerate(CONTACTS) if state.states[k].open and self.system.gap(state.z, name) < 0]
 
     @staticmethod
     def sticks(before: WholeState, after: WholeState) -> list[int]:
@@ -140,12 +150,15 @@ def _replace(states: tuple, k: int, new: ContactState) -> tuple:
 
 
 def follow_whole(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
-                 nodes: int = 20) -> WholePath:
-    """Follow the whole shell's quasi-static path on ``points`` equally spaced ε in [0, eps_max]."""
-    follower = _Follower(opening, friction, nodes)
+                 nodes: int = 20, offset: float = 0.0) -> WholePath:
+    """Follow the whole shell's quasi-static path on ``points`` equally spaced ε in [0, eps_max]; ``offset``: the
+    shell's axis that far (R) to the right of the hole's, its far corner open until the shell comes down on it."""
+    follower = _Follower(opening, friction, nodes, offset)
     z0 = follower.system.unloaded()
-    held = tuple(ContactState(0, position) for position in (-np.sin(opening.phi), -opening.psi, opening.psi,
-                                                              np.sin(opening.phi)))
+    s_l, s_r = follower.system.corners.material_points(opening)
+    held = tuple(ContactState(0, position) for position in (-np.sin(opening.phi), s_l, s_r, np.sin(opening.phi)))
+    held = tuple(dataclasses.replace(state, open=True) if name.startswith("edge")
+                 and follower.system.gap(z0, name) > GAP_TOLERANCE else state for name, state in zip(CONTACTS, held))
     start = WholeState(0.0, z0, follower.system.contacts(z0), held, 0.0, 0.0)
     states, events = [start], []
     for eps in np.linspace(0.0, eps_max, points)[1:]:
@@ -168,8 +181,14 @@ def _advance(follower: _Follower, states: list, eps: float, events: list):
         after = follower.signed(after)
         if not found and after.states == before.states and after.stiffness_sign * before.stiffness_sign < 0:
             events.append(_singular(follower, before, after))
+        touching = [(name, state) for name, state in zip(CONTACTS, after.states) if not state.open]
+        if all(state.sliding and abs(after.normal(name)) <= RIGID_SLIDE_FORCE for name, state in touching):
+            # every contact slides and nothing is loaded: the shell moves on its contacts as a rigid body (an offset
+            # shell on one corner whose friction cannot hold it); no equilibrium follows the indenter
+            return (QuasiStaticStatus.SNAPPED, f"the shell slides on its contacts as a rigid body at eps = {before.eps:.4g}: "
+                    "every contact slides and none is loaded (in a simulation it moves dynamically)")
         states.append(after)
-        if any(after.normal(name) <= 0 for name in CONTACTS):
+        if any(after.normal(name) <= 0 for name, state in zip(CONTACTS, after.states) if not state.open):
             return (QuasiStaticStatus.CONTACT_LOST, f"a contact force turned tensile at eps = {after.eps:.4g}")
     return None
 
@@ -210,7 +229,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
     tried: list[tuple[int, ...]] = []
     changed: list[set[int]] = []
     for _ in range(8):
-        signs = tuple(s.sign for s in current)
+        signs = tuple(2 if s.open else s.sign for s in current)
         if signs in tried:
             cycled = set().union(*changed[tried.index(signs):])
             return " and ".join(CONTACTS[k] for k in sorted(cycled))
@@ -218,10 +237,14 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         after = _solve_from(follower, states, eps, current)
         if after is None:
             return None
-        slips, sticks = follower.slips(after), follower.sticks(before, after)
-        if not slips and not sticks:
+        slips, sticks, touches = follower.slips(after), follower.sticks(before, after), follower.touches(after)
+        if not slips and not sticks and not touches:
             return after
-        changed.append(set(sticks) | {k for k, _ in slips})
+        changed.append(set(sticks) | {k for k, _ in slips} | set(touches))
+        for k in touches:
+            where, s = _touch(follower, states, eps, k, current)
+            events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.TOUCH, "inward"))
+            current = _replace(current, k, ContactState(0, s))
         for k in sticks:
             name = CONTACTS[k]
             events.append(QuasiStaticEvent(_stick_eps(states, after, name), name, EventKind.STICK,
@@ -256,6 +279,27 @@ def _slip_eps(follower: _Follower, states: list, eps: float, k: int, current: tu
     if not (np.isfinite(low) and np.isfinite(high)) or low >= 0 or high <= 0:
         return before.eps
     return float(brentq(margin, before.eps, eps, xtol=EVENT_EPS_TOLERANCE))
+
+
+def _touch(follower: _Follower, states: list, eps: float, k: int, current: tuple) -> tuple[float, float]:
+    """Where the open corner ``k`` closes (Brent's method on its gap) and the material point it meets there."""
+    from scipy.optimize import brentq
+
+    before, name = states[-1], CONTACTS[k]
+
+    def solved(e: float) -> WholeState | None:
+        return follower.solve(e, before.z, current)
+
+    def gap(e: float) -> float:
+        state = solved(e)
+        return np.nan if state is None else follower.system.gap(state.z, name)
+
+    low, high = gap(before.eps), gap(eps)
+    where = eps
+    if np.isfinite(low) and np.isfinite(high) and low > 0 > high:
+        where = float(brentq(gap, before.eps, eps, xtol=EVENT_EPS_TOLERANCE))
+    at = solved(where)
+    return where, (at or before).position(name)
 
 
 def _stick_eps(states: list, after: WholeState, name: str) -> float:

@@ -46,9 +46,24 @@ class Corners:
     tip_height: float
 
     @classmethod
-    def of(cls, opening: Opening) -> "Corners":
+    def of(cls, opening: Opening, offset: float = 0.0) -> "Corners":
+        """The corners of the hole; ``offset`` moves the shell's axis that far to the right of the hole's, as the
+        simulator places it (``HoleCorners``): the mouth keeps its width and sits where its corner nearer the
+        shell's axis touches the unloaded centreline; the other corner is a gap below the shell.  The frame is
+        the shell's (its axis at x = 0), the corners at y = 0."""
         half = float(np.sin(opening.psi))
-        return cls((-half, 0.0), (half, 0.0), float(opening.tip_height))
+        if offset == 0.0:
+            return cls((-half, 0.0), (half, 0.0), float(opening.tip_height))
+        left, right = -half - offset, half - offset
+        nearer = right if abs(right) < abs(left) else left
+        centre = float(np.cos(opening.psi))   # the unloaded arc's centre above the symmetric corners
+        height = centre - float(np.sqrt(1.0 - nearer**2))   # the arc's height at the nearer corner
+        return cls((left, 0.0), (right, 0.0), float(opening.tip_height) - height)
+
+    def material_points(self, opening: Opening) -> tuple[float, float]:
+        """The unloaded centreline's material points nearest each corner (s = ±Ψ without offset)."""
+        above = float(np.cos(opening.psi)) - (float(opening.tip_height) - self.tip_height)   # the centre over y = 0
+        return tuple(float(np.arctan2(x, above - y)) for x, y in (self.left, self.right))
 
 
 class WholeShell:
@@ -75,12 +90,14 @@ class WholeShell:
         return parts
 
     def unloaded(self) -> np.ndarray:
-        """The stress-free arc at ε = 0: ϑ = s, no loads, the corners at s = ±Ψ, the left tip at (−sin Φ, h)."""
-        phi, psi = self.opening.phi, self.opening.psi
-        a = -phi + 0.5 * (phi - psi) * (self.xi + 1.0)
-        b = -psi + psi * (self.xi + 1.0)
-        c = psi + 0.5 * (phi - psi) * (self.xi + 1.0)
-        return np.concatenate([a, b, c, np.zeros(6), [-psi, psi, -np.sin(phi), self.corners.tip_height]])
+        """The stress-free arc at ε = 0: ϑ = s, no loads, the corners at their material points (s = ±Ψ without
+        offset), the left tip at (−sin Φ, h)."""
+        phi = self.opening.phi
+        s_l, s_r = self.corners.material_points(self.opening)
+        a = -phi + 0.5 * (phi + s_l) * (self.xi + 1.0)
+        b = s_l + 0.5 * (s_r - s_l) * (self.xi + 1.0)
+        c = s_r + 0.5 * (phi - s_r) * (self.xi + 1.0)
+        return np.concatenate([a, b, c, np.zeros(6), [s_l, s_r, -np.sin(phi), self.corners.tip_height]])
 
     def halves(self, p: dict):
         """Each segment's half length."""
@@ -119,8 +136,8 @@ class WholeShell:
                 slope(a, h_a, -1) - slope(b, h_b, 0), slope(b, h_b, -1) - slope(c, h_c, 0),
                 slope(a, h_a, 0) - 1.0, slope(c, h_c, -1) - 1.0,
                 p["y_a"] - face, y_d - face,
-                x_l - self.corners.left[0], y_l - self.corners.left[1],
-                x_r - self.corners.right[0], y_r - self.corners.right[1]]
+                *self._corner_rows(states[1], (x_l, y_l), a[..., -1], self.corners.left, p["pb_x"], p["pb_y"]),
+                *self._corner_rows(states[2], (x_r, y_r), c[..., 0], self.corners.right, p["pc_x"], p["pc_y"])]
         tips = {"tip-left": (p["pa_x"], p["pa_y"], p["x_a"]), "tip-right": (p["pd_x"], p["pd_y"], x_d)}
         edges = {"edge-left": (p["pb_x"], p["pb_y"], p["s_l"], b[..., 0]),
                  "edge-right": (p["pc_x"], p["pc_y"], p["s_r"], c[..., 0])}
@@ -131,6 +148,8 @@ class WholeShell:
                 rows.append(px - side * state.sign * coefficient * (-py) if state.sliding else x - state.held_at)
             else:
                 px, py, s, angle = edges[name]
+                if state.open:
+                    continue   # its two rows above: no load, and the nearest material point
                 if state.sliding:
                     tangential = side * (px * np.cos(angle) + py * np.sin(angle))
                     normal = -px * np.sin(angle) + py * np.cos(angle)
@@ -138,6 +157,24 @@ class WholeShell:
                 else:
                     rows.append(s - state.held_at)
         return np.concatenate([*ode, np.stack(rows, axis=-1)], axis=-1)
+
+    @staticmethod
+    def _corner_rows(state: ContactState, point, angle, corner, px, py) -> list:
+        """A touching corner: the shell's point at it (two rows).  An open one: no load, and its point the
+        material point nearest the corner (the tangent there normal to the way to it): three rows, the law's
+        place among them."""
+        if not state.open:
+            return [point[0] - corner[0], point[1] - corner[1]]
+        return [px, py, (corner[0] - point[0]) * np.cos(angle) + (corner[1] - point[1]) * np.sin(angle)]
+
+    def gap(self, z: np.ndarray, name: str) -> float:
+        """How far the shell's centreline is from the corner ``name`` along its inner normal (0 touching,
+        positive with the corner clear below the shell)."""
+        p = self.split(z)
+        (x_l, y_l), (x_r, y_r), _ = self.points(p)
+        point, angle, corner = (((x_l, y_l), p["b"][0], self.corners.left) if name == "edge-left"
+                                else ((x_r, y_r), p["c"][0], self.corners.right))
+        return float(-(point[0] - corner[0]) * np.sin(angle) + (point[1] - corner[1]) * np.cos(angle))
 
     def jacobian(self, z: np.ndarray, *args) -> tuple[np.ndarray, np.ndarray]:
         probes = z[None, :] + 1j * COMPLEX_STEP * np.eye(self.size)
