@@ -52,7 +52,8 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
         # per-side friction or an offset: the whole shell's path is the reference past the first slip
         whole = None if scenario.symmetric else params.friction
         return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
-                                sliding=scenario.symmetric, whole=whole, offset=scenario.offset)
+                                sliding=scenario.symmetric, whole=whole, offset=scenario.offset,
+                                arch=scenario.setup == "arch")
     # ... and a run until extract has the pull-out's path beside its extraction
     pulled = scenario.symmetric and scenario.until == "extract"
     return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),

@@ -100,3 +100,13 @@ def test_the_arch_ends_stay_on_the_plate_as_far_as_they_can_slide():
     late = result.curve.eps > 0.32
     assert result.curve.tip_right[late, 0].max() > 1.45      # beyond where the old plate ended
     assert result.curve.force[late].min() > 0.8              # and still pushing on the plate
+
+
+def test_an_arch_that_leaves_its_plate_ends_released():
+    """(0.9, μ 0.1) pushed on past the ride-over (ε ≈ 0.69): the shell is off the plate, no end touches it, and
+    the run ends there with status released, not completed with a zero force to eps_max."""
+    result = run(RunParams(arch_scenario(0.9, 0.1, loading=DisplacementRamp(eps_max=0.9))))
+    assert result.status == "released" and result.success
+    assert 0.6 < result.curve.eps[-1] < 0.8                       # it stopped where it left, not at eps_max
+    assert result.curve.force[result.curve.eps < 0.6].min() > 0   # pressed on until then
+    assert not result.curve.active[-5:, :2].any()                 # and the ends are off the plate at the end

@@ -51,7 +51,8 @@ def test_as_friction_grows_it_becomes_the_pinned_elastica(phi, psi):
     opening = Opening.from_over_pi(phi, psi)
     path = follow_quasistatic(opening, Friction(1e3, 1e3), 0.3, points=31)
     pinned = follow_path(opening, 0.3, points=31)
-    assert not path.events and path.status is QuasiStaticStatus.COMPLETE
+    # an end turning onto the indenter (at (0.9, 0.35), ε = 0.160) is no slip: the path goes on held
+    assert all(e.kind is EventKind.ROLL for e in path.events) and path.status is QuasiStaticStatus.COMPLETE
     assert np.allclose(path.force, pinned.force, rtol=1e-9, atol=1e-12)
 
 
@@ -115,12 +116,14 @@ def test_a_contact_that_can_neither_hold_nor_slide_ends_the_path_once():
     """The arch at (0.9, μ 0.5), kinetic 0.8 (issue 25): near ε = 0.872 the held tip is past its static cone, and
     sliding inward at the kinetic coefficient its slide reverses.  No quasi-static state follows: the path stops
     with one snap event and says why, instead of 216 slip and stick events recorded once per try."""
-    from mjsnap.scenario.scenario import ARCH_INDENTER_MU, ARCH_INDENTER_PSI
+    from mjsnap.scenario.scenario import ARCH_INDENTER_MU
 
-    opening = Opening.from_over_pi(0.9, ARCH_INDENTER_PSI, warn=False)
+    opening = Opening.from_over_pi(0.9, 0.01, warn=False)   # the mouth of the arch's two-pin grip (issue 25)
     friction = Friction(0.5, ARCH_INDENTER_MU, 0.8)
     path = follow_quasistatic(opening, friction, 1.2, points=121)
-    assert [e.kind for e in path.events] == [EventKind.SNAP]
+    # (the end turned onto the plate at ε ≈ 0.31 before it, a roll event: the snap is the event loop's test, not a
+    # reference for the arch, whose strip lies on its side by then, tests/test_arch_point.py)
+    assert [e.kind for e in path.events] == [EventKind.ROLL, EventKind.SNAP]
     assert path.status is QuasiStaticStatus.SNAPPED and "the tip can neither hold" in path.message
     last = path.states[-1]
     # the explanation, checked on the equations: a little deeper, held is past the cone and the slide reverses

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 from ..scenario import MODE_OF_SLIP, ContactKind, Direction, Friction, Mode, Opening, Slip
 from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
-from ..theory.onset import find_slip_onset
+from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
@@ -29,6 +29,10 @@ def quasistatic_record(path: QuasiStaticPath) -> dict:
     """What a run keeps of the quasi-static path: its curve, its events and how it ended."""
     return {"eps": path.eps.tolist(), "force": path.force.tolist(), "events": [e.to_dict() for e in path.events],
             "status": path.status.value, "message": path.message}
+
+
+#: ``TheoryAtPoint.from_parts``'s default: find the first slip on the elastica path given.
+FIND_ON_PATH = object()
 
 
 @dataclass(frozen=True)
@@ -59,10 +63,21 @@ class TheoryAtPoint:
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
            insertion_eps: float | None = None, cavity_radius: float | None = None,
-           whole: Friction | None = None, offset: float = 0.0) -> "TheoryAtPoint":
+           whole: Friction | None = None, offset: float = 0.0, arch: bool = False) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
-        friction, or an ``offset``), the whole shell's quasi-static path with it."""
+        friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
+        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0)."""
+        if arch:
+            from ..theory.arch_path import follow_arch_elastica, follow_arch_quasistatic
+
+            # the crown's pin is a point: its ratio at Ψ → 0 (the hole's corner force over a vanishing segment) is no
+            # condition of the arch's; the crown holds
+            linear = predict(opening.psi, opening.phi, friction.mu_i, math.inf)
+
+            sliding_path = follow_arch_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
+            path, onset = follow_arch_elastica(opening, eps_max, mu=friction.mu_i)
+            return cls.from_parts(linear, path, friction, sliding_path, onset=onset)
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
         if insertion_eps is not None:
@@ -81,8 +96,12 @@ class TheoryAtPoint:
 
     @classmethod
     def from_parts(cls, linear: LinearPrediction, path: ElasticaPath, friction: Friction,
-                   sliding: QuasiStaticPath | None = None, *, insertion: bool = False) -> "TheoryAtPoint":
-        onset = find_slip_onset(path, friction.mu_i, friction.mu_e)
+                   sliding: QuasiStaticPath | None = None, *, insertion: bool = False,
+                   onset: SlipOnset | None | object = FIND_ON_PATH) -> "TheoryAtPoint":
+        """``onset``: the path's first slip where the caller found it (the arch's, extrapolated; None: no slip);
+        by default it is found on ``path``."""
+        if onset is FIND_ON_PATH:
+            onset = find_slip_onset(path, friction.mu_i, friction.mu_e)
         return cls(
             linear.mode.value, linear.slip.value if linear.slip else None,
             float(linear.eta_i), float(linear.eta_e), float(linear.force_slope),
@@ -102,8 +121,9 @@ class TheoryAtPoint:
         """The mode of the quasi-static path's first slip; pinning if nothing slips; None if unresolved (or a snap)."""
         if self.quasistatic is None:
             return None
-        # an offset shell's far corner touching is not a mode: the first slip or snap after it is
-        events = [e for e in self.quasistatic["events"] if e["kind"] != "touch"]
+        # an offset shell's far corner touching, or an end turning onto the indenter, is not a mode: the first slip or
+        # snap after it is
+        events = [e for e in self.quasistatic["events"] if e["kind"] not in ("touch", "roll")]
         slips = [e for e in events if e["kind"] == "slip"]
         if events and events[0]["kind"] != "slip":
             return None

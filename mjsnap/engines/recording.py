@@ -24,6 +24,8 @@ class RunStatus(enum.StrEnum):
     LODGED = "lodged"
     #: Pushed until the snap, the shell was still moving when the wait for rest ran out.
     UNSETTLED = "unsettled"
+    #: The arch only: the shell left the plate (no end touches it), so nothing pushes on it any more.
+    RELEASED = "released"
     DIVERGED = "diverged"
 
 

@@ -22,7 +22,7 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "mu_i": ("1", "static friction coefficient at the indenter"),
     "mu_e": ("1", "static friction coefficient at the hole corners"),
     "mode": ("", "simulated mode: folding, pinning, unfolding or edge-outward (empty: the run diverged)"),
-    "status": ("", "completed, diverged, snapped_in or squashed"),
+    "status": ("", "completed, diverged, snapped_in, squashed, lodged, unsettled or released (the arch off its plate)"),
     "message": ("", "what ended the run"),
     "eps_first_slip": ("1", "ε = Δy/R at the first slip (empty: no slip, or censored)"),
     "first_slip_censored": ("1", "1 where the first slip began before slip detection did (ε ≤ 0.01)"),

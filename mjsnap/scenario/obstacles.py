@@ -15,7 +15,7 @@ from typing import Protocol
 
 import numpy as np
 
-from .roles import EDGE_LEFT, EDGE_RIGHT, TIP_LEFT, TIP_RIGHT, WALL_LEFT, WALL_RIGHT, ContactRole
+from .roles import CROWN, EDGE_LEFT, EDGE_RIGHT, TIP_LEFT, TIP_RIGHT, WALL_LEFT, WALL_RIGHT, ContactRole
 
 #: Colours (r, g, b, a) of the obstacles, shared by the MJCF, the plots and the MCAP scene.
 STEEL = (0.3, 0.3, 0.35, 1.0)
@@ -23,6 +23,10 @@ GLASS = (0.5, 0.7, 0.9, 0.6)
 WALL = (0.85, 0.85, 0.85, 1.0)
 #: Out-of-plane half extent of every obstacle: the problem is planar, the bodies are prisms.
 DEPTH = 0.3
+
+
+#: The arch's crown bead: the shell geom the crown's indenter meets (``PointIndenter``).
+CROWN_GEOM = "crown"
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,8 @@ class Circle:
     radius: float
     moving: bool = False
     colour: tuple[float, float, float, float] = STEEL
+    #: the one shell geom it meets (the arch's crown bead, ``CROWN_GEOM``) instead of every link
+    touches: str | None = None
 
 
 @dataclass(frozen=True)
@@ -351,11 +357,26 @@ class HoleCavity(HoleCorners):
 
 
 class PointIndenter(HoleCorners):
-    """The arch's indenter at the shell's middle (Yoshida & Wada's set-up, upside down): a small round
-    indenter, modelled as two pins at s = ±Ψ_a on the middle of the two central links.
+    """The arch's indenter at the shell's middle (Yoshida & Wada's set-up, upside down): one small round
+    indenter at the crown (issue 25, part 2).
 
-    No walls: nothing is below the shell but the indenter; nothing snaps in.
+    It meets one geom only, a bead of the strip's half thickness at the shell's middle vertex (``CROWN_GEOM``):
+    one contact, so the crown turns freely on it and slides by its friction.  Two pins, or one pin meeting the two
+    middle links, hold the shell at two contacts whose friction pinches the crown between them (an internal pair
+    of tangential forces up to 70× the load, measured).  No walls: nothing is below the shell but the indenter;
+    nothing snaps in.
     """
+
+    @property
+    def roles(self) -> tuple[ContactRole, ...]:
+        return (CROWN,)
+
+    def centres(self, surface: ShellSurface) -> tuple[tuple[float, float], ...]:
+        """The pin's centre, one pin radius below the shell's outer surface at its middle."""
+        return ((0.0, self.corner(surface)[1]),)
+
+    def primitives(self, surface: ShellSurface) -> tuple[Primitive, ...]:
+        return (Circle("pin_crown", CROWN, self.centres(surface)[0], self.radius, touches=CROWN_GEOM),)
 
     def scenery(self, surface: ShellSurface, extent: float) -> tuple[Wall, ...]:
         return ()

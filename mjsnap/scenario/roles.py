@@ -60,3 +60,5 @@ EDGE_LEFT = ContactRole("edge-left", ContactKind.EDGE, Side.LEFT, Tangent.TOWARD
 EDGE_RIGHT = ContactRole("edge-right", ContactKind.EDGE, Side.RIGHT, Tangent.TOWARD_TIP)
 WALL_LEFT = ContactRole("wall-left", ContactKind.WALL, Side.LEFT, Tangent.TOWARD_TIP)
 WALL_RIGHT = ContactRole("wall-right", ContactKind.WALL, Side.RIGHT, Tangent.TOWARD_TIP)
+#: The arch's crown on its round indenter: one contact at the shell's middle vertex (on the right middle link).
+CROWN = ContactRole("crown", ContactKind.EDGE, Side.RIGHT, Tangent.TOWARD_TIP)

@@ -16,9 +16,10 @@ SETUPS = ("hole", "arch")
 #: How far a run goes: to the loading's eps_max (the paper's protocol); until the shell has snapped into the
 #: hole's cavity and come to rest (or is squashed); or that, and then pulled out again by a hook.
 UNTIL = ("eps_max", "snap", "extract")
-#: The arch's indenter: two pins at s = ±0.01π (1.8°), 2 R sin(0.01π) = 0.063 R apart: a small round indenter.
-#: They hold (μ = 1000): the arch's crown does not slide on its indenter.
-ARCH_INDENTER_PSI, ARCH_INDENTER_MU = 0.01, 1000.0
+#: The arch's indenter: one round pin at the crown (``PointIndenter``), placed as a hole's corner at
+#: Ψ_a = 1e-4 π: the theory's Ψ → 0, where the hole's linear theory is the single-point arch's to O(Ψ_a).
+#: It holds (μ = 1000): the crown rolls on it but does not slide.
+ARCH_INDENTER_PSI, ARCH_INDENTER_MU = 1e-4, 1000.0
 
 
 #: The largest corner radius (units of R): a rounded edge, not a second cylinder.
@@ -100,7 +101,8 @@ class Scenario:
         # pins wider than this overlap under the mouth (their centres are (1 + t/2R + r) sin Ψ off the axis)
         sin_psi = math.sin(self.opening.psi)
         apart = (1.0 + self.material.half_thickness) * sin_psi / (1.0 - sin_psi) if sin_psi < 1.0 else math.inf
-        widest = min(apart, MAX_CORNER_RADIUS)
+        # the arch's indenter is one pin (PointIndenter): no two pins to keep apart
+        widest = min(apart, MAX_CORNER_RADIUS) if self.setup == "hole" else MAX_CORNER_RADIUS
         require_real("corner_radius", self.corner_radius, f"0 < corner_radius <= {widest:.4g} (R)")
         require_real("offset", self.offset, "the shell's axis off the hole's (R)")
         if self.cavity_radius is not None:

@@ -104,6 +104,18 @@ def linear_response(psi, phi) -> LinearResponse:
     return LinearResponse(psi=psi, phi=phi, kbar_x=kbar_x, k_x=k_x, k_y=k_y, eta_i=eta_i, eta_e=eta_e)
 
 
+def tip_sliding_force_slope(psi: float, phi: float, mu: float, sign: int) -> float:
+    """d(F_y R²/B)/dε, both tips, with the tips sliding at μ (``sign`` +1 inward, −1 outward) and the corners held.
+
+    The tip's horizontal constraint (C's second row) gives way to Coulomb's law, kₓ = sign μ k_y: with the corner
+    row and the vertical row of C, (k̄ₓ, kₓ, k_y) solve a 3×3 system of their own.
+    """
+    rows = constraint_matrix(psi, phi)
+    system = np.array([rows[0], [0.0, 1.0, -sign * mu], rows[2]])
+    kbar_x, k_x, k_y = np.linalg.solve(system, np.array([0.0, 0.0, -1.0]))
+    return float(2.0 * k_y)
+
+
 def slip_ratios(f0x, f_lx, f_ly, *, corner_angle):
     """η_i = f_Lx / f_Ly at the tip and η_e = f_c·t̂ / f_c·n̂ at the corner.
 

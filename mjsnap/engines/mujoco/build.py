@@ -22,7 +22,7 @@ import math
 
 from ...params import RunParams
 from ...scenario import Circle, Primitive, Rod, Slab
-from ...scenario.obstacles import DEPTH
+from ...scenario.obstacles import CROWN_GEOM, DEPTH
 from .layout import ModelLayout
 
 #: The mocap body that carries the moving primitives (the indenter).
@@ -95,6 +95,14 @@ def _link_geom(layout: ModelLayout, side: str, k: int, indent: str) -> str:
     return text
 
 
+def _crown_bead(layout: ModelLayout, indent: str) -> str:
+    """The arch's crown: a ball of the strip's half thickness at the middle vertex, the one geom its indenter meets
+    (``PointIndenter``); nothing in a set-up without that indenter."""
+    if not any(getattr(p, "touches", None) == CROWN_GEOM for p in layout.primitives):
+        return ""
+    return f'{indent}<geom name="{CROWN_GEOM}" class="shell" type="sphere" size="{_f(layout.capsule_radius)}" pos="0 0 0"/>\n'
+
+
 def _hinge(layout: ModelLayout, side: str, k: int, indent: str) -> str:
     return f'{indent}<joint name="hinge_{side}{k}" class="bend" stiffness="{_f(layout.hinge_stiffness(k))}"/>\n'
 
@@ -164,11 +172,15 @@ def _pairs(layout: ModelLayout, params: RunParams) -> str:
     """A ``<pair>`` for every paired primitive and every collision facet, primitive by primitive, the right links
     then the left."""
     static = params.friction.static
-    links = [f for side in ("r", "l") for k in range(layout.segments // 2) for f in layout.facet_names(side, k)]
+    def links(sides: tuple[str, ...]) -> list[str]:
+        return [f for side in sides for k in range(layout.segments // 2) for f in layout.facet_names(side, k)]
+
     rows = []
     for primitive in (p for p in layout.primitives if paired(p)):
         mu = _f(static(primitive.role))
-        rows += [f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n' for link in links]
+        touches = getattr(primitive, "touches", None)   # the arch's crown pin meets its bead only
+        rows += [f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n'
+                 for link in ([touches] if touches else links(("r", "l")))]
     return "  <contact>\n" + "".join(rows) + "  </contact>\n" if rows else ""
 
 
@@ -225,7 +237,7 @@ euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
       <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
-{_link_geom(lay, "r", 0, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
+{_link_geom(lay, "r", 0, "      ")}{_crown_bead(lay, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
   </worldbody>
 {_pairs(lay, params)}{hook_equality}{_indenter_sensor(params)}</mujoco>
 """

@@ -17,6 +17,7 @@ import mujoco
 import numpy as np
 
 from ...scenario import ContactRole, Tangent
+from ...scenario.obstacles import CROWN_GEOM
 from .layout import ModelLayout
 
 
@@ -53,9 +54,12 @@ class ContactIndex:
         starts, chords = layout.link_starts, layout.chords
         for side, sign in (("r", 1.0), ("l", -1.0)):
             for k, arc in enumerate(layout.link_angles):
-                for name in layout.facet_names(side, k):
+                # the arch's crown bead sits at link r0's inner vertex: it is that link's surface there
+                names = layout.facet_names(side, k) + ([CROWN_GEOM] if (side, k) == ("r", 0) else [])
+                for name in names:
                     gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
-                    links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
+                    if gid >= 0:
+                        links[gid] = (int(model.geom_bodyid[gid]), sign, float(starts[k]), arc, float(chords[k]))
         pair_ids = np.array([i for i in range(model.npair) if int(model.pair_geom1[i]) in slots], dtype=int)
         pair_slot = np.array([slots[int(model.pair_geom1[i])] for i in pair_ids], dtype=int)
         auto = [g for g in slots if model.geom_conaffinity[g] or model.geom_contype[g]]

@@ -41,6 +41,9 @@ CONE_FRACTION = 0.99
 SETTLE_EPS = 0.01
 #: Divergence: a contact deeper than this fraction of the capsule radius (t/2).
 PENETRATION_FRACTION = 0.5
+#: The arch's shell has left its plate when no end touches it at this many records in a row (0.01 in ε at the
+#: default spacing: longer than a contact's momentary drop-out) past ``RELEASE_AFTER`` (the contacts have formed).
+RELEASE_RECORDS, RELEASE_AFTER = 5, SETTLE_EPS
 
 
 def _vertices(data: mujoco.MjData, chain: "_ChainIndex") -> np.ndarray:
@@ -151,6 +154,9 @@ class _Session:
         self.mu_in_force = self.m.index.slot_mu.copy()   # per slot, as the model holds it: static until a slide
         self.vertices: np.ndarray | None = None
         self.next_record = 0.0
+        # the arch's shell off its plate: records in a row without a contact on a moving obstacle (``released``)
+        self.unloaded_records = 0
+        self.moving_slots = np.asarray(self.m.index.moving, dtype=bool)
         self.next_frame = 0.0
         self.step = 0
         # only a run until the snap reports its energy: the default push does not pay for the account
@@ -213,8 +219,15 @@ class _Session:
             ratio=ratio,
             tangential_velocity=snapshot.tangential_velocity, slipping=self.slipping,
         )
+        touching = bool(snapshot.active[self.moving_slots].any())
+        self.unloaded_records = 0 if touching or eps < RELEASE_AFTER else self.unloaded_records + 1
         if self.progress is not None:
             self.progress(eps)
+
+    def released(self) -> bool:
+        """Whether the arch's shell has left its plate: no end has touched it for ``RELEASE_RECORDS`` records.
+        Only the arch: a hole's shell that leaves the indenter has folded in, which is a mode, not an end."""
+        return self.params.scenario.setup == "arch" and self.unloaded_records >= RELEASE_RECORDS
 
     def finish(self, status: RunStatus, message: str, started: float, insertion=None) -> EngineRun:
         self.recorder.set_force(self.load_cell.flush())
@@ -250,6 +263,9 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
                 return RunStatus.SNAPPED_IN, f"both tips passed the mouth at eps = {eps:.4g}"
             if any(o.squashed(session.vertices, layout) for o in obstacles):
                 return RunStatus.SQUASHED, f"squashed onto the plate at eps = {eps:.4g}"
+            if session.released():
+                return RunStatus.RELEASED, (f"the shell left the plate at eps = {eps:.4g}: no end has touched it for "
+                                            f"{RELEASE_RECORDS} records, and nothing pushes on the shell")
         if step >= total_steps:
             break
         travel = load.travel(data.time + dt)

@@ -47,6 +47,9 @@ class EventKind(enum.StrEnum):
     LIMIT = "limit"
     #: the whole shell's path only: an open corner (an offset shell's far one) comes into contact
     TOUCH = "touch"
+    #: the half shell's path: the end's tangent passes the indenter's plane, and past it the strip's side, not its
+    #: end, would touch the indenter (``_note_roll``); the path keeps the end's contact, so past it it is no reference
+    ROLL = "roll"
 
 
 @dataclass(frozen=True)
@@ -92,9 +95,10 @@ def _direction(sign: int) -> str:
 class _Follower:
     """Solves the states along the path for one opening and friction."""
 
-    def __init__(self, opening: Opening, friction: Friction, nodes: int) -> None:
+    def __init__(self, opening: Opening, friction: Friction, nodes: int, corner_held: bool = False) -> None:
         self.system = HalfShell(opening, nodes)
         self.friction = friction
+        self.corner_held = corner_held
         ratio = friction.kinetic_ratio or 1.0
         self.kinetic = (ratio * friction.mu_i, ratio * friction.mu_e)
 
@@ -110,8 +114,9 @@ class _Follower:
     def slips(self, state: QuasiStaticState) -> list[tuple[str, int, float]]:
         """Held contacts past their static cone: (contact, slide sign, margin ≥ 0)."""
         found = []
-        for contact, held, ratio, mu in (("tip", state.tip, state.eta_i, self.friction.mu_i),
-                                         ("edge", state.edge, state.eta_e, self.friction.mu_e)):
+        contacts = (("tip", state.tip, state.eta_i, self.friction.mu_i),
+                    ("edge", state.edge, state.eta_e, self.friction.mu_e))
+        for contact, held, ratio, mu in contacts[:1] if self.corner_held else contacts:
             if not held.sliding and abs(ratio) > mu:
                 found.append((contact, 1 if ratio > 0 else -1, abs(ratio) - mu))
         return found
@@ -192,9 +197,13 @@ class QuasiStaticPath(Tabular):
 
 
 def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
-                       nodes: int = 20) -> QuasiStaticPath:
-    """Follow the quasi-static path on ``points`` equally spaced ε in [0, eps_max]."""
-    follower = _Follower(opening, friction, nodes)
+                       nodes: int = 20, corner_held: bool = False) -> QuasiStaticPath:
+    """Follow the quasi-static path on ``points`` equally spaced ε in [0, eps_max].
+
+    ``corner_held``: the corner neither slips nor leaves, whatever its force (the arch's crown, ``arch_path``: a
+    point pin whose reaction is the two halves' sum, vertical and equal to the load; a half's share at s = Ψ is no
+    condition of it)."""
+    follower = _Follower(opening, friction, nodes, corner_held)
     tip, edge = ContactState(0, float(np.sin(opening.phi))), ContactState(0, opening.psi)
     z0 = follower.system.unloaded()
     linear = linear_response(opening.psi, opening.phi)   # at ε → 0 the pinned ratios take their linear limits
@@ -221,9 +230,23 @@ def _advance(follower: _Follower, states: list, eps: float, events: list):
         if after is None:
             return snapped(before.eps, cycling, events)
         states.append(after)
-        if after.f_ly <= 0 or after.edge_normal <= 0:
+        if after.f_ly <= 0 or (after.edge_normal <= 0 and not follower.corner_held):
             return (QuasiStaticStatus.CONTACT_LOST, f"a contact force turned tensile at eps = {after.eps:.4g}")
+        _note_roll(follower, before, after, events)
     return None
+
+
+def _note_roll(follower: _Follower, before: QuasiStaticState, after: QuasiStaticState, events: list) -> None:
+    """The ``roll`` event, once: the end's tangent ϑ(Φ) passes π, the indenter's plane, between two states (its ε
+    by linear interpolation of ϑ(Φ)).  Past it the strip near its end rises above the end, through the indenter:
+    the simulated contact leaves the end for the strip's side (tests/test_arch_point.py), which this path does not
+    model; it keeps the contact at the end, so past the event it is no reference."""
+    if any(e.kind is EventKind.ROLL for e in events):
+        return
+    low, high = follower.system.tip_angle(before.z), follower.system.tip_angle(after.z)
+    if high > np.pi >= low:
+        eps = before.eps + (np.pi - low) / (high - low) * (after.eps - before.eps)
+        events.append(QuasiStaticEvent(float(eps), "tip", EventKind.ROLL, None))
 
 
 def take_step(consistent, start: float, step: float, events: list):

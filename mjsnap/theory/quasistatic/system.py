@@ -77,6 +77,10 @@ class HalfShell:
         phi = self.opening.phi
         return 0.5 * s_c * (self.xi + 1.0), s_c + 0.5 * (phi - s_c) * (self.xi + 1.0)
 
+    def tip_angle(self, z: np.ndarray) -> float:
+        """ϑ(Φ), the shell's tangent at its end: past π the shell near the end rises above it, through the indenter."""
+        return float(self.split(z)[1][-1])
+
     def unloaded(self) -> np.ndarray:
         """The stress-free arc at ε = 0: ϑ = τ, no forces, the corner at s = Ψ, the tip at sin Φ."""
         op = self.opening
