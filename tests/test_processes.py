@@ -43,11 +43,8 @@ def test_a_point_that_kills_its_worker_is_lost_and_the_others_complete():
     done = sorted(r for r in results if isinstance(r, str))
     lost = [r for r in results if isinstance(r, tuple)]
     assert done == ["a", "b", "c", "d"]
-    # how it died: "exited with status 3" when the pool still knows its process (under heavy load it may
-    # not, and says "died")
-    assert [task for task, _ in lost] == ["bad"]
-    assert lost[0][1] in ("the worker process exited with status 3 while running this point (twice)",
-                          "the worker process died while running this point (twice)")
+    # how it died, from the exit code of the process it ran alone in (os._exit(3))
+    assert lost == [("bad", "the worker process exited with status 3 while running this point (twice)")]
 
 
 def test_a_point_whose_dask_workers_die_is_lost_and_the_others_complete():

@@ -135,13 +135,71 @@ def _is_main_test(test) -> bool:
     return (names[0] and mains[1]) or (names[1] and mains[0])
 
 
+def _run_alone(run, task, connection, parent: int) -> None:
+    """A lone task's process: a pool worker's set-up, the task, and its result (or its exception) sent back."""
+    _init_worker(parent)
+    try:
+        reply = (True, run(task))
+    except BaseException as error:   # sent back to be raised in the coordinator, as a pool's future would
+        reply = (False, error)
+    connection.send(reply)
+    connection.close()
+
+
+class _Outcome:
+    """What a lone task came to: its result, the exception it raised, or the exit code of the process it killed."""
+
+    def __init__(self, ok: bool, result=None, error: BaseException | None = None, exitcode: int | None = None):
+        self.ok, self.result, self.error, self.exitcode = ok, result, error, exitcode
+
+    def value(self, task, lost):
+        if self.ok:
+            return self.result
+        if self.error is not None:
+            raise self.error
+        why = _exit_text(self.exitcode) + " while running this point (twice)"
+        if lost is None:
+            raise BrokenProcessPool(why)
+        return lost(task, why)
+
+
+class _LoneTask:
+    """One task in a spawned process of its own, its reply on a pipe."""
+
+    def __init__(self, run, task) -> None:
+        import os
+
+        context = multiprocessing.get_context("spawn")
+        self.receiver, sender = context.Pipe(duplex=False)
+        # not a daemon: a point may start processes of its own (the theory beside the run); it ends with the
+        # coordinator as a pool worker does (_init_worker)
+        self.process = context.Process(target=_run_alone, args=(run, task, sender, os.getpid()))
+        self.process.start()
+        sender.close()   # the child holds the only sending end: its death ends the pipe (EOFError)
+        self.done: _Outcome | None = None
+
+    def outcome(self) -> _Outcome:
+        if self.done is None:
+            try:
+                ok, payload = self.receiver.recv()
+                self.done = _Outcome(True, payload) if ok else _Outcome(False, error=payload)
+            except EOFError:
+                self.done = None
+            self.process.join()
+            if self.done is None:
+                self.done = _Outcome(False, exitcode=self.process.exitcode)
+            self.receiver.close()
+        return self.done
+
+
 class LocalPool:
     """A pool of ``jobs`` worker processes (started with spawn: no state inherited, on any OS).
 
     A worker that dies breaks a ``ProcessPoolExecutor`` and every point in flight with it.  The
-    pool is then started again and those points are run again one at a time: one whose worker
-    dies again is the cause, and comes back as ``lost`` (with how the worker died); the others
-    complete.  A one-off kill loses nothing; a point that kills its worker is recorded as failed.
+    pool is then started again and those points are run again one at a time, each in a process of its
+    own (whose exit code is public, unlike a pool worker's): one whose process dies again is the cause,
+    and comes back as ``lost`` (with how it died); the others complete.  A one-off kill loses nothing; a
+    point that kills its worker is recorded as failed.
     """
 
     def __init__(self, jobs: int) -> None:
@@ -150,6 +208,7 @@ class LocalPool:
         self.pool = self._start(jobs)
         self.futures: list[cf.Future] = []
         self.yielded: set[cf.Future] = set()
+        self.lone: _LoneTask | None = None   # the point run alone after a worker died (``_alone``)
 
     @staticmethod
     def _start(workers: int) -> cf.ProcessPoolExecutor:
@@ -195,35 +254,28 @@ class LocalPool:
         if broken:
             # the points in flight when a worker died, one at a time (one of them killed it), then the rest
             stranded = [task for future, task in in_flight.items() if future not in self.yielded]
-            self._restart(1)
+            self._restart(self.jobs)   # a broken pool runs nothing more: a fresh one for the points after these
             for task in stranded:
                 yield self._alone(run, task, lost)
-            self._restart(self.jobs)
             rest = list(pending)
             if rest:
                 yield from self.results(run, rest, lost)
 
     def _alone(self, run, task, lost):
-        """Run one task on a pool of its own; a worker that dies now died of this task."""
-        future = self.pool.submit(run, task)
-        # the pool's one worker, held now: once the pool breaks it forgets its processes
-        workers = list((getattr(self.pool, "_processes", None) or {}).values())
-        self.futures, self.yielded = [future], set()
-        try:
-            result = future.result()
-        except BrokenProcessPool:
-            for worker in workers:
-                worker.join(timeout=5.0)
-            codes = [worker.exitcode for worker in workers]
-            self._restart(1)
-            why = _exit_text(next((c for c in codes if c), None)) + " while running this point (twice)"
-            if lost is None:
-                raise
-            return lost(task, why)
-        self.yielded.add(future)
-        return result
+        """Run one task in a process of its own: one that dies now died of this task, and its exit code (public
+        on a ``multiprocessing.Process``, unlike a pool's workers) says how."""
+        self.futures, self.yielded = [], set()
+        self.lone = _LoneTask(run, task)
+        outcome = self.lone.outcome()   # a Ctrl-C here leaves it running: drain() waits for it
+        self.lone = None
+        return outcome.value(task, lost)
 
     def drain(self):
+        if self.lone is not None:   # interrupted while a point ran alone: it finishes, as the pool's points do
+            lone, self.lone = self.lone, None
+            outcome = lone.outcome()
+            if outcome.ok:
+                yield outcome.result
         for future in self.futures:
             future.cancel()
         for future in self.futures:
