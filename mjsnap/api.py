@@ -276,7 +276,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
           eps_max: float | None = None, speed: float | None = None, segments: int | None = None,
           timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
           offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-          frame_interval: float = 0.1, progress: bool = True):
+          frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco"):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
     ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
@@ -284,6 +284,8 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     ``until`` "snap" or "extract": each point pushes to its own plate (no ``eps_max``), into a cavity of
     ``cavity_radius``.  ``mcap``: a folder, one MCAP a point, a frame every ``frame_interval``.  ``progress``: a
     bar over the points (``tqdm.auto``: a widget in a notebook, text on a terminal); False for none.
+    ``engine="quasistatic"``: each point is the theory's quasi-static path instead of a simulation (the symmetric
+    hole to ``eps_max``; a fraction of a second a point), stored the same way.
     Returns the ``SweepReport`` (plan, outcome, modes); read the points back with ``load_sweep(db)``.
     """
     from .batch.grid import SweepGrid
@@ -308,7 +310,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
-                       cavity_radius=cavity_radius, corner_radius=corner_radius)
+                       cavity_radius=cavity_radius, corner_radius=corner_radius).with_changes(engine=engine)
     for name in ("mu_i", "mu_e"):
         for value in axes[name]:
             Friction(**{name: value})
@@ -320,6 +322,9 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
         asymmetry += (("offset", _axis(offset, "offset")),)
     if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):
         raise InputError("frame_interval", frame_interval, "frame_interval > 0")
+    from .batch.sweep import check_engine
+
+    check_engine(engine, asymmetry=[name for name, _ in asymmetry], mcap=mcap)
     grid = SweepGrid(axes["phi"], axes["psi"], axes["mu_i"], axes["mu_e"], template, asymmetry)
     bar: dict = {}
 

@@ -17,6 +17,8 @@ from .scenario import DisplacementRamp, Friction, Material, Opening, Scenario
 
 #: The longest run accepted: 2e7 steps is about half an hour at this machine's 11k steps/s.
 MAX_STEPS = 2e7
+#: What computes a run: MuJoCo (the simulation), or the theory's quasi-static path (``engines.quasistatic``).
+ENGINES = ("mujoco", "quasistatic")
 
 
 @dataclass(frozen=True)
@@ -25,10 +27,21 @@ class RunParams:
 
     scenario: Scenario
     numerics: Numerics = field(default_factory=Numerics)
+    engine: str = "mujoco"
 
     def __post_init__(self) -> None:
         corner_centred_partition(self.opening.phi, self.opening.psi, self.numerics.segments // 2)  # raises if N is too few
         self._check_length()
+        self._check_engine()
+
+    def _check_engine(self) -> None:
+        if self.engine not in ENGINES:
+            raise InputError("engine", self.engine, " or ".join(ENGINES))
+        s = self.scenario
+        if self.engine == "quasistatic" and not (s.setup == "hole" and s.symmetric and s.until == "eps_max"
+                                                 and s.cavity_radius is None):
+            raise InputError("engine", self.engine, "mujoco here: the quasi-static engine follows the symmetric "
+                                                    "hole to eps_max (no arch, per-side friction, offset or cavity)")
 
     @property
     def opening(self) -> Opening:
@@ -85,8 +98,8 @@ class RunParams:
 
     def with_changes(self, **changes) -> "RunParams":
         """A copy with scenario fields (``opening``, ``friction``, ``loading``, ...) or ``numerics`` replaced."""
-        numerics = changes.pop("numerics", self.numerics)
-        return RunParams(replace(self.scenario, **changes), numerics)
+        numerics, engine = changes.pop("numerics", self.numerics), changes.pop("engine", self.engine)
+        return RunParams(replace(self.scenario, **changes), numerics, engine)
 
     def to_dict(self) -> dict:
         """A JSON-ready record, angles both over π and in radians, with SI lengths."""
@@ -99,7 +112,8 @@ class RunParams:
             "obstacles": [o.to_dict() for o in self.scenario.obstacles],
             "numerics": asdict(self.numerics),
         } | ({"setup": self.scenario.setup} if self.scenario.setup != "hole" else {}) \
-          | ({"until": self.scenario.until} if self.scenario.until != "eps_max" else {})   # as before, if unused
+          | ({"until": self.scenario.until} if self.scenario.until != "eps_max" else {}) \
+          | ({"engine": self.engine} if self.engine != "mujoco" else {})   # as before, if unused
 
     @classmethod
     def from_dict(cls, record: dict) -> "RunParams":
@@ -110,4 +124,4 @@ class RunParams:
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
                             corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max")),
-                   Numerics(**record["numerics"]))
+                   Numerics(**record["numerics"]), record.get("engine", "mujoco"))

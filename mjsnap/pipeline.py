@@ -87,6 +87,9 @@ def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[fl
     Physical failure is a result (``status``); an exception means misuse or a bug.
     """
     from .beside import Beside
+
+    if params.engine == "quasistatic":
+        return _run_quasistatic(params, sinks)
     from .engines.mujoco.loop import simulate
 
     intervals = [s.frame_interval for s in sinks if s.frame_interval is not None]
@@ -108,3 +111,14 @@ def run(params: RunParams, *, sinks: Sequence[Sink] = (), progress: Callable[[fl
         for sink in sinks:
             sink.finish(result)
     return result
+
+
+def _run_quasistatic(params: RunParams, sinks: Sequence[Sink]) -> RunResult:
+    """The quasi-static engine's run: the path as a curve, analysed as a simulation is (no frames, no files)."""
+    from .engines import quasistatic
+    from .errors import InputError
+
+    if sinks:
+        raise InputError("engine", params.engine, "mujoco for a run that writes files (MCAP, a run folder): the "
+                                                  "quasi-static engine has no frames to play back")
+    return analyse(params, quasistatic.simulate(params))

@@ -27,6 +27,9 @@ class SweepResults(Tabular):
     def __len__(self) -> int:
         return len(self.results)
 
+    def __iter__(self):
+        return iter(self.results)
+
     def __repr__(self) -> str:
         return f"SweepResults({len(self.results)} runs, option set {self.option_set})"
 

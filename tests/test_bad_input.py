@@ -64,6 +64,11 @@ BAD = [
     (["run", *GEOMETRY, "--frame-interval", "0", "--out", "{tmp}/out"], "frame_interval", "0"),
     (["figures", "--out", "{tmp}/figs", "--resolution", "2"], "resolution", "2"),
     (["sweep", *GRID, "--eps-max", "0", "--db", "{tmp}/new.db"], "eps_max", "0"),
+    # the quasi-static engine follows the symmetric hole to eps_max, with no frames
+    (["sweep", *GRID, "--engine", "quasistatic", "--offset", "0:0.02:2", "--db", "{tmp}/new.db"], "engine", "quasistatic"),
+    (["sweep", *GRID, "--engine", "quasistatic", "--mu-i-left", "0.1", "--db", "{tmp}/new.db"], "engine", "quasistatic"),
+    (["sweep", *GRID, "--engine", "quasistatic", "--mcap", "{tmp}/m", "--db", "{tmp}/new.db"], "engine", "quasistatic"),
+    (["sweep", *GRID, "--engine", "quasistatic", "--until", "snap", "--db", "{tmp}/new.db"], "engine", "quasistatic"),
     # grid specs and execution
     (["sweep", "--phi", "0.5:0.4:x", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "0.5:0.4:x"),
     (["sweep", "--phi", "0.6:0.9:0", "--psi", "0.15", "--db", "{tmp}/new.db"], "phi", "0.6:0.9:0"),

@@ -117,6 +117,17 @@ def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[s
     return SweepPlan(tuple(tasks), finished, skipped, sets)
 
 
+def check_engine(engine: str, *, asymmetry: list[str], mcap) -> None:
+    """The quasi-static engine follows the symmetric shell and has no frames: refuse what it cannot do, at once."""
+    if engine != "quasistatic":
+        return
+    if asymmetry:
+        raise InputError("engine", engine, f"mujoco with {asymmetry[0]} axes (the quasi-static engine follows the "
+                                           "symmetric shell)")
+    if mcap is not None:
+        raise InputError("engine", engine, "mujoco with mcap (the quasi-static engine has no frames to play back)")
+
+
 #: Wall time of one simulated step with its share of the control loop, and the fixed cost of a run (model,
 #: theory, database), on one worker of the project's 2-core VM: an estimate, shown before a sweep starts.  From
 #: ``mjsnap paper`` (858 points, 2 workers, 17 min 29 s on 2026-12-15): ``simulate()`` 2.09 s a run of 12,500
@@ -124,6 +135,9 @@ def plan(runs: Iterable[RunParams], finished_keys: set[str], *, skipped: tuple[s
 SECONDS_PER_STEP, SECONDS_PER_RUN = 1.7e-4, 0.36
 
 
+#: A point of the quasi-static engine (its path, the theory beside it, the database), on one worker: 48 points of
+#: Φ̃ 0.55-0.9 by Ψ̃ 0.1-0.35 took 8.5 s on 2 workers (2026-12-18).
+SECONDS_PER_QUASISTATIC_POINT = 0.35
 #: A worker's start (its interpreter, numpy, MuJoCo, mjsnap), paid once per worker: the whole of a small sweep's
 #: surprise ("about 1 s" took 3.5 s, issue 26).
 WORKER_START_SECONDS = 1.5
@@ -152,8 +166,11 @@ def estimated_seconds(tasks: tuple[PointTask, ...], jobs: int) -> float:
 def estimated_run_seconds(runs: list[RunParams], jobs: int) -> float:
     """Roughly how long these runs take on ``jobs`` workers (a sweep's points, a study's)."""
     workers = max(1, min(jobs, len(runs) or 1))
-    steps = sum(_simulated_time(p) / p.numerics.timestep for p in runs)
-    return (steps * SECONDS_PER_STEP + len(runs) * SECONDS_PER_RUN) / workers + WORKER_START_SECONDS
+    simulated = [p for p in runs if p.engine == "mujoco"]
+    steps = sum(_simulated_time(p) / p.numerics.timestep for p in simulated)
+    seconds = steps * SECONDS_PER_STEP + len(simulated) * SECONDS_PER_RUN
+    seconds += (len(runs) - len(simulated)) * SECONDS_PER_QUASISTATIC_POINT
+    return seconds / workers + WORKER_START_SECONDS
 
 
 # ----------------------------------------------------------------------------- the sweep
@@ -223,6 +240,36 @@ class SweepReport:
     def __iter__(self):
         """Unpacks as ``plan, outcome, modes``."""
         return iter((self.plan, self.outcome, self.modes))
+
+    # the one result pattern (issue 26): status, message, success, to_dict, and a repr that fits on a line
+    @property
+    def status(self) -> str:
+        if self.outcome.interrupted:
+            return "interrupted"
+        return "failures" if self.outcome.failures else "completed"
+
+    @property
+    def success(self) -> bool:
+        """False if any point failed or the sweep was interrupted (what finished is in the database either way)."""
+        return self.status == "completed"
+
+    @property
+    def message(self) -> str:
+        outcome = self.outcome
+        text = f"{outcome.ran} points ran, {self.plan.finished} were already in the database"
+        if outcome.failures:
+            first = outcome.failures[0]
+            text += f"; {len(outcome.failures)} failed (the first, {first.label}: {first.error})"
+        return text + ("; interrupted: the same call again resumes" if outcome.interrupted else "")
+
+    def to_dict(self) -> dict:
+        outcome = self.outcome
+        return {"status": self.status, "message": self.message, "success": self.success, "ran": outcome.ran,
+                "already": self.plan.finished, "skipped": list(self.plan.skipped), "modes": dict(self.modes),
+                "failures": [{"label": f.label, "error": f.error} for f in outcome.failures]}
+
+    def __repr__(self) -> str:
+        return f"SweepReport({self.status}: {self.message}; modes {dict(self.modes)})"
 
 
 def execute_sweep(grid: SweepGrid, db: Path, *, jobs: int, executor: str = "local", scheduler: str | None = None,

@@ -19,7 +19,7 @@ def cmd_paper(args: argparse.Namespace, out: TextIO) -> int:
     if args.jobs < 1:
         raise InputError("jobs", args.jobs, "jobs >= 1")
     folder = writable_folder(args.out, "out")
-    paper_plan = PaperPlan.quick() if args.quick else PaperPlan.default()
+    paper_plan = PaperPlan.quick(args.engine) if args.quick else PaperPlan.default(args.engine)
 
     def run(grid, label: str):
         outcome = run_with_bar(grid, folder / "paper.db", jobs=args.jobs, show=a.show_progress(args), quiet=args.quiet,
@@ -44,6 +44,9 @@ def add_commands(commands) -> None:
                      "about 17 min on 2 cores; --quick a coarse one in about 2 min."))
     paper.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     paper.add_argument("--quick", action="store_true", help="coarse grids (CI runs this)")
+    paper.add_argument("--engine", choices=("mujoco", "quasistatic"), default="mujoco",
+                       help="what computes each point: MuJoCo (default), or the theory's quasi-static path (the "
+                            "figures from theory, the default grid in about a minute)")
     paper.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
                        help=f"worker processes (default {os.cpu_count()})")
     a.add_output(paper, json_help="print the files written as one JSON object", progress=True)

@@ -28,6 +28,9 @@ def add_sweep_options(parser: argparse.ArgumentParser) -> None:
     a.add_kinetic(parser.add_argument_group("friction"))
     a.add_numerics(parser)
     where = parser.add_argument_group("execution")
+    where.add_argument("--engine", choices=("mujoco", "quasistatic"), default="mujoco",
+                       help="what computes each point: the MuJoCo simulation (default), or the theory's quasi-static "
+                            "path (the symmetric hole to eps_max; a point in a fraction of a second)")
     where.add_argument("--db", required=True, metavar="FILE.db", help="results database (SQLite); resumed if it exists")
     where.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
                        help=f"worker processes (default: the number of cores, {os.cpu_count()})")
@@ -60,9 +63,12 @@ def _grid(args: argparse.Namespace):
     # The template's opening is replaced at every point; it only has to admit eps_max.
     template = RunParams.of(Opening.from_over_pi(0.99, 0.01, warn=False), material=a.material(args),
                             friction=a.friction(args, axes["mu_i"][0], axes["mu_e"][0], sides=False), loading=loading,
-                            numerics=a.numerics(args), **a.insertion(args))
+                            numerics=a.numerics(args), **a.insertion(args)).with_changes(engine=args.engine)
     asymmetry = tuple((name, parse_axis(getattr(args, name), name)) for name in (*SIDE_OVERRIDES, "offset")
                       if getattr(args, name) is not None)
+    from ..batch.sweep import check_engine
+
+    check_engine(args.engine, asymmetry=[name for name, _ in asymmetry], mcap=args.mcap)
     for name, values in asymmetry:
         for value in values:
             if name != "offset":   # an offset's range depends on the point: the grid checks it there

@@ -43,6 +43,7 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "elastica_eps_first_slip": ("1", "ε at the elastica's first slip"),
     "elastica_status": ("", "whether the elastica could be followed to eps_max"),
     "wall_s": ("s", "wall time of the run"),
+    "engine": ("", "what computed the point: mujoco (the simulation) or quasistatic (the theory's path)"),
     "segments": ("1", "capsules in the chain"),
     "timestep": ("√(ρA R⁴/B)", "MuJoCo time step"),
     "speed": ("R/√(ρA R⁴/B)", "indenter speed"),

@@ -36,6 +36,8 @@ def export_table(connection: sqlite3.Connection, sets: list[OptionSet]) -> dict[
     for name, section in EXPORT_OPTIONS:
         by_set = {s.id: s.options[section][name] for s in sets}
         columns[name] = [by_set[row["options_id"]] for row in rows]
+    engine_of = {s.id: s.options.get("engine", "mujoco") for s in sets}   # a mujoco option set predates the key
+    columns["engine"] = [engine_of[row["options_id"]] for row in rows]
     summaries = [json.loads(row["summary"]) for row in rows]
     if any("sides" in record for record in summaries):
         columns |= _side_columns(summaries)

@@ -50,12 +50,12 @@ class PaperPlan:
     template: RunParams
 
     @classmethod
-    def default(cls) -> "PaperPlan":
-        return cls((22, 16), (15, 11), _template())
+    def default(cls, engine: str = "mujoco") -> "PaperPlan":
+        return cls((22, 16), (15, 11), _template(engine))
 
     @classmethod
-    def quick(cls) -> "PaperPlan":
-        return cls((5, 4), (3, 3), _template())
+    def quick(cls, engine: str = "mujoco") -> "PaperPlan":
+        return cls((5, 4), (3, 3), _template(engine))
 
     def grids(self) -> list[tuple[str, SweepGrid]]:
         t = self.template
@@ -72,8 +72,9 @@ class PaperPlan:
         return grids
 
 
-def _template() -> RunParams:
-    return RunParams.of(Opening.from_over_pi(0.75, 0.15), friction=Friction(BASE_MU, BASE_MU))
+def _template(engine: str = "mujoco") -> RunParams:
+    """The paper's runs; ``engine="quasistatic"``: the theory's path in each point's place (``engines.quasistatic``)."""
+    return RunParams.of(Opening.from_over_pi(0.75, 0.15), friction=Friction(BASE_MU, BASE_MU)).with_changes(engine=engine)
 
 
 # ----------------------------------------------------------------------------- figures
@@ -227,7 +228,8 @@ def claims(table: list[dict], comparisons: dict, pinning: list[tuple]) -> list[t
                       _verdict(drops < 0.02 and path_drops < 0.02)))
     unfold = [e for e in table if e["paper_mode"] == "unfolding"]
     if unfold:
-        both = [max(_first(e, "tip-outward") or math.nan, 0.0) for e in unfold]
+        firsts = [_first(e, "tip-outward") for e in unfold]   # 0.0 is an onset (the slip from the start), not none
+        both = [math.nan if f is None else max(f, 0.0) for f in firsts]
         both_text = ", ".join(_onset_text(e, "tip-outward", b) for e, b in zip(unfold, both))
         late = [_late_slope(e, e["slope"]) for e in unfold]
         path_late = [_late_slope(_quasistatic(e), e["slope"]) for e in unfold]
@@ -295,8 +297,11 @@ def _fmt(x, digits: str = ".3f") -> str:
 def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: list, pinning: list,
                 sens: tuple[float, float], option: str, files: list[str]) -> str:
     n, load = plan.template.numerics, plan.template.loading
+    engine = ("MuJoCo simulations" if plan.template.engine == "mujoco" else
+              "The quasi-static path in each simulation's place (--engine quasistatic: thin, inertia-free; the "
+              "numerics below are not used)")
     lines = ["# mjsnap paper: simulations against the paper's claims", "",
-             f"MuJoCo simulations (mjsnap {versions()['mjsnap']}, MuJoCo {versions()['mujoco']}), PETG strip "
+             f"{engine} (mjsnap {versions()['mjsnap']}, MuJoCo {versions()['mujoco']}), PETG strip "
              f"t/R = {plan.template.material.thickness / plan.template.material.radius:.4f}, N = {n.segments}, "
              f"dt = {n.timestep:g}, speed {load.speed:g} R/time unit, ε up to {load.eps_max:g}; kinetic friction "
              f"{plan.template.friction.kinetic_ratio:g} × static while sliding. Option set `{option}` of paper.db.",
