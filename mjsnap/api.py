@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Sequence
 
 from .api_inputs import (
     _axis,
+    _contact_offsets,
     _database,
     _integer,
     _loading,
@@ -93,8 +94,12 @@ THEORY_MAX_POINTS = 10_000
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
                 eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0,
-                sides: dict | None = None, offset: float = 0.0):
+                sides: dict | None = None, offset: float = 0.0, material: Material | None = None,
+                corner_radius: float = 0.005):
     """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
+
+    ``material``: the strip's thickness in the theory (the contacts on its surface, the pins of ``corner_radius`` R,
+    the tip's round end; ``ContactOffsets``), as a run's own theory has it; without it, the paper's thin theory.
 
     ``sides``: per-side friction (``{"mu_i_left": 0.1, "mu_i_right": 0.3}``, as ``run``): the whole shell's path
     then, each of its four contacts on its own (a ``WholePath``: ``normal("tip-left")`` etc.).  ``offset``: the
@@ -133,6 +138,8 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
 
         if offset:
             raise InputError("offset", offset, "offset = 0 with until='extract' (the pull-out's path is the aligned shell's)")
+        if material is not None:
+            raise InputError("material", material, "None with until='extract' (the pull-out's path is thin)")
 
         if not friction.symmetric:
             raise InputError("sides", sides, "no per-side friction with until='extract' (the pull-out's path is the "
@@ -144,11 +151,14 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
         return follow_extraction(opening, friction, cavity_radius=float(cavity_radius),
                                  points=points or DEFAULT_POINTS)
     validate_eps_max(eps_max, opening)
+    offsets = _contact_offsets(material, corner_radius)
     if offset or not friction.symmetric:
         from .theory.quasistatic.whole import follow_whole
 
+        if material is not None:
+            raise InputError("material", material, "None with sides or an offset (the whole shell's path is thin)")
         return follow_whole(opening, friction, eps_max, points=points or 61, offset=offset)
-    return follow_quasistatic(opening, friction, eps_max, points=points or 61)
+    return follow_quasistatic(opening, friction, eps_max, points=points or 61, offsets=offsets)
 
 
 def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2, mu_e: float = 0.2,

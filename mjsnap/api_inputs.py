@@ -149,3 +149,18 @@ def _database(db, name: str = "db") -> Path:
     if not isinstance(db, (str, Path)):
         raise InputError(name, repr(db), "a sweep database's path (str or Path)")
     return Path(db)
+
+
+def _contact_offsets(material: Material | None, corner_radius: float):
+    """The thick theory's ContactOffsets of ``material`` and the pins (none: thin)."""
+    from .scenario.scenario import MAX_CORNER_RADIUS
+    from .theory.quasistatic.system import ContactOffsets
+
+    if material is None:
+        return ContactOffsets()
+    _material(material)
+    if not (isinstance(corner_radius, (int, float)) and 0 < corner_radius <= MAX_CORNER_RADIUS):
+        raise InputError("corner_radius", corner_radius, f"0 < corner_radius <= {MAX_CORNER_RADIUS:g} (R)")
+    return ContactOffsets(material.half_thickness, float(corner_radius))
+
+

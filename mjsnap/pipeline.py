@@ -18,6 +18,7 @@ from .analysis.theory import TheoryAtPoint
 from .engines.recording import EngineRun, Frame
 from .params import RunParams
 from .scenario import Scene
+from .theory.quasistatic.system import ContactOffsets
 
 #: The theory of a run until the snap goes to this indentation: the paper's (Fig. 2 ends at 0.3).
 THEORY_EPS_MAX = 0.3
@@ -48,17 +49,19 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
     # is the pinned one up to the first slip, to the paper's indentation.
     # The quasi-static path of a symmetric run until the snap goes as deep as the run: it is the insertion's theory.
     scenario = params.scenario
+    # the run's own strip: its contacts on the surface, the pins' radius, the tip's round end (ContactOffsets)
+    offsets = ContactOffsets(params.material.half_thickness, scenario.corner_radius)
     if scenario.until == "eps_max":
         # per-side friction or an offset: the whole shell's path is the reference past the first slip
         whole = None if scenario.symmetric else params.friction
         return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
                                 sliding=scenario.symmetric, whole=whole, offset=scenario.offset,
-                                arch=scenario.setup == "arch")
+                                arch=scenario.setup == "arch", offsets=offsets)
     # ... and a run until extract has the pull-out's path beside its extraction
     pulled = scenario.symmetric and scenario.until == "extract"
     return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),
                             sliding=False, insertion_eps=params.loading.eps_max if scenario.symmetric else None,
-                            cavity_radius=scenario.cavity_radius if pulled else None)
+                            cavity_radius=scenario.cavity_radius if pulled else None, offsets=offsets)
 
 
 def analyse(params: RunParams, engine_run: EngineRun, theory: TheoryAtPoint | None = None) -> RunResult:

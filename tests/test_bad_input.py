@@ -88,6 +88,10 @@ BAD = [
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--mu-e", "-1"], "mu_e", "-1"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--eps-max", "5"], "eps_max", "5"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "1"], "points", "1"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--thickness-mm", "-1"], "thickness_mm", "-1"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--corner-radius", "0.01"], "corner_radius", "0.01"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--thickness-mm", "0.5", "--corner-radius", "2"], "corner_radius",
+     "2"),
     (["quasistatic", "--phi", "0.75", "--psi", "0.15", "--offset", "5"], "offset", "5"),
     (["quasistatic", "--phi", "0.75", "--psi", "0.15", "--offset", "0.1", "--until", "extract"], "offset", "0.1"),
     # issue 28: contradictory options, bounds

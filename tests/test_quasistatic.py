@@ -7,6 +7,7 @@ from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.elastica import follow_path
 from mjsnap.theory.onset import find_slip_onset
 from mjsnap.theory.quasistatic import ContactState, EventKind, HalfShell, QuasiStaticStatus, follow_quasistatic
+from mjsnap.theory.quasistatic.system import ContactOffsets
 
 
 def test_until_the_first_slip_it_is_the_pinned_elastica():
@@ -94,12 +95,14 @@ def test_contact_states_are_named():
     assert ContactState().name == "held" and ContactState(1).name == "sliding inward"
 
 
+@pytest.mark.parametrize("offsets", [ContactOffsets(), ContactOffsets(0.0132, 0.005)], ids=("thin", "thick"))
 @pytest.mark.parametrize("tip", [ContactState(0, 0.7), ContactState(1), ContactState(-1)], ids=lambda c: c.name)
 @pytest.mark.parametrize("edge", [ContactState(0, 0.5), ContactState(1), ContactState(-1)], ids=lambda c: c.name)
-def test_the_jacobian_is_the_complex_step_derivative_of_the_residual(tip, edge):
+def test_the_jacobian_is_the_complex_step_derivative_of_the_residual(tip, edge, offsets):
     """The Newton solves use a Jacobian written by hand; the reference is the complex-step derivative of the
-    residual (exact to round-off: no difference is taken), at states away from any solution."""
-    shell = HalfShell(Opening.from_over_pi(0.75, 0.15))
+    residual (exact to round-off: no difference is taken), at states away from any solution; thin, and with the
+    contacts off the centreline (the paper's strip and pins)."""
+    shell = HalfShell(Opening.from_over_pi(0.75, 0.15), offsets=offsets)
     rng = np.random.default_rng(7)
     step = 1e-30
     for _ in range(3):

@@ -23,19 +23,24 @@ def _engine(**kw):
     return run(dataclasses.replace(run_params(**kw), engine="quasistatic"))
 
 
+#: A strip (and pins) thin enough that the engine's path, which has the run's strip (``ContactOffsets``), is the thin
+#: elastica's: τ = t/2R = 5e-7, and the strip's effect on F is first order in it (tests/test_thick_theory.py).
+VANISHING = dict(material=mjsnap.Material(thickness=2e-8), corner_radius=1e-9)
+
+
 def test_a_pinned_point_is_the_elastica():
     """(0.75, 0.15), μ 5 (nothing slips): the engine's force on every record is the pinned elastica's, a different
-    solver of the same equations, to 1e-6."""
-    result = _engine(phi=0.75, psi=0.15, mu_i=5.0, mu_e=5.0, eps_max=0.2)
+    solver of the same equations, to 1e-5 (a vanishing strip, τ = 5e-7: the elastica is thin)."""
+    result = _engine(phi=0.75, psi=0.15, mu_i=5.0, mu_e=5.0, eps_max=0.2, **VANISHING)
     assert result.status == "completed" and result.mode.value == "pinning" and not result.events
     pinned = follow_path(Opening.from_over_pi(0.75, 0.15), 0.2, points=21)
-    assert np.allclose(np.interp(pinned.eps, result.curve.eps, result.curve.force), pinned.force, rtol=1e-6, atol=1e-9)
+    assert np.allclose(np.interp(pinned.eps, result.curve.eps, result.curve.force), pinned.force, rtol=1e-5, atol=1e-9)
     assert len(result.curve.eps) == 101                                    # a record every 0.002, as a run's
 
 
 def test_its_first_slip_is_the_elastica_onset():
     """(0.15, 0.8), μ_i 0.18, corners held: the tips slip inward at the elastica's onset (0.059), to one record."""
-    result = _engine(phi=0.8, psi=0.15, mu_i=0.18, mu_e=5.0)
+    result = _engine(phi=0.8, psi=0.15, mu_i=0.18, mu_e=5.0, **VANISHING)
     first = result.events[0]
     assert first.slip.value == "tip-inward" and result.mode.value == "folding"
     assert first.eps == pytest.approx(result.theory.elastica_eps_first_slip, abs=0.002 + 1e-9)

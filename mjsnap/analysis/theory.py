@@ -13,6 +13,7 @@ from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
+from ..theory.quasistatic.system import ContactOffsets
 
 #: Points of the quasi-static path stored with every run (Δε = eps_max / 60).
 QUASISTATIC_POINTS = 61
@@ -27,8 +28,10 @@ def _finite(x: float | None) -> float | None:
 
 def quasistatic_record(path: QuasiStaticPath) -> dict:
     """What a run keeps of the quasi-static path: its curve, its events and how it ended."""
+    offsets = getattr(path, "offsets", ContactOffsets())   # the whole shell's and the arch's paths are thin
     return {"eps": path.eps.tolist(), "force": path.force.tolist(), "events": [e.to_dict() for e in path.events],
-            "status": path.status.value, "message": path.message}
+            "status": path.status.value, "message": path.message} | (
+        {"offsets": dataclasses.asdict(offsets)} if offsets != ContactOffsets() else {})
 
 
 #: ``TheoryAtPoint.from_parts``'s default: find the first slip on the elastica path given.
@@ -63,11 +66,14 @@ class TheoryAtPoint:
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
            insertion_eps: float | None = None, cavity_radius: float | None = None,
-           whole: Friction | None = None, offset: float = 0.0, arch: bool = False) -> "TheoryAtPoint":
+           whole: Friction | None = None, offset: float = 0.0, arch: bool = False,
+           offsets: ContactOffsets = ContactOffsets()) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
         friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
-        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0)."""
+        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the half shell's
+        quasi-static paths with the strip's thickness and the pins' radius (the linear theory, the elastica, the
+        whole shell's and the arch's paths are thin)."""
         if arch:
             from ..theory.arch_path import follow_arch_elastica, follow_arch_quasistatic
 
@@ -81,13 +87,14 @@ class TheoryAtPoint:
         linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
         path = follow_path(opening, eps_max)
         if insertion_eps is not None:
-            sliding_path = follow_quasistatic(opening, friction, insertion_eps, points=INSERTION_POINTS)
+            sliding_path = follow_quasistatic(opening, friction, insertion_eps, points=INSERTION_POINTS, offsets=offsets)
             theory = cls.from_parts(linear, path, friction, sliding_path, insertion=True)
             if cavity_radius is None:
                 return theory
             pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
             return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
-        sliding_path = follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
+        sliding_path = (follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets)
+                        if sliding else None)
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
             from ..theory.quasistatic.whole import follow_whole
 

@@ -11,6 +11,9 @@ from typing import TextIO
 from ..errors import InputError
 from . import args as a
 
+#: The corners' pin radius (R) of the thick theory, the simulator's default (``Scenario.corner_radius``).
+DEFAULT_CORNER_RADIUS = 0.005
+
 
 def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
     from ..scenario.angles import parse_angle_over_pi
@@ -106,7 +109,8 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
         return _extraction(args, sides, out)
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=a.kinetic(args), eps_max=a.eps_max(args),
-                       points=args.points or 61, sides=sides, offset=args.offset)
+                       points=args.points or 61, sides=sides, offset=args.offset, material=_strip(args),
+                       corner_radius=args.corner_radius)
     if sides or args.offset:
         return _whole(path, args, out)
     from ..theory.quasistatic import insertion_theory
@@ -132,6 +136,22 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
               f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
               f"(unaccounted {insertion.unaccounted:+.2g})\n")
     return 0
+
+
+def _strip(args: argparse.Namespace):
+    """The strip of ``--thickness-mm`` (with ``--radius-mm``) for the thick theory; None: the paper's thin one."""
+    if args.thickness_mm is None:
+        if args.corner_radius != DEFAULT_CORNER_RADIUS:
+            raise InputError("corner_radius", args.corner_radius, "--corner-radius with --thickness-mm (the thin "
+                                                                  "theory's contacts are on the centreline)")
+        return None
+    from ..scenario import Material
+
+    for option in ("thickness_mm", "radius_mm"):
+        value = getattr(args, option)
+        if not (math.isfinite(value) and value > 0):
+            raise InputError(option, value, f"{option} > 0")
+    return Material(thickness=args.thickness_mm * 1e-3, radius=args.radius_mm * 1e-3)
 
 
 def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
@@ -285,6 +305,13 @@ def add_commands(commands) -> None:
                              help="the shell's axis this far to the right of the hole's, over R (default 0: aligned): "
                                   "the whole shell's path, its far corner open until the shell touches it")
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
+    strip = quasistatic.add_argument_group("the strip's thickness (default: the paper's thin theory)")
+    strip.add_argument("--thickness-mm", type=a.number, default=None, metavar="MM",
+                       help="the strip's thickness t [mm]: the contacts on its surface, the tip's end round (as a run's "
+                            "own theory)")
+    strip.add_argument("--radius-mm", type=a.number, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
+    strip.add_argument("--corner-radius", type=a.number, default=DEFAULT_CORNER_RADIUS, metavar="R",
+                       help=f"the corners' pin radius over R, with --thickness-mm (default {DEFAULT_CORNER_RADIUS})")
     quasistatic.add_argument("--points", type=a.integer, default=None,
                              help="equally spaced eps values (default 61; with --until extract, hook travels "
                                   "over 3 R, default 301)")

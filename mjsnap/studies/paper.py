@@ -26,6 +26,7 @@ from ..scenario import CANONICAL_POINTS as CANONICAL
 from ..scenario import PAPER_PHI_RANGE, PAPER_PSI_RANGE, Friction, Opening
 from ..theory.elastica import follow_path
 from ..theory.phase import linear_phase_map
+from .thin_theory import thickness_text
 
 FIG2_MU_I = (0.18, 0.20, 0.22)
 BASE_MU = 0.2
@@ -298,14 +299,14 @@ def report_text(plan: PaperPlan, table: list[dict], comparisons: dict, found: li
                 sens: tuple[float, float], option: str, files: list[str]) -> str:
     n, load = plan.template.numerics, plan.template.loading
     engine = ("MuJoCo simulations" if plan.template.engine == "mujoco" else
-              "The quasi-static path in each simulation's place (--engine quasistatic: thin, inertia-free; the "
-              "numerics below are not used)")
+              "The quasi-static path in each simulation's place (--engine quasistatic: inertia-free, with the strip's "
+              "thickness; the numerics below are not used)")
     lines = ["# mjsnap paper: simulations against the paper's claims", "",
              f"{engine} (mjsnap {versions()['mjsnap']}, MuJoCo {versions()['mujoco']}), PETG strip "
              f"t/R = {plan.template.material.thickness / plan.template.material.radius:.4f}, N = {n.segments}, "
              f"dt = {n.timestep:g}, speed {load.speed:g} R/time unit, ε up to {load.eps_max:g}; kinetic friction "
              f"{plan.template.friction.kinetic_ratio:g} × static while sliding. Option set `{option}` of paper.db.",
-             "", "## The paper's claims", ""]
+             "", thickness_text(plan.template), "", "## The paper's claims", ""]
     lines += _table(["claim", "simulations", "verdict"], [[c, s, v] for c, s, v in found])
     lines += ["", f"Theory only (Fig. 4a, b): moving μ_e from 0.1 to 0.5 changes the linear mode on "
                   f"{100 * sens[0]:.0f} % of the paper's (Ψ̃, Φ̃) range; moving μ_i the same changes it on "

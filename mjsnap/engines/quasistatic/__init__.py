@@ -12,9 +12,9 @@ same ε, while the corner goes on sliding: (0.85, 0.1) and (0.8, 0.2) at μ 0.2)
 the theory's ``quasistatic_mode`` names the first event.  A path that snaps before any slip (a contact that can
 neither hold nor slide) ends there, pinned until then, and says so in its message.
 
-What it is not: a simulation.  It has the path's physics (a thin, inertia-free, symmetric shell; no cavity, no
-thickness), so it takes the symmetric hole to ``eps_max`` only; the rest is refused where the parameters are
-made (``RunParams``).  No mujoco here.
+What it is not: a simulation.  It has the path's physics (an inertia-free, symmetric shell, its strip's thickness
+and the pins' radius as ``ContactOffsets`` has them; no cavity), so it takes the symmetric hole to ``eps_max``
+only; the rest is refused where the parameters are made (``RunParams``).  No mujoco here.
 """
 
 from __future__ import annotations
@@ -27,6 +27,7 @@ from ...params import RunParams
 from ...scenario import ContactKind
 from ...theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
 from ...theory.quasistatic.path import EventKind
+from ...theory.quasistatic.system import ContactOffsets
 from ..recording import Curve, EngineRun, RunStatus
 
 #: The engine's name in ``RunParams.engine`` and on the command line.
@@ -38,7 +39,8 @@ def simulate(params: RunParams) -> EngineRun:
     started = time.perf_counter()
     load = params.loading
     points = int(round(load.eps_max / params.numerics.record_spacing)) + 1
-    path = follow_quasistatic(params.opening, params.friction.weakest, load.eps_max, points=points)
+    offsets = ContactOffsets(params.material.half_thickness, params.scenario.corner_radius)   # the run's strip
+    path = follow_quasistatic(params.opening, params.friction.weakest, load.eps_max, points=points, offsets=offsets)
     curve = _curve(params, _on_grid(path, np.linspace(0.0, load.eps_max, points)), _slipping_at_zero(path))
     status, message = _status(path)
     return EngineRun(curve, status, message, len(path.states), time.perf_counter() - started, "")

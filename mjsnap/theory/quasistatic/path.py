@@ -12,6 +12,7 @@ is dynamic; the quasi-static theory says where it starts, not where it lands).
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass
 
@@ -20,7 +21,7 @@ import numpy as np
 from ...results import Tabular
 from ...scenario import Friction, Opening
 from ..linear import linear_response
-from .system import ContactState, HalfShell
+from .system import ContactOffsets, ContactState, HalfShell
 
 #: ε accuracy of a refined slip event.
 EVENT_EPS_TOLERANCE = 2e-5
@@ -95,8 +96,9 @@ def _direction(sign: int) -> str:
 class _Follower:
     """Solves the states along the path for one opening and friction."""
 
-    def __init__(self, opening: Opening, friction: Friction, nodes: int, corner_held: bool = False) -> None:
-        self.system = HalfShell(opening, nodes)
+    def __init__(self, opening: Opening, friction: Friction, nodes: int, corner_held: bool = False,
+                 offsets: ContactOffsets = ContactOffsets()) -> None:
+        self.system = HalfShell(opening, nodes, offsets)
         self.friction = friction
         self.corner_held = corner_held
         ratio = friction.kinetic_ratio or 1.0
@@ -121,20 +123,22 @@ class _Follower:
                 found.append((contact, 1 if ratio > 0 else -1, abs(ratio) - mu))
         return found
 
-    @staticmethod
-    def sticks(before: QuasiStaticState, after: QuasiStaticState) -> list[str]:
-        """Sliding contacts whose slide reversed between two states (the tip's x; the corner's s_c)."""
+    def sticks(self, before: QuasiStaticState, after: QuasiStaticState) -> list[str]:
+        """Sliding contacts whose slide reversed between two states (the tip's x; the corner's s_c; each less what
+        rolling moves it, ``HalfShell.rolled``: the slide is the contact's, not the rolling's)."""
         found = []
+        (tip_before, edge_before), (tip_after, edge_after) = self.system.rolled(before.z), self.system.rolled(after.z)
         # inward: the tip's x decreases, the corner's contact point moves toward the tip (s_c increases)
-        if after.tip.sliding and after.tip.sign * (before.tip_x - after.tip_x) < 0:
+        if after.tip.sliding and after.tip.sign * (tip_before - tip_after) < 0:
             found.append("tip")
-        if after.edge.sliding and after.edge.sign * (after.s_c - before.s_c) < 0:
+        if after.edge.sliding and after.edge.sign * (edge_after - edge_before) < 0:
             found.append("edge")
         return found
 
-
-def _held(state: QuasiStaticState, contact: str) -> ContactState:
-    return ContactState(0, state.tip_x if contact == "tip" else state.s_c)
+    def held(self, state: QuasiStaticState, contact: str) -> ContactState:
+        """The contact held where ``state`` has it (what it keeps as it rolls, ``HalfShell.rolled``)."""
+        tip, edge = self.system.rolled(state.z)
+        return ContactState(0, tip if contact == "tip" else edge)
 
 
 def _with(state_tip: ContactState, state_edge: ContactState, contact: str, new: ContactState):
@@ -151,6 +155,8 @@ class QuasiStaticPath(Tabular):
     events: tuple[QuasiStaticEvent, ...]
     status: QuasiStaticStatus
     message: str
+    #: where the contacts act off the centreline (thin: none, the paper's theory)
+    offsets: ContactOffsets = ContactOffsets()
 
     @property
     def eps(self) -> np.ndarray:
@@ -193,19 +199,21 @@ class QuasiStaticPath(Tabular):
             "tip_state": [x.tip.name for x in s], "edge_state": [x.edge.name for x in s],
             "residual": [x.residual for x in s], "energy": [x.energy for x in s],
             "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message,
-        }
+        } | ({"offsets": dataclasses.asdict(self.offsets)} if self.offsets != ContactOffsets() else {})
 
 
 def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
-                       nodes: int = 20, corner_held: bool = False) -> QuasiStaticPath:
+                       nodes: int = 20, corner_held: bool = False,
+                       offsets: ContactOffsets = ContactOffsets()) -> QuasiStaticPath:
     """Follow the quasi-static path on ``points`` equally spaced ε in [0, eps_max].
 
     ``corner_held``: the corner neither slips nor leaves, whatever its force (the arch's crown, ``arch_path``: a
     point pin whose reaction is the two halves' sum, vertical and equal to the load; a half's share at s = Ψ is no
-    condition of it)."""
-    follower = _Follower(opening, friction, nodes, corner_held)
-    tip, edge = ContactState(0, float(np.sin(opening.phi))), ContactState(0, opening.psi)
+    condition of it).  ``offsets``: where the contacts act off the centreline (the strip's thickness and the pins'
+    radius, ``ContactOffsets``); none by default, the paper's thin theory."""
+    follower = _Follower(opening, friction, nodes, corner_held, offsets)
     z0 = follower.system.unloaded()
+    tip, edge = (ContactState(0, held) for held in follower.system.rolled(z0))
     linear = linear_response(opening.psi, opening.phi)   # at ε → 0 the pinned ratios take their linear limits
     start = QuasiStaticState(0.0, z0, 0.0, 0.0, 0.0, float(linear.eta_i), float(linear.eta_e), 0.0, float(z0[-1]),
                              opening.psi, tip, edge, 0.0, 0.0)
@@ -215,9 +223,9 @@ def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, 
         outcome = _advance(follower, states, float(eps), events)
         if isinstance(outcome, tuple):
             status, message = outcome
-            return QuasiStaticPath(opening, friction, tuple(states), tuple(events), status, message)
+            return QuasiStaticPath(opening, friction, tuple(states), tuple(events), status, message, offsets)
     return QuasiStaticPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.COMPLETE,
-                           f"followed to eps_max = {eps_max:g}")
+                           f"followed to eps_max = {eps_max:g}", offsets)
 
 
 def _advance(follower: _Follower, states: list, eps: float, events: list):
@@ -309,7 +317,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         for contact in sticks:
             sign = (tip if contact == "tip" else edge).sign
             events.append(QuasiStaticEvent(_stick_eps(states, after, contact), contact, EventKind.STICK, _direction(sign)))
-            tip, edge = _with(tip, edge, contact, _held(before, contact))
+            tip, edge = _with(tip, edge, contact, follower.held(before, contact))
         for contact, sign, _ in slips:
             events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
                                            EventKind.SLIP, _direction(sign)))

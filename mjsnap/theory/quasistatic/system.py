@@ -51,11 +51,32 @@ class ContactState:
         return "open" if self.open else {0: "held", 1: "sliding inward", -1: "sliding outward"}[self.sign]
 
 
+@dataclass(frozen=True)
+class ContactOffsets:
+    """Where the contacts act off the centreline (units of R; issue 25, part 3): the strip's half thickness
+    τ = t/2R and the corners' pin radius r.  Zero (the default): the paper's thin theory.
+
+    A corner's pin touches the strip's outer surface: the centreline there is τ + r from the pin's centre, the
+    corner's friction acts τ off it (a couple τ F_t at s_c), and a held corner rolls on its pin (the contact's
+    material point moves by ds_c = −r dϑ_c, to O(τ r κ)).  The tip's end is round (the capsule's cap, radius τ):
+    the indenter touches it straight above the end's centre, where its friction acts (a couple −τ f_Lx at the
+    end), and a held end rolls (dx_tip = τ dϑ(Φ))."""
+
+    half_thickness: float = 0.0
+    pin_radius: float = 0.0
+
+    @property
+    def corner_arm(self) -> float:
+        """The centreline's distance from a corner pin's centre."""
+        return self.half_thickness + self.pin_radius
+
+
 class HalfShell:
     """The equations of one opening with ``nodes`` + 1 Chebyshev nodes a side; z packs the unknowns."""
 
-    def __init__(self, opening: Opening, nodes: int = 20) -> None:
+    def __init__(self, opening: Opening, nodes: int = 20, offsets: ContactOffsets = ContactOffsets()) -> None:
         self.opening = opening
+        self.offsets = offsets
         x, d, w = _reference(nodes)
         self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
         self.n1 = nodes + 1
@@ -76,6 +97,12 @@ class HalfShell:
         """τ at the nodes of [0, s_c] and [s_c, Φ]."""
         phi = self.opening.phi
         return 0.5 * s_c * (self.xi + 1.0), s_c + 0.5 * (phi - s_c) * (self.xi + 1.0)
+
+    def rolled(self, z: np.ndarray) -> tuple[float, float]:
+        """What a held tip and a held corner keep (``ContactState.held_at``): the end's x less τ ϑ(Φ) (its round end
+        rolls on the indenter) and the corner's contact point plus r ϑ_c (the strip rolls on the pin)."""
+        a, b, *_, s_c, x_tip = self.split(z)
+        return (float(x_tip - self.offsets.half_thickness * b[-1]), float(s_c + self.offsets.pin_radius * b[0]))
 
     def tip_angle(self, z: np.ndarray) -> float:
         """ϑ(Φ), the shell's tangent at its end: past π the shell near the end rises above it, through the indenter."""
@@ -103,26 +130,30 @@ class HalfShell:
         ode_above = (d2b[..., interior] - f_lx[..., None] * np.sin(b[..., interior])
                      - f_ly[..., None] * np.cos(b[..., interior]))
         corner = b[..., 0]
+        tau, pin, arm = self.offsets.half_thickness, self.offsets.pin_radius, self.offsets.corner_arm
+        fcx, fcy = -(f_lx + f0x), f_ly
+        tangential = fcx * np.cos(corner) + fcy * np.sin(corner)
+        # the corner's centreline point: the pin's centre ((1 + arm) sin Ψ, −arm cos Ψ) plus arm along the normal
+        corner_x = (1.0 + arm) * np.sin(op.psi) - arm * np.sin(corner)
+        corner_y = arm * (np.cos(corner) - np.cos(op.psi))
         boundary = [
             a[..., 0],
             a[..., -1] - corner,
-            da[..., -1] / h_below - db[..., 0] / h_above,
-            db[..., -1] / h_above - 1.0,
-            h_below * (np.cos(a) @ self.w) - np.sin(op.psi),
-            h_above * (np.cos(b) @ self.w) - (x_tip - np.sin(op.psi)),
-            h_above * (np.sin(b) @ self.w) - (op.tip_height - eps),
+            da[..., -1] / h_below - db[..., 0] / h_above - tau * tangential,   # the corner friction's couple
+            db[..., -1] / h_above - 1.0 + tau * f_lx,                           # the tip friction's couple
+            h_below * (np.cos(a) @ self.w) - corner_x,
+            h_above * (np.cos(b) @ self.w) - (x_tip - corner_x),
+            h_above * (np.sin(b) @ self.w) - (op.tip_height - eps - corner_y),
         ]
         if tip.sliding:
             boundary.append(f_lx - tip.sign * mu_tip * f_ly)
         else:
-            boundary.append(x_tip - tip.held_at)
+            boundary.append(x_tip - tau * b[..., -1] - tip.held_at)   # the round end rolls
         if edge.sliding:
-            fcx, fcy = -(f_lx + f0x), f_ly
-            tangential = fcx * np.cos(corner) + fcy * np.sin(corner)
             normal = -fcx * np.sin(corner) + fcy * np.cos(corner)
             boundary.append(tangential - edge.sign * mu_edge * normal)
         else:
-            boundary.append(s_c - edge.held_at)
+            boundary.append(s_c + pin * corner - edge.held_at)         # the strip rolls on the pin
         return np.concatenate([ode_below, ode_above, np.stack(boundary, axis=-1)], axis=-1)
 
     def jacobian(self, z: np.ndarray, eps: float, tip: ContactState, edge: ContactState,
@@ -176,15 +207,26 @@ class HalfShell:
         jac[row + 5, col_xtip] = -1.0
         jac[row + 6, col_b:col_b + n1] = h_above * np.cos(b) * w
         jac[row + 6, col_sc] = -0.5 * (np.sin(b) @ w)
+        corner = b[0]
+        fcx, fcy = -(f_lx + f0x), f_ly
+        cos, sin = np.cos(corner), np.sin(corner)
+        tangential, normal = fcx * cos + fcy * sin, -fcx * sin + fcy * cos
+        tau, pin, arm = self.offsets.half_thickness, self.offsets.pin_radius, self.offsets.corner_arm
+        if tau or pin:   # the contacts off the centreline (ContactOffsets); nothing in the thin theory
+            jac[row + 2, col_f0x] += tau * cos
+            jac[row + 2, col_flx] += tau * cos
+            jac[row + 2, col_fly] -= tau * sin
+            jac[row + 2, col_b] -= tau * normal
+            jac[row + 3, col_flx] += tau
+            jac[row + 4, col_b] += arm * cos
+            jac[row + 5, col_b] -= arm * cos
+            jac[row + 6, col_b] -= arm * sin
         if tip.sliding:
             jac[row + 7, col_flx], jac[row + 7, col_fly] = 1.0, -tip.sign * mu_tip
         else:
             jac[row + 7, col_xtip] = 1.0
+            jac[row + 7, col_b + n1 - 1] = -tau
         if edge.sliding:
-            corner = b[0]
-            fcx, fcy = -(f_lx + f0x), f_ly
-            cos, sin = np.cos(corner), np.sin(corner)
-            tangential, normal = fcx * cos + fcy * sin, -fcx * sin + fcy * cos
             sigma_mu = edge.sign * mu_edge
             by_fcx = cos + sigma_mu * sin
             jac[row + 8, col_f0x] = jac[row + 8, col_flx] = -by_fcx
@@ -192,6 +234,7 @@ class HalfShell:
             jac[row + 8, col_b] = normal + sigma_mu * tangential
         else:
             jac[row + 8, col_sc] = 1.0
+            jac[row + 8, col_b] = pin
         return self.residual(z, eps, tip, edge, mu_tip, mu_edge), jac
 
     def solve(self, z0: np.ndarray, *args) -> tuple[np.ndarray, float, bool]:

@@ -1,0 +1,71 @@
+"""The strip's thickness in the theory (issue 25, part 3): the simulation at the paper's strip against the thin
+theory and the thick one (``ContactOffsets``).
+
+    python benchmarks/thickness.py
+
+Prints, at t/R = 0.026: the pinned force's max / median |F/F_theory − 1| over ε ∈ [0.05, 0.3] at (0.15, 0.75) and
+(0.15, 0.6), N = 60 and 120 (target 0.7 %), with the thin strip against the thin theory for the chain's own
+discretisation; the tips' slip onsets at (0.2, 0.78) and (0.15, 0.8), μ_i 0.2, corners held (target 0.005); the
+post-slip points of benchmarks/post_slip.py at the paper's strip (target 2 %).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+import mjsnap
+from mjsnap.scenario import Friction, Opening
+from mjsnap.theory.quasistatic import follow_quasistatic
+from mjsnap.theory.quasistatic.system import ContactOffsets
+
+PAPER = mjsnap.Material()
+THICK = ContactOffsets(PAPER.half_thickness, 0.005)
+
+
+def deviation(result, offsets: ContactOffsets, friction: Friction) -> tuple[float, float]:
+    path = follow_quasistatic(result.params.opening, friction, 0.32, points=161, offsets=offsets)
+    curve = result.curve
+    window = (curve.eps >= 0.05) & (curve.eps <= 0.3)
+    error = np.abs(curve.force[window] / np.interp(curve.eps[window], path.eps, path.force) - 1.0)
+    return 100 * float(error.max()), 100 * float(np.median(error))
+
+
+def pinned() -> None:
+    print("pinned (mu 5), eps in [0.05, 0.3]: max / median |F/F_theory - 1| (target 0.7 %)")
+    held = Friction(5.0, 5.0, None)
+    for phi, psi in ((0.75, 0.15), (0.6, 0.15)):
+        for segments in (60, 120):
+            result = mjsnap.run(phi=phi, psi=psi, mu_i=5.0, mu_e=5.0, eps_max=0.3, segments=segments)
+            thin, thick = deviation(result, ContactOffsets(), held), deviation(result, THICK, held)
+            print(f"  ({psi:g}, {phi:g}) N {segments:3d}: thin theory {thin[0]:.2f} / {thin[1]:.2f} %, "
+                  f"thick {thick[0]:.2f} / {thick[1]:.2f} %", flush=True)
+        strip = mjsnap.run(phi=phi, psi=psi, mu_i=5.0, mu_e=5.0, eps_max=0.3, material=mjsnap.Material(thickness=5e-5))
+        offsets = ContactOffsets(strip.params.material.half_thickness, 0.005)
+        print(f"  ({psi:g}, {phi:g}) thin strip, N 60, against its theory: {deviation(strip, offsets, held)[0]:.2f} % "
+              "(the chain's discretisation)", flush=True)
+
+
+def onsets() -> None:
+    print("the tip's slip onset, mu_i 0.2, corners held, the paper's strip (target: within 0.005)")
+    for phi, psi in ((0.78, 0.20), (0.80, 0.15)):
+        simulated = mjsnap.run(phi=phi, psi=psi, mu_i=0.2, mu_e=5.0).events[0].eps
+        theory = [follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(0.2, 5.0, 0.8), 0.3, offsets=o).events[0].eps
+                  for o in (ContactOffsets(), THICK)]
+        print(f"  ({psi:g}, {phi:g}): simulation {simulated:.4f}, thick theory {theory[1]:.4f} "
+              f"({simulated - theory[1]:+.4f}), thin theory {theory[0]:.4f}", flush=True)
+
+
+def post_slip() -> None:
+    print("past the first slip, mu 0.2, the paper's strip: max / median (target 2 %)")
+    for phi, psi, kinetic in ((0.6, 0.15, None), (0.75, 0.15, 0.8)):
+        friction = Friction(0.2, 0.2, kinetic)
+        result = mjsnap.run(phi=phi, psi=psi, mu_i=0.2, mu_e=0.2, kinetic_ratio=kinetic)
+        thin, thick = deviation(result, ContactOffsets(), friction), deviation(result, THICK, friction)
+        print(f"  ({psi:g}, {phi:g}) kinetic {kinetic}: thin theory {thin[0]:.2f} / {thin[1]:.2f} %, "
+              f"thick {thick[0]:.2f} / {thick[1]:.2f} %", flush=True)
+
+
+if __name__ == "__main__":
+    pinned()
+    onsets()
+    post_slip()
