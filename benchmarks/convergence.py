@@ -1,4 +1,5 @@
-"""Convergence of the shipped numerics: N, time step, speed, pin radius and loading ramp.
+"""Convergence of the shipped numerics: N, time step, speed, pin radius, loading ramp, armature, contact
+impedance and the control interval.
 
 For each canonical point, with pinned contacts (μ = 5) so that the force curve is
 smooth, the script changes one setting from the shipped default and prints the
@@ -44,6 +45,8 @@ def variants(base: RunParams) -> dict[str, RunParams]:
         f"ramp {load.ramp_time:g} -> {2 * load.ramp_time:g}": base.with_changes(loading=r(load, ramp_time=2 * load.ramp_time)),
         f"armature {n.armature:g} -> {n.armature / 2:g}": base.with_changes(numerics=r(n, armature=n.armature / 2)),
         f"impedance {n.contact_impedance:g} -> 0.95": base.with_changes(numerics=r(n, contact_impedance=0.95)),
+        f"control {n.control_interval} -> {n.control_interval // 2} steps":
+            base.with_changes(numerics=r(n, control_interval=n.control_interval // 2)),
     }
 
 
@@ -60,7 +63,8 @@ def main() -> None:
     n, load = shipped.numerics, shipped.loading
     print(f"shipped: N = {n.segments}, dt = {n.timestep:g}, speed = {load.speed:g}, ramp = {load.ramp_time:g}, "
           f"pin radius = {shipped.scenario.corner_radius:g}, armature = {n.armature:g}, "
-          f"contact impedance = {n.contact_impedance:g} (past the first slip: benchmarks/post_slip.py)")
+          f"contact impedance = {n.contact_impedance:g}, control interval = {n.control_interval} steps "
+          "(past the first slip: benchmarks/post_slip.py)")
     print("max |ΔF/F| over eps in [0.05, 0.3] (in brackets: where both runs touch the indenter at the tips)")
     header = f"{'change':<28}" + "".join(f"{f'({phi}, {psi})':>22}" for phi, psi in POINTS)
     print(header)

@@ -34,9 +34,10 @@ def shipped():
     (dict(timestep=Numerics().timestep / 2), 0.005),
     (dict(speed=DisplacementRamp().speed / 2), 0.005),
     (dict(segments=2 * Numerics().segments), 0.01),
+    (dict(control_interval=Numerics().control_interval // 2), 0.005),
 ])
 def test_refining_a_setting_changes_the_force_less_than_the_bound(shipped, change, bound):
-    engine = {k: v for k, v in change.items() if k in ("timestep", "segments")}
+    engine = {k: v for k, v in change.items() if k in ("timestep", "segments", "control_interval")}
     loading = {k: v for k, v in change.items() if k == "speed"}
     refined = force(dataclasses.replace(Numerics(), **engine), DisplacementRamp(**loading))
     assert np.abs(refined / shipped - 1).max() < bound
@@ -63,3 +64,26 @@ def test_slip_onset_near_a_boundary_is_converged_in_the_loading_ramp():
     shipped_ramp = DisplacementRamp().ramp_time
     assert onset(shipped_ramp) == pytest.approx(onset(2 * shipped_ramp), abs=0.005)
     assert onset(shipped_ramp) == pytest.approx(expected, abs=0.012)   # the detector lags by a few records
+
+
+@pytest.mark.parametrize("phi, psi, mu", [(0.6, 0.15, 0.2), (0.9, 0.35, 0.2)])
+def test_the_control_interval_is_converged_past_the_first_slip(phi, psi, mu):
+    """The control interval (friction switched, slip detected, the load cell sampled) at its shipped 20 steps and
+    halved, thin strip, kinetic off: the same slips at the same ε, and the deviation from the quasi-static path
+    over ε ∈ [0.05, 0.3] moves by < 0.3 points at the max and 0.1 at the median (measured at 5, 10, 20, 40 steps:
+    1.17-1.31 / 0.10-0.11 % at (0.15, 0.6); 16.3-16.5 / 1.79-1.95 % at (0.35, 0.9), the inward-sliding corner)."""
+    from mjsnap.scenario import Material
+    from mjsnap.theory.quasistatic import follow_quasistatic
+
+    opening, friction = Opening.from_over_pi(phi, psi), Friction(mu, mu, None)
+    path = follow_quasistatic(opening, friction, 0.32, points=161)
+    figures = []
+    for interval in (Numerics().control_interval, Numerics().control_interval // 2):
+        run = simulate(RunParams.of(opening, material=Material(thickness=5e-5), friction=friction,
+                                    numerics=Numerics(control_interval=interval)))
+        window = (run.curve.eps >= 0.05) & (run.curve.eps <= 0.3)
+        error = np.abs(run.curve.force[window] / np.interp(run.curve.eps[window], path.eps, path.force) - 1)
+        figures.append(([(e.contact, e.slip, e.eps) for e in run.events], error.max(), np.median(error)))
+    (events, top, middle), (events_half, top_half, middle_half) = figures
+    assert events == events_half
+    assert abs(top - top_half) < 0.003 and abs(middle - middle_half) < 0.001

@@ -183,11 +183,11 @@ def test_progress_bars_leave_no_thread_behind(tmp_path):
     """tqdm's monitor thread would keep every later run in the process from drawing its figures beside it."""
     import threading
 
-    before = threading.active_count()
+    before = set(threading.enumerate())   # a thread an earlier test left may end meanwhile: only new ones count
     mjsnap.sweep(phi=0.75, psi=0.15, db=tmp_path / "m.db", eps_max=0.01)
     assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--out", str(tmp_path / "r"),
                  "--no-mcap", "--progress"]) == 0
-    assert threading.active_count() == before
+    assert set(threading.enumerate()) - before == set()
 
 
 def test_a_sweep_skips_and_lists_an_offset_one_geometry_cannot_take(tmp_path, capsys):

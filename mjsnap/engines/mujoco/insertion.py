@@ -25,7 +25,6 @@ import numpy as np
 from ...scenario import ContactKind
 from ..recording import EngineRun, Extraction, Insertion, LoadCell, RunStatus
 from .build import HOOK, HOOK_BODY
-from .numerics import CONTROL_INTERVAL
 
 #: How far the indenter withdraws after the snap (R): clear of a shell that springs back up in the cavity.
 RETREAT = 0.2
@@ -113,7 +112,7 @@ def _settle(session) -> tuple[str | None, float | None]:
     while data.time - began < retreat_time + SETTLE_TIME:
         elapsed = data.time - began
         travel = start_travel - load.speed * min(elapsed, retreat_time)
-        if session.step % CONTROL_INTERVAL == 0:
+        if session.step % session.params.numerics.control_interval == 0:
             reason = session.contacts(travel, -load.speed if elapsed < retreat_time else 0.0)
             if reason is not None:
                 return reason, None
@@ -176,7 +175,7 @@ def _pull(session) -> Extraction:
     began, next_record = data.time, 0.0
     while True:
         rise = load.travel(data.time - began)
-        if session.step % CONTROL_INTERVAL == 0:
+        if session.step % session.params.numerics.control_interval == 0:
             stretch = float(np.hypot(*(data.xpos[root][:2] - hook[:2])))
             if stretch > session.penetration_limit:
                 # the shell no longer follows the hook: it is held (the pull then only stretches the hook's constraint)

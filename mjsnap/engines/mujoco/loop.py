@@ -1,7 +1,7 @@
 """The quasi-static indentation loop in MuJoCo.
 
 The moving obstacles (a mocap body) follow the scenario's loading; every
-``CONTROL_INTERVAL`` steps the contacts are measured, the friction of each
+``Numerics.control_interval`` steps the contacts are measured, the friction of each
 obstacle is switched between static and kinetic by whether its contact slides,
 and at every ``record_spacing`` in ε a sample is recorded.
 """
@@ -24,7 +24,7 @@ from .contacts import ContactIndex, ContactSnapshot, measure
 from .energy import EnergyAccount
 from .layout import ModelLayout
 from .messages import caught_warnings
-from .numerics import CONTROL_INTERVAL  # noqa: F401 - the loop's cadence, also read from here
+from .numerics import CONTROL_INTERVAL  # noqa: F401 - the default cadence, also read from here
 
 #: A contact slides when its tangential speed exceeds a fraction of the indenter speed, by contact kind.
 #: Each sits above MuJoCo's creep well inside the cone (measured with mu = 5: tips 3-4 % of the indenter
@@ -245,7 +245,7 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
     status, message = RunStatus.COMPLETED, f"reached eps_max = {load.eps_max:g}"
     # Hot path: the indenter's travel is computed once per step (the next step's is this step's target:
     # MuJoCo advances time by the same addition), and the mocap row is a view written in place.
-    dt, eps_max = num.timestep, load.eps_max
+    dt, eps_max, interval = num.timestep, load.eps_max, num.control_interval
     mocap = data.mocap_pos[m.mocap]
     travel = load.travel(data.time)
     account = session.energy
@@ -253,7 +253,7 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
         step = session.step
         eps = min(travel, eps_max)
         due = eps >= session.next_record - 1e-12 or step >= total_steps
-        if step % CONTROL_INTERVAL == 0 or due:
+        if step % interval == 0 or due:
             reason = session.control(eps, load.speed_at(data.time), due)
             if reason is not None:
                 return RunStatus.DIVERGED, f"diverged at eps = {eps:.4g}: {reason}"

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 
 from ...errors import InputError
 
-#: Steps between contact checks (friction switching and slip detection): the control loop's cadence, shared by
-#: the push (``loop``) and the settling and pull-out (``insertion``).
-CONTROL_INTERVAL = 10
+#: Steps between contact checks (friction switching and slip detection), the default of
+#: ``Numerics.control_interval``: the control loop's cadence, shared by the push (``loop``) and the settling and
+#: pull-out (``insertion``).
+CONTROL_INTERVAL = 20
 
 #: The largest time step accepted: above it the explicit joint springs go unstable.
 MAX_TIMESTEP = 5e-3
@@ -54,6 +55,13 @@ class Numerics:
     by −9 to +13 % of the quasi-static path across each link during an insertion (benchmarks/contacts.py).
     Facets divide that by their number without adding a degree of freedom (the link's mass and inertia stay
     the chord capsule's).
+
+    ``control_interval`` is how many steps pass between control steps (the contacts measured, each contact's
+    friction switched between static and kinetic, the load cell sampled); a record always gets a control step
+    of its own.  At 20 (it was 10) a run costs 0.95 of what it did (1.10 times a bare mj_step loop,
+    benchmarks/bench_loop.py), and what a user is given moves by less than its tolerance: the slip onsets not at
+    all, the pinned force by ≤ 0.09 %, the post-slip deviations by ≤ 0.1 points (tests/test_convergence.py; 5,
+    10, 20, 40 measured there and in benchmarks/convergence.py).
     """
 
     segments: int = 60
@@ -66,9 +74,10 @@ class Numerics:
     impratio: float = 100.0
     noslip_iterations: int = 10
     facets: int = 3
+    control_interval: int = CONTROL_INTERVAL
 
     def __post_init__(self) -> None:
-        for name in ("segments", "noslip_iterations", "facets"):   # numpy integers are integers; a bool is not
+        for name in ("segments", "noslip_iterations", "facets", "control_interval"):   # numpy integers; not a bool
             value = getattr(self, name)
             if isinstance(value, numbers.Integral) and not isinstance(value, bool):
                 object.__setattr__(self, name, int(value))
@@ -95,3 +104,5 @@ class Numerics:
             raise InputError("facets", self.facets, "an odd integer from 1 to 15")
         if not (isinstance(self.noslip_iterations, int) and 0 <= self.noslip_iterations <= 1000):
             raise InputError("noslip_iterations", self.noslip_iterations, "an integer from 0 to 1000")
+        if not (isinstance(self.control_interval, int) and 1 <= self.control_interval <= 1000):
+            raise InputError("control_interval", self.control_interval, "an integer from 1 to 1000 (steps)")
