@@ -6,7 +6,8 @@
 Prints, for the issue's targets (Ψ̃, Φ̃) = (0.15, 0.6) with μ = 0.2 and kinetic friction off (all
 four contacts slide from the start) and (0.15, 0.75) with kinetic on (the corners slide out, the
 tips hold), in the thin limit (t = 0.05 mm) and at the paper's PETG thickness:
-- the largest |F/F_qs − 1| over ε ∈ [0.05, 0.3] (targets: 2 % thin, 3 % PETG);
+- the largest |F/F_qs − 1| over ε ∈ [0.05, 0.3] against the run's own path (with its strip's thickness, issue 25:
+  the thin strip's target, 2 %, at PETG too; it was 3 % against the thin theory);
 - the standard deviation of F about a quadratic fit in windows of Δε = 0.05, over F (target < 1 %).
 Then the cause of the old ±5-8 % fluctuation (MuJoCo's contact impedance), the stick-slip band
 against the quasi-static path's static-kinetic gap, the creep of a corner held deep in its cone (which
@@ -48,7 +49,7 @@ def targets(numerics: Numerics) -> None:
     print(f"post-slip accuracy against the quasi-static path, eps in [0.05, 0.3] (dt = {numerics.timestep:g})")
     print(f"  {'case':<28} {'strip':<6} {'max |F/F_qs - 1|':>17}   roughness per window 0.05-0.10 ... 0.25-0.30")
     for label, phi, psi, kinetic in CASES:
-        for name, material, bound in (("thin", THIN, 0.02), ("PETG", Material(), 0.03)):
+        for name, material, bound in (("thin", THIN, 0.02), ("PETG", Material(), 0.02)):
             params = params_at(numerics, phi, psi, material=material, friction=Friction(0.2, 0.2, kinetic))
             _, f = figures(params)
             verdict = "ok" if f.deviation <= bound and f.worst_roughness < 0.01 else "MISSED"
