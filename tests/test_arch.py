@@ -110,3 +110,23 @@ def test_an_arch_that_leaves_its_plate_ends_released():
     assert 0.6 < result.curve.eps[-1] < 0.8                       # it stopped where it left, not at eps_max
     assert result.curve.force[result.curve.eps < 0.6].min() > 0   # pressed on until then
     assert not result.curve.active[-5:, :2].any()                 # and the ends are off the plate at the end
+
+
+@pytest.mark.parametrize("phi, mu", [(0.5, 5.0), (0.6, 0.1), (0.9, 0.1), (0.75, 0.3), (0.3, 0.2)])
+def test_the_arch_stiffness_is_the_two_hinged_arch(phi, mu):
+    """The single-point arch's crown stiffness (``theory --scenario arch --json``'s force_slope, total load over the
+    crown's deflection): the hole's linear theory at Ψ → 0, pinned or with the ends sliding by Coulomb's law,
+    against the two-hinged arch's closed form (unit load on the arch released at one end: 2/(J − I1²/I2) held,
+    2/(J − μ|I1|) sliding), to 1e-10; 52.79 at 90°, the issue's figure."""
+    from mjsnap.theory.arch import two_hinged_arch_stiffness
+
+    prediction = predict_arch(math.pi * phi, mu)
+    record = prediction.to_dict()
+    closed = two_hinged_arch_stiffness(math.pi * phi, None if prediction.mode == "held" else mu)
+    assert record["force_slope"] == pytest.approx(closed, rel=1e-10)
+    assert record["force_slope_closed_form"] == closed and record["k_y"] == pytest.approx(0.5 * closed, rel=1e-10)
+    assert prediction.force_slope_pinned == pytest.approx(two_hinged_arch_stiffness(math.pi * phi), rel=1e-10)
+    if prediction.mode == "held":
+        assert record["force_slope_sliding"] is None
+    if phi == 0.5:
+        assert record["force_slope"] == pytest.approx(52.79, abs=0.005)

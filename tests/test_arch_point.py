@@ -133,3 +133,18 @@ def test_the_hole_path_rolls_where_the_simulated_contact_leaves_the_end():
     curve = result.curve
     off_the_end = curve.eps[curve.arclength[:, 1] < 0.9 * math.pi - 0.01]
     assert off_the_end.size and rolls[0] < off_the_end[0] < rolls[0] + 0.05
+
+
+def test_the_command_line_follows_the_arch(capsys):
+    """``quasistatic --scenario arch``: the single-point arch's path; its first F/ε (the ends sliding outward from
+    ε = 0 at Φ̃ 0.6, μ 0.1, kinetic off) is the two-hinged arch's sliding stiffness 2/(J − μ|I1|) in closed form."""
+    import json
+
+    from mjsnap.cli import main
+    from mjsnap.theory.arch import two_hinged_arch_stiffness
+
+    assert main(["quasistatic", "--scenario", "arch", "--phi", "0.6", "--mu-i", "0.1", "--no-kinetic",
+                 "--eps-max", "2e-4", "--points", "3", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["scenario"] == "arch" and record["events"][0]["direction"] == "outward"
+    assert record["force"][1] / record["eps"][1] == pytest.approx(two_hinged_arch_stiffness(0.6 * math.pi, 0.1), rel=2e-3)

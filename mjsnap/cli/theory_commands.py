@@ -32,6 +32,8 @@ def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
     out.write(f"  η_i = {record['eta_i']:+.5f} (two-hinged arch closed form {record['eta_i_closed_form']:+.5f})\n")
     out.write(f"  mode: {record['mode']}   (ends slide inward above Φ_c = {record['phi_c_deg']:.2f}°, "
               f"published ≈ 142°; none slides there for μ > μ_c = {record['mu_c']:.4f}, published ≈ 0.424)\n")
+    out.write(f"  stiffness dF/dε = {record['force_slope']:.4f} B/R² ({record['mode']}; closed form "
+              f"{record['force_slope_closed_form']:.4f}), k_y = {record['k_y']:.4f} per end\n")
     return 0
 
 
@@ -101,6 +103,10 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     from ..scenario.friction import SIDE_OVERRIDES
 
     sides = {name: getattr(args, name) for name in SIDE_OVERRIDES if getattr(args, name, None) is not None}
+    if args.phi is None:
+        raise InputError("phi", None, "--phi (the shell's half opening angle over π), e.g. --phi 0.75")
+    if a.check_scenario(args) == "arch":
+        return _arch_path(args, sides, out)
     if args.cavity_radius is not None and args.until != "extract":
         raise InputError("cavity_radius", args.cavity_radius, "--cavity-radius with --until extract only")
     if args.until == "extract":
@@ -135,6 +141,45 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
               f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}; work {insertion.work:.4g} B/R "
               f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
               f"(unaccounted {insertion.unaccounted:+.2g})\n")
+    return 0
+
+
+def _arch_path(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
+    """``quasistatic --scenario arch``: the single-point arch's path (``theory.arch_path``), ends on a substrate of
+    friction --mu-i, the crown held by its pin."""
+    from ..scenario import Friction, Opening
+    from ..scenario.angles import parse_angle_over_pi
+    from ..scenario.scenario import ARCH_INDENTER_MU, ARCH_INDENTER_PSI, validate_arch_phi
+    from ..theory.arch_path import follow_arch_quasistatic
+
+    for name, value, allowed in (("mu_e", args.mu_e != 0.2, "no --mu-e (the crown's pin holds the crown)"),
+                                 ("sides", sides, "no per-side friction (both ends stand on one substrate)"),
+                                 ("offset", args.offset, "--offset 0 (the arch has no hole to miss)"),
+                                 ("until", args.until != "eps_max", "--until eps_max (the arch has no cavity)"),
+                                 ("thickness_mm", args.thickness_mm is not None, "none (the arch's path is thin)")):
+        if value:
+            raise InputError(name, getattr(args, name, value), allowed + " with --scenario arch")
+    phi = parse_angle_over_pi(args.phi, "phi")
+    validate_arch_phi(phi)
+    opening = Opening.from_over_pi(phi, ARCH_INDENTER_PSI, warn=False)
+    eps_max = a.eps_max(args)
+    if not 0.0 < eps_max < 2.0 * (1.0 - math.cos(opening.phi)):
+        raise InputError("eps_max", eps_max, "0 < eps_max < the arch's height")
+    path = follow_arch_quasistatic(opening, Friction(args.mu_i, ARCH_INDENTER_MU, a.kinetic(args)), eps_max,
+                                   points=args.points or 61)
+    record = {"scenario": "arch", "phi": phi, "mu": args.mu_i, "kinetic_ratio": path.friction.kinetic_ratio,
+              **path.to_dict()}
+    if args.json:
+        a.print_json(record, out)
+        return 0
+    out.write(f"the single-point arch's quasi-static path, Φ/π = {phi:.4f}, μ = {args.mu_i:g}: {path.status.value} "
+              f"({path.message})\n")
+    out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'eta_i':>8} {'tip x':>8}  ends\n")
+    for s in path.states[1::max(1, len(path.states) // 10)]:
+        out.write(f"  {s.eps:7.4f} {s.force:10.4f} {s.eta_i:+8.4f} {s.tip_x:8.4f}  {s.tip.name}\n")
+    for e in path.events:
+        out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {'the ends' if e.contact == 'tip' else 'the shell'} "
+                  f"{e.direction or ''}\n")
     return 0
 
 
@@ -297,7 +342,8 @@ def add_commands(commands) -> None:
         "quasistatic", help="the quasi-static path past the first slip (contacts that hold or slide)",
         description=("Follow the equilibrium of the shell from eps = 0 with each contact held or sliding by "
                      "Coulomb's law (static to slip, kinetic while sliding), with its slip, stick and snap events."))
-    a.add_opening(quasistatic)
+    a.add_scenario(quasistatic)
+    a.add_opening(quasistatic, required=False)
     a.add_friction(quasistatic)
     a.add_kinetic(quasistatic)
     a.add_side_friction(quasistatic)

@@ -43,6 +43,18 @@ def two_hinged_arch_eta(phi: float) -> float:
     return -numerator / denominator
 
 
+def two_hinged_arch_stiffness(phi: float, mu: float | None = None) -> float:
+    """The two-hinged arch's crown stiffness, total load over crown deflection (F R²/B per ε), in closed form: by
+    the unit-load method on the arch released at one end, δ = (P/2)(J − (H/V) I1), so 2/(J − I1²/I2) with the
+    ends held (H/V = I1/I2, Castigliano) and 2/(J − μ|I1|) with them sliding (friction μV resists the slide).
+    I1 and I2 are N and D above, J = ∫₀^α (sin α − sin θ)² dθ."""
+    s, c = math.sin(phi), math.cos(phi)
+    i1 = s * s / 2 - phi * s * c + c - c * c
+    i2 = phi / 2 + math.sin(2 * phi) / 4 - 2 * s * c + phi * c * c
+    j = s * s * phi - 2 * s * (1 - c) + phi / 2 - math.sin(2 * phi) / 4
+    return 2.0 / (j - i1 * i1 / i2) if mu is None else 2.0 / (j - mu * abs(i1))
+
+
 def limit_eta_i(phi: float) -> float:
     """The hole's linear η_i at Ψ → 0 (``phi`` in radians): the arch's, from the general theory."""
     return predict(LIMIT_PSI, phi, 0.0, 0.0).eta_i
@@ -65,6 +77,8 @@ class ArchPrediction(ClosedForm):
     mu: float
     eta_i: float        # from the hole's theory at Ψ → 0
     eta_closed_form: float
+    force_slope_pinned: float    # dF/dε, F R²/B the crown's load, the ends held: the hole's theory at Ψ → 0
+    force_slope_sliding: float | None   # ... the ends sliding the way η_i says, at μ (None: they hold, |η_i| ≤ μ)
 
     @property
     def mode(self) -> str:
@@ -74,13 +88,26 @@ class ArchPrediction(ClosedForm):
             return "outward"
         return "held"
 
+    @property
+    def force_slope(self) -> float:
+        """The stiffness in its mode: pinned if the ends hold, sliding if they slide."""
+        return self.force_slope_pinned if self.mode == "held" else self.force_slope_sliding
+
     def to_dict(self) -> dict:
+        closed = two_hinged_arch_stiffness(self.phi, None if self.mode == "held" else self.mu)
         return {"scenario": "arch", "phi": self.phi / math.pi, "phi_rad": self.phi, "phi_deg": math.degrees(self.phi),
                 "mu": self.mu, "eta_i": self.eta_i, "eta_i_closed_form": self.eta_closed_form, "mode": self.mode,
+                "force_slope": self.force_slope, "force_slope_closed_form": closed, "k_y": 0.5 * self.force_slope,
+                "force_slope_pinned": self.force_slope_pinned, "force_slope_sliding": self.force_slope_sliding,
                 "phi_c_deg": math.degrees(threshold_phi()), "mu_c": THRESHOLD_MU,
                 "published": {"phi_c_deg": PUBLISHED_PHI_C_DEG, "mu_c": PUBLISHED_MU_C}}
 
 
 def predict_arch(phi: float, mu: float) -> ArchPrediction:
     """The arch at half-angle ``phi`` (radians) on a substrate of friction ``mu``."""
-    return ArchPrediction(phi, mu, limit_eta_i(phi), two_hinged_arch_eta(phi))
+    from .linear import tip_sliding_force_slope
+
+    eta = limit_eta_i(phi)
+    pinned = predict(LIMIT_PSI, phi, mu, math.inf).force_slope
+    sliding = float(tip_sliding_force_slope(LIMIT_PSI, phi, mu, 1 if eta > 0 else -1)) if abs(eta) > mu else None
+    return ArchPrediction(phi, mu, eta, two_hinged_arch_eta(phi), float(pinned), sliding)
