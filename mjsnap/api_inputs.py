@@ -161,6 +161,6 @@ def _contact_offsets(material: Material | None, corner_radius: float):
     _material(material)
     if not (isinstance(corner_radius, (int, float)) and 0 < corner_radius <= MAX_CORNER_RADIUS):
         raise InputError("corner_radius", corner_radius, f"0 < corner_radius <= {MAX_CORNER_RADIUS:g} (R)")
-    return ContactOffsets(material.half_thickness, float(corner_radius))
+    return ContactOffsets.of(material, corner_radius)
 
 

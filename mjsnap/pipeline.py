@@ -50,7 +50,7 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
     # The quasi-static path of a symmetric run until the snap goes as deep as the run: it is the insertion's theory.
     scenario = params.scenario
     # the run's own strip: its contacts on the surface, the pins' radius, the tip's round end (ContactOffsets)
-    offsets = ContactOffsets(params.material.half_thickness, scenario.corner_radius)
+    offsets = ContactOffsets.of(params.material, scenario.corner_radius)
     if scenario.until == "eps_max":
         # per-side friction or an offset: the whole shell's path is the reference past the first slip
         whole = None if scenario.symmetric else params.friction

@@ -30,8 +30,7 @@ def quasistatic_record(path: QuasiStaticPath) -> dict:
     """What a run keeps of the quasi-static path: its curve, its events and how it ended."""
     offsets = getattr(path, "offsets", ContactOffsets())   # the whole shell's and the arch's paths are thin
     return {"eps": path.eps.tolist(), "force": path.force.tolist(), "events": [e.to_dict() for e in path.events],
-            "status": path.status.value, "message": path.message} | (
-        {"offsets": dataclasses.asdict(offsets)} if offsets != ContactOffsets() else {})
+            "status": path.status.value, "message": path.message} | offsets.record()
 
 
 #: ``TheoryAtPoint.from_parts``'s default: find the first slip on the elastica path given.

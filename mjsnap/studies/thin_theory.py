@@ -12,7 +12,7 @@ def thickness_text(template: RunParams) -> str:
     from ..theory.quasistatic.system import ContactOffsets
 
     opening, held = Opening.from_over_pi(0.75, 0.15), Friction(5.0, 5.0, None)
-    offsets = ContactOffsets(template.material.half_thickness, template.scenario.corner_radius)
+    offsets = ContactOffsets.of(template.material, template.scenario.corner_radius)
     thin, thick = (follow_quasistatic(opening, held, 0.1, points=11, offsets=o).force[-1] for o in (ContactOffsets(), offsets))
     # the tip's onset near a boundary, (0.15, 0.8), μ_i 0.2, corners held: the first event of each path
     near, tip = Opening.from_over_pi(0.8, 0.15), Friction(0.2, 5.0, template.friction.kinetic_ratio)

@@ -35,23 +35,28 @@ PUBLISHED_PHI_C_DEG, PUBLISHED_MU_C = 142.0, 0.424
 LIMIT_PSI = 1e-7
 
 
+def _arch_integrals(phi: float) -> tuple[float, float, float]:
+    """(J, I1, I2) = ∫₀^α of (sin α − sin θ)², (sin α − sin θ)(cos θ − cos α) and (cos θ − cos α)² dθ: the moments
+    of the crown load's and the thrust's bending over the half arch (I1 = N, I2 = D above)."""
+    s, c = math.sin(phi), math.cos(phi)
+    i1 = s * s / 2 - phi * s * c + c - c * c
+    i2 = phi / 2 + math.sin(2 * phi) / 4 - 2 * s * c + phi * c * c
+    j = s * s * phi - 2 * s * (1 - c) + phi / 2 - math.sin(2 * phi) / 4
+    return j, i1, i2
+
+
 def two_hinged_arch_eta(phi: float) -> float:
     """η_i = −H/V of the two-hinged circular arch of half-angle ``phi`` (radians) under a crown load."""
-    s, c = math.sin(phi), math.cos(phi)
-    numerator = s * s / 2 - phi * s * c + c - c * c
-    denominator = phi / 2 + math.sin(2 * phi) / 4 - 2 * s * c + phi * c * c
-    return -numerator / denominator
+    _, i1, i2 = _arch_integrals(phi)
+    return -i1 / i2
 
 
 def two_hinged_arch_stiffness(phi: float, mu: float | None = None) -> float:
     """The two-hinged arch's crown stiffness, total load over crown deflection (F R²/B per ε), in closed form: by
     the unit-load method on the arch released at one end, δ = (P/2)(J − (H/V) I1), so 2/(J − I1²/I2) with the
     ends held (H/V = I1/I2, Castigliano) and 2/(J − μ|I1|) with them sliding (friction μV resists the slide).
-    I1 and I2 are N and D above, J = ∫₀^α (sin α − sin θ)² dθ."""
-    s, c = math.sin(phi), math.cos(phi)
-    i1 = s * s / 2 - phi * s * c + c - c * c
-    i2 = phi / 2 + math.sin(2 * phi) / 4 - 2 * s * c + phi * c * c
-    j = s * s * phi - 2 * s * (1 - c) + phi / 2 - math.sin(2 * phi) / 4
+    (J, I1, I2 of ``_arch_integrals``)."""
+    j, i1, i2 = _arch_integrals(phi)
     return 2.0 / (j - i1 * i1 / i2) if mu is None else 2.0 / (j - mu * abs(i1))
 
 

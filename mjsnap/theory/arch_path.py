@@ -15,6 +15,7 @@ says so (status ``not_converged``).
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import TypeVar
 
 import numpy as np
@@ -120,8 +121,6 @@ def follow_arch_elastica(opening: Opening, eps_max: float, *, points: int = 31, 
 def _extrapolated_onset(paths: list, mu: float):
     """The first slip of each path, refined on that path (Brent), and its ε extrapolated to Ψ = 0.  The crown's pin
     is a point: its ratio at Ψ → 0 is no condition of the arch's (μ_e = ∞), only the ends slip."""
-    import math
-
     from .onset import SlipOnset, find_slip_onset
 
     onsets = [find_slip_onset(p, mu, math.inf) for p in paths]

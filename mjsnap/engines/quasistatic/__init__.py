@@ -39,7 +39,7 @@ def simulate(params: RunParams) -> EngineRun:
     started = time.perf_counter()
     load = params.loading
     points = int(round(load.eps_max / params.numerics.record_spacing)) + 1
-    offsets = ContactOffsets(params.material.half_thickness, params.scenario.corner_radius)   # the run's strip
+    offsets = ContactOffsets.of(params.material, params.scenario.corner_radius)   # the run's strip
     path = follow_quasistatic(params.opening, params.friction.weakest, load.eps_max, points=points, offsets=offsets)
     curve = _curve(params, _on_grid(path, np.linspace(0.0, load.eps_max, points)), _slipping_at_zero(path))
     status, message = _status(path)
@@ -88,10 +88,11 @@ def _curve(params: RunParams, states: list, from_zero: set[str]) -> Curve:
     tip_normal = np.array([s.f_ly for s in states])
     edge_normal = np.array([s.edge_normal for s in states])
     per_kind = {
-        ContactKind.TIP: dict(arclength=np.full(len(eps), opening.phi), normal=tip_normal,
+        ContactKind.TIP: dict(x=tip_x, y=tip_y, arclength=np.full(len(eps), opening.phi), normal=tip_normal,
                               tangential=np.array([s.eta_i for s in states]) * tip_normal, velocity=tip_velocity,
                               sliding=np.array([s.tip.sliding for s in states]), mu=params.friction.weakest.mu_i),
-        ContactKind.EDGE: dict(arclength=s_c, normal=edge_normal,
+        ContactKind.EDGE: dict(x=np.full(len(eps), np.sin(opening.psi)), y=np.zeros(len(eps)), arclength=s_c,
+                               normal=edge_normal,
                                tangential=np.array([s.eta_e for s in states]) * edge_normal, velocity=edge_velocity,
                                sliding=np.array([s.edge.sliding for s in states]), mu=params.friction.weakest.mu_e),
     }
@@ -104,11 +105,9 @@ def _curve(params: RunParams, states: list, from_zero: set[str]) -> Curve:
     def stack(name: str) -> np.ndarray:
         return np.stack([c[name] for c in columns], axis=1)
 
-    position = np.stack([np.stack([role.side * (tip_x if role.kind is ContactKind.TIP else np.full(len(eps),
-                                   np.sin(opening.psi))), tip_y if role.kind is ContactKind.TIP else 0.0 * eps],
-                                  axis=1) for role in roles], axis=1)
+    side = np.array([float(role.side) for role in roles])   # x and arclength from the middle: negative on the left
+    position = np.stack([side * stack("x"), stack("y")], axis=-1)
     normal, tangential = stack("normal"), stack("tangential")
-    side = np.array([float(role.side) for role in roles])   # arclength from the middle: negative on the left
     mu = np.array([c["mu"] for c in columns])
     force = np.array([s.force for s in states])
     return Curve(eps=eps, force=force, roles=roles, time=eps / speed, force_min=force, force_max=force,

@@ -12,7 +12,6 @@ is dynamic; the quasi-static theory says where it starts, not where it lands).
 
 from __future__ import annotations
 
-import dataclasses
 import enum
 from dataclasses import dataclass
 
@@ -199,7 +198,7 @@ class QuasiStaticPath(Tabular):
             "tip_state": [x.tip.name for x in s], "edge_state": [x.edge.name for x in s],
             "residual": [x.residual for x in s], "energy": [x.energy for x in s],
             "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message,
-        } | ({"offsets": dataclasses.asdict(self.offsets)} if self.offsets != ContactOffsets() else {})
+        } | self.offsets.record()
 
 
 def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
@@ -316,7 +315,8 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         changed.append(set(sticks) | {contact for contact, _, _ in slips})
         for contact in sticks:
             sign = (tip if contact == "tip" else edge).sign
-            events.append(QuasiStaticEvent(_stick_eps(states, after, contact), contact, EventKind.STICK, _direction(sign)))
+            events.append(QuasiStaticEvent(_stick_eps(follower, states, after, contact), contact, EventKind.STICK,
+                                           _direction(sign)))
             tip, edge = _with(tip, edge, contact, follower.held(before, contact))
         for contact, sign, _ in slips:
             events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
@@ -353,9 +353,11 @@ def _slip_eps(follower: _Follower, states: list, eps: float, contact: str, tip, 
     return float(brentq(margin, before.eps, eps, xtol=EVENT_EPS_TOLERANCE))
 
 
-def _stick_eps(states: list, after: QuasiStaticState, contact: str) -> float:
-    """Where the slide rate crossed zero, from the last rates (linear interpolation)."""
-    return rate_zero_eps(states, after, (lambda s: s.tip_x) if contact == "tip" else (lambda s: s.s_c))
+def _stick_eps(follower: _Follower, states: list, after: QuasiStaticState, contact: str) -> float:
+    """Where the slide rate crossed zero, from the last rates (linear interpolation), in what a held contact keeps
+    (``HalfShell.rolled``: the slide less the rolling, as ``sticks`` measures it)."""
+    which = 0 if contact == "tip" else 1
+    return rate_zero_eps(states, after, lambda s: follower.system.rolled(s.z)[which])
 
 
 def rate_zero_eps(states: list, after, position) -> float:

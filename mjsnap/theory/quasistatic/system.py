@@ -21,6 +21,7 @@ by hand, and tested against the complex-step derivative of the residual (every o
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -64,6 +65,15 @@ class ContactOffsets:
 
     half_thickness: float = 0.0
     pin_radius: float = 0.0
+
+    @classmethod
+    def of(cls, material, corner_radius: float) -> "ContactOffsets":
+        """The offsets of a strip (``Material``: its half thickness over R) on pins of ``corner_radius`` R."""
+        return cls(material.half_thickness, float(corner_radius))
+
+    def record(self) -> dict:
+        """What a path's JSON record says of them: ``{"offsets": ...}``, or nothing for the thin theory."""
+        return {"offsets": dataclasses.asdict(self)} if self != ContactOffsets() else {}
 
     @property
     def corner_arm(self) -> float:
