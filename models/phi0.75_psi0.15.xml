@@ -9,7 +9,7 @@
   <default>
     <pair condim="3" solref="0.004 1" solimp="0.9 0.9 0.0001" solreffriction="0.4 1"/>
     <default class="shell">
-      <geom type="capsule" size="0.0131578947368" contype="1" conaffinity="0" condim="3"
+      <geom type="capsule" size="0.0131578947368" contype="0" conaffinity="0" condim="3"
             friction="0 0 0" mass="0" rgba="0.95 0.55 0.15 1"/>
     </default>
     <default class="mass">
@@ -33,10 +33,10 @@
     <geom name="pin_right" type="capsule" size="0.005"
           fromto="0.462195116978 -0.0161024679855 -0.3 0.462195116978 -0.0161024679855 0.3" class="paired" rgba="0.3 0.3 0.35 1"/>
     <body name="indenter" mocap="true" pos="0 1.66127120011 0">
-      <geom name="indenter_left" type="box" pos="-1.2280972451 0 0"
-            size="1.2280972451 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
-      <geom name="indenter_right" type="box" pos="1.2280972451 0 0"
-            size="1.2280972451 0.05 0.3" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_left" type="plane" pos="-1.2280972451 -0.05 0" zaxis="0 -1 0"
+            size="1.2280972451 0.3 0.1" class="paired" rgba="0.5 0.7 0.9 0.6"/>
+      <geom name="indenter_right" type="plane" pos="1.2280972451 -0.05 0" zaxis="0 -1 0"
+            size="1.2280972451 0.3 0.1" class="paired" rgba="0.5 0.7 0.9 0.6"/>
     </body>
     <body name="link_r0" pos="0 -0.108993475812 0" euler="0 0 0.0359974158224">
       <joint name="root_x" type="slide" axis="1 0 0" damping="0.02"/>
@@ -462,96 +462,6 @@
     </body>
   </worldbody>
   <contact>
-    <pair geom1="indenter_left" geom2="link_r0_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r0_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r0_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r1_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r1_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r1_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r2_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r2_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r2_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r3_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r3_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r3_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r4_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r4_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r4_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r5_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r5_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r5_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r6_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r6_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r6_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r7_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r7_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r7_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r8_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r8_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r8_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r9_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r9_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r9_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r10_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r10_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r10_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r11_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r11_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r11_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r12_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r12_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r12_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r13_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r13_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r13_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r14_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r14_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r14_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r15_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r15_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r15_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r16_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r16_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r16_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r17_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r17_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r17_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r18_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r18_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r18_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r19_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r19_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r19_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r20_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r20_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r20_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r21_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r21_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r21_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r22_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r22_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r22_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r23_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r23_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r23_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r24_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r24_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r24_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r25_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r25_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r25_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r26_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r26_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r26_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r27_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r27_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r27_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r28_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r28_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r28_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r29_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r29_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_left" geom2="link_r29_f2" friction="0.2 0.2 0 0 0"/>
     <pair geom1="indenter_left" geom2="link_l0_f0" friction="0.2 0.2 0 0 0"/>
     <pair geom1="indenter_left" geom2="link_l0_f1" friction="0.2 0.2 0 0 0"/>
     <pair geom1="indenter_left" geom2="link_l0_f2" friction="0.2 0.2 0 0 0"/>
@@ -732,96 +642,6 @@
     <pair geom1="indenter_right" geom2="link_r29_f0" friction="0.2 0.2 0 0 0"/>
     <pair geom1="indenter_right" geom2="link_r29_f1" friction="0.2 0.2 0 0 0"/>
     <pair geom1="indenter_right" geom2="link_r29_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l0_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l0_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l0_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l1_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l1_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l1_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l2_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l2_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l2_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l3_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l3_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l3_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l4_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l4_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l4_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l5_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l5_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l5_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l6_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l6_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l6_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l7_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l7_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l7_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l8_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l8_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l8_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l9_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l9_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l9_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l10_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l10_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l10_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l11_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l11_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l11_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l12_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l12_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l12_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l13_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l13_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l13_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l14_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l14_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l14_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l15_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l15_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l15_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l16_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l16_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l16_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l17_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l17_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l17_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l18_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l18_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l18_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l19_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l19_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l19_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l20_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l20_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l20_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l21_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l21_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l21_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l22_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l22_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l22_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l23_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l23_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l23_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l24_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l24_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l24_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l25_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l25_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l25_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l26_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l26_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l26_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l27_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l27_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l27_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l28_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l28_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l28_f2" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l29_f0" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l29_f1" friction="0.2 0.2 0 0 0"/>
-    <pair geom1="indenter_right" geom2="link_l29_f2" friction="0.2 0.2 0 0 0"/>
     <pair geom1="pin_left" geom2="link_r0_f0" friction="0.2 0.2 0 0 0"/>
     <pair geom1="pin_left" geom2="link_r0_f1" friction="0.2 0.2 0 0 0"/>
     <pair geom1="pin_left" geom2="link_r0_f2" friction="0.2 0.2 0 0 0"/>

@@ -114,11 +114,31 @@ def test_no_self_contact_and_per_pair_friction():
     friction: dict[str, list[float]] = {}
     for i in range(model.npair):
         friction.setdefault(names[model.pair_geom1[i]], []).extend(model.pair_friction[i, :2].tolist())
-    assert set(friction) == paired and model.npair == len(paired) * len(facets)
-    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * 2 * len(facets))
+    # the pins meet every facet; each face of the indenter its own side's (an infinite plane would meet both)
+    assert set(friction) == paired and model.npair == 2 * len(facets) + len(facets)
+    assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * len(facets))
     assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(facets))
+    for i in range(model.npair):
+        face = names[model.pair_geom1[i]]
+        if face.startswith("indenter_"):
+            assert names[model.pair_geom2[i]].startswith(f"link_{face[len('indenter_')]}")
     assert model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC
     assert model.opt.noslip_iterations > 0 and np.all(model.opt.gravity == 0)
+
+
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.35)])
+def test_the_indenter_faces_touch_the_tips_and_only_their_own_side(phi, psi):
+    """Each face is a plane facing down onto its side's tip: MuJoCo's own distance from it to the end facet's
+    surface is 0 at ε = 0."""
+    p = params(phi, psi)
+    layout = ModelLayout.of(p)
+    model, data = compiled(p)
+    for side, face in (("r", "indenter_right"), ("l", "indenter_left")):
+        plane = model.geom(face).id
+        assert model.geom_type[plane] == mujoco.mjtGeom.mjGEOM_PLANE
+        assert data.geom_xmat[plane].reshape(3, 3)[:, 2] == pytest.approx([0, -1, 0], abs=1e-12)
+        tip = model.geom(layout.facet_names(side, layout.segments // 2 - 1)[-1]).id
+        assert mujoco.mj_geomDistance(model, data, plane, tip, 1.0, None) == pytest.approx(0.0, abs=1e-9)
 
 
 def test_stress_free_start_nothing_moves():

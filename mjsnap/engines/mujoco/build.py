@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 
 from ...params import RunParams
-from ...scenario import Circle, Primitive, Rod, Slab
+from ...scenario import Circle, Primitive, Rod, Side, Slab
 from ...scenario.obstacles import CROWN_GEOM, DEPTH
 from .layout import ModelLayout
 
@@ -36,15 +36,17 @@ def _collision_bits(params: RunParams) -> tuple[int, int]:
 
     With a cavity, and on the arch, the shell touches itself too (bit 2), frictionless: a long shell curls past
     its own ends on its way into the cavity, and an arch whose ends slide inward brings them together; without
-    this its two ends pass through each other.
+    this its two ends pass through each other.  Without either, everything the shell meets is a ``<pair>``, and
+    the shell takes no bits at all: MuJoCo's broadphase then has no body to sort (4 µs of a 60 µs step at
+    (0.75, 0.15), for pairs it would never find; the run is bit-identical).
     """
     touches_itself = params.scenario.cavity_radius is not None or params.scenario.setup == "arch"
-    return (3, 2) if touches_itself else (1, 0)
+    return (3, 2) if touches_itself else (0, 0)
 
 
 def _midphase(params: RunParams) -> str:
     """MuJoCo's midphase (a BVH over each body's geoms) pays only where a body holds many geoms: the cavity's wall
-    of rods (110 µs a step with it, 181 without, at (0.6, 0.35)).  The pins and the indenter's two slabs are four
+    of rods (110 µs a step with it, 181 without, at (0.6, 0.35)).  The pins and the indenter's two faces are four
     geoms, and there it costs more than it filters: 138 µs a step with it, 132 without, at (0.75, 0.15).  It only
     filters the candidate pairs, so the contacts and the run are the same (tests/test_simulate.py)."""
     return "enable" if params.scenario.cavity_radius is not None else "disable"
@@ -126,10 +128,26 @@ def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) 
 
 def paired(primitive: Primitive) -> bool:
     """Whether the primitive meets the shell through explicit ``<pair>`` elements (the pins and the indenter's
-    slabs: four geoms), which carry the friction rows' own reference (``Numerics.friction_timeconst``).  The
+    faces: four geoms), which carry the friction rows' own reference (``Numerics.friction_timeconst``).  The
     cavity's wall is a couple of hundred rods; a pair for each rod and link would be 10^4 pairs tested every
     step, so the wall keeps MuJoCo's automatic contacts (contype/conaffinity)."""
     return not isinstance(primitive, Rod)
+
+
+def _side_facets(layout: ModelLayout, sides: tuple[str, ...]) -> list[str]:
+    return [f for side in sides for k in range(layout.segments // 2) for f in layout.facet_names(side, k)]
+
+
+def _partners(layout: ModelLayout, primitive: Primitive) -> list[str]:
+    """The shell geoms a paired primitive meets.  The arch's crown pin meets its bead only.  Each face of the
+    indenter is a plane (``_obstacle_geom``) and meets its own side's facets: an infinite plane would meet the
+    other side's too, two contacts where the slab had one.  The pins meet every facet."""
+    touches = getattr(primitive, "touches", None)
+    if touches:
+        return [touches]
+    if isinstance(primitive, Slab):
+        return _side_facets(layout, ("r" if primitive.role.side is Side.RIGHT else "l",))
+    return _side_facets(layout, ("r", "l"))
 
 
 def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float = 0.0) -> str:
@@ -147,10 +165,15 @@ def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float
         return (f'{indent}<geom name="{primitive.name}" class="obstacle" type="capsule" size="{_f(primitive.radius)}"\n'
                 f'{indent}      fromto="{_v(ax, ay, 0, bx, by, 0)}" {contact} {colour}/>\n')
     if isinstance(primitive, Slab):
+        # Its face only, as a plane (normal -y: the solid is above it, drawn as the slab's face).  A box's bounding
+        # sphere is as wide as the slab, so MuJoCo ran the capsule-box test on every facet every step (40 µs of a
+        # 105 µs step at (0.75, 0.15)); a plane's filter drops each facet not within its own radius of the face.
+        # The face is where the box's was, and no tip reaches the slab's ends (``FlatIndenter.reach_for``): runs
+        # agree with the box's to round-off (max |ΔF| 0.06 % of the peak at a folding point, 0 at pinned ones).
         x, y = primitive.centre
         hx, hy = primitive.half_size
-        return (f'{indent}<geom name="{primitive.name}" type="box" pos="{_v(x, y - origin_y, 0)}"\n'
-                f'{indent}      size="{_v(hx, hy, DEPTH)}" {contact} {colour}/>\n')
+        return (f'{indent}<geom name="{primitive.name}" type="plane" pos="{_v(x, y - hy - origin_y, 0)}" '
+                f'zaxis="0 -1 0"\n{indent}      size="{_v(hx, DEPTH, 0.1)}" {contact} {colour}/>\n')
     raise TypeError(f"no MJCF for obstacle primitive {type(primitive).__name__}")
 
 
@@ -169,18 +192,14 @@ def _obstacles(layout: ModelLayout, params: RunParams) -> str:
 
 
 def _pairs(layout: ModelLayout, params: RunParams) -> str:
-    """A ``<pair>`` for every paired primitive and every collision facet, primitive by primitive, the right links
-    then the left."""
+    """A ``<pair>`` for every paired primitive and each shell geom it meets (``_partners``), primitive by
+    primitive, the right links then the left."""
     static = params.friction.static
-    def links(sides: tuple[str, ...]) -> list[str]:
-        return [f for side in sides for k in range(layout.segments // 2) for f in layout.facet_names(side, k)]
-
     rows = []
     for primitive in (p for p in layout.primitives if paired(p)):
         mu = _f(static(primitive.role))
-        touches = getattr(primitive, "touches", None)   # the arch's crown pin meets its bead only
         rows += [f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n'
-                 for link in ([touches] if touches else links(("r", "l")))]
+                 for link in _partners(layout, primitive)]
     return "  <contact>\n" + "".join(rows) + "  </contact>\n" if rows else ""
 
 
