@@ -75,14 +75,18 @@ _STATE_WARNINGS = (mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BA
                    mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 
 
+_STATE_WARNING_IDS = np.array([int(w) for w in _STATE_WARNINGS])
+
+
 def _diverged(data: mujoco.MjData, penetration_limit: float) -> str | None:
     if not (math.isfinite(data.qpos.sum()) and math.isfinite(data.qvel.sum())):   # a NaN or an inf carries to the sum
         return "non-finite state"
     if data.ncon and (deepest := -float(data.contact.dist[:data.ncon].min())) > penetration_limit:
         return f"a contact penetrates {deepest:.3g} R, beyond {penetration_limit:.3g} R (half the strip's thickness)"
-    for warning in _STATE_WARNINGS:
-        if data.warning[warning].number > 0:
-            return f"MuJoCo warning {warning.name}"
+    if data.warning.number[_STATE_WARNING_IDS].any():   # one array read; a struct per warning cost 7 µs a control step
+        for warning in _STATE_WARNINGS:
+            if data.warning[warning].number > 0:
+                return f"MuJoCo warning {warning.name}"
     return None
 
 
@@ -152,7 +156,7 @@ class _Session:
         self.snapshot: ContactSnapshot | None = None
         self.slipping = np.zeros(len(self.m.roles), dtype=bool)
         self.mu_in_force = self.m.index.slot_mu.copy()   # per slot, as the model holds it: static until a slide
-        self.vertices: np.ndarray | None = None
+        self._vertices: np.ndarray | None = None   # the shape at the last control step, made when first asked for
         self.next_record = 0.0
         # the arch's shell off its plate: records in a row without a contact on a moving obstacle (``released``)
         self.unloaded_records = 0
@@ -184,6 +188,8 @@ class _Session:
             return reason
         self.snapshot = measure(self.m.model, self.m.data, self.m.index, speed)
         self.switch_friction(eps, -math.inf)
+        # the settling and the pull-out read the shape after later steps: it is this control step's
+        self._vertices = _vertices(self.m.data, self.m.vertex_bodies)
         return None
 
     def switch_friction(self, eps: float, detect_from: float) -> None:
@@ -195,12 +201,20 @@ class _Session:
         if not np.array_equal(mu, self.mu_in_force):   # a write touches every pair (hundreds): only on a change
             index.set_friction(m.model, mu)
             self.mu_in_force = mu
-        self.vertices = _vertices(data, m.vertex_bodies)
+        self._vertices = None
         if self.on_frame is not None and data.time >= self.next_frame - 1e-12:
             self.next_frame += self.frame_interval
             self.on_frame(Frame(data.time, eps, snapshot.indenter_force, self.vertices, m.start_y - data.mocap_pos[m.mocap][1],
                                 snapshot.active, snapshot.position, snapshot.normal_force, snapshot.tangential_force,
                                 snapshot.normal, snapshot.tangent, self.slipping.copy()))
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """The shell's centreline at the last control step.  The push makes it only where it is read, before the
+        next step (a record, a frame): most of its control steps only switch friction, and the shape cost 8 µs."""
+        if self._vertices is None:
+            self._vertices = _vertices(self.m.data, self.m.vertex_bodies)
+        return self._vertices
 
     def record(self, eps: float) -> None:
         """A sample of the curve at ``eps``, from the last control step."""
@@ -244,13 +258,14 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
     total_steps = int(math.ceil(load.time_to(load.eps_max) / num.timestep))
     status, message = RunStatus.COMPLETED, f"reached eps_max = {load.eps_max:g}"
     # Hot path: the indenter's travel is computed once per step (the next step's is this step's target:
-    # MuJoCo advances time by the same addition), and the mocap row is a view written in place.
+    # MuJoCo advances time by the same addition), and the mocap row is a view written in place.  Between control
+    # steps an inner loop only moves the indenter and steps, until the next control step or a record falls due.
     dt, eps_max, interval = num.timestep, load.eps_max, num.control_interval
-    mocap = data.mocap_pos[m.mocap]
-    travel = load.travel(data.time)
+    mocap, start_y, travel_at, step_once = data.mocap_pos[m.mocap], m.start_y, load.travel, mujoco.mj_step
+    travel = travel_at(data.time)
     account = session.energy
+    step = session.step
     while True:
-        step = session.step
         eps = min(travel, eps_max)
         due = eps >= session.next_record - 1e-12 or step >= total_steps
         if step % interval == 0 or due:
@@ -268,13 +283,20 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
                                             f"{RELEASE_RECORDS} records, and nothing pushes on the shell")
         if step >= total_steps:
             break
-        travel = load.travel(data.time + dt)
-        if account is None:
-            mocap[1] = m.start_y - travel
-            mujoco.mj_step(model, data)
-        else:
-            account.step_to(model, data, m.mocap, m.start_y - travel)
-        session.step += 1
+        last = min(step - step % interval + interval, total_steps)
+        # the travel at which the next record falls due (never, past eps_max: then only the last step's)
+        due_at = session.next_record - 1e-12 if eps_max >= session.next_record - 1e-12 else math.inf
+        while True:
+            travel = travel_at(data.time + dt)
+            if account is None:
+                mocap[1] = start_y - travel
+                step_once(model, data)
+            else:
+                account.step_to(model, data, m.mocap, start_y - travel)
+            step += 1
+            session.step = step
+            if step >= last or travel >= due_at:
+                break
     if params.scenario.until != "eps_max":
         at_plate = abs(eps_max - params.scenario.plate_eps) < 1e-9
         where = "one strip thickness above the plate" if at_plate else "the eps_max asked for, above the plate"

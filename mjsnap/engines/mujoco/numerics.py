@@ -58,8 +58,8 @@ class Numerics:
 
     ``control_interval`` is how many steps pass between control steps (the contacts measured, each contact's
     friction switched between static and kinetic, the load cell sampled); a record always gets a control step
-    of its own.  At 20 (it was 10) a run costs 0.95 of what it did (1.10 times a bare mj_step loop,
-    benchmarks/bench_loop.py), and what a user is given moves by less than its tolerance: the slip onsets not at
+    of its own.  At 20 (it was 10) a run costs 0.93 of what it did (1.12 times a bare mj_step loop,
+    benchmarks/bench_loop.py, with the indenter's faces as planes), and what a user is given moves by less than its tolerance: the slip onsets not at
     all, the pinned force by ≤ 0.09 %, the post-slip deviations by ≤ 0.1 points (tests/test_convergence.py; 5,
     10, 20, 40 measured there and in benchmarks/convergence.py).
     """
