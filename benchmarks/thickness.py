@@ -34,25 +34,31 @@ def pinned() -> None:
     print("pinned (mu 5), eps in [0.05, 0.3]: max / median |F/F_theory - 1| (target 0.7 %)")
     held = Friction(5.0, 5.0, None)
     for phi, psi in ((0.75, 0.15), (0.6, 0.15)):
-        for segments in (60, 120):
+        for segments in (48, 96):   # the shipped N and 2N
             result = mjsnap.run(phi=phi, psi=psi, mu_i=5.0, mu_e=5.0, eps_max=0.3, segments=segments)
             thin, thick = deviation(result, ContactOffsets(), held), deviation(result, THICK, held)
             print(f"  ({psi:g}, {phi:g}) N {segments:3d}: thin theory {thin[0]:.2f} / {thin[1]:.2f} %, "
                   f"thick {thick[0]:.2f} / {thick[1]:.2f} %", flush=True)
         strip = mjsnap.run(phi=phi, psi=psi, mu_i=5.0, mu_e=5.0, eps_max=0.3, material=mjsnap.Material(thickness=5e-5))
         offsets = ContactOffsets(strip.params.material.half_thickness, 0.005)
-        print(f"  ({psi:g}, {phi:g}) thin strip, N 60, against its theory: {deviation(strip, offsets, held)[0]:.2f} % "
+        print(f"  ({psi:g}, {phi:g}) thin strip, N 48, against its theory: {deviation(strip, offsets, held)[0]:.2f} % "
               "(the chain's discretisation)", flush=True)
 
 
 def onsets() -> None:
-    print("the tip's slip onset, mu_i 0.2, corners held, the paper's strip (target: within 0.005)")
+    print("the tip's slip onset, mu_i 0.2, corners held, the paper's strip: where the tips reach their cone "
+          "(|F_t| >= 0.999 mu F_n; target within 0.003 of the thick theory) and the slip event (the tip sliding at 5 % "
+          "of the indenter's speed for two records; target within 0.01 after)")
     for phi, psi in ((0.78, 0.20), (0.80, 0.15)):
-        simulated = mjsnap.run(phi=phi, psi=psi, mu_i=0.2, mu_e=5.0).events[0].eps
+        result = mjsnap.run(phi=phi, psi=psi, mu_i=0.2, mu_e=5.0)
+        curve, names = result.curve, [role.name for role in result.curve.roles]
+        on_cone = (np.abs(curve.ratio[:, [names.index("tip-left"), names.index("tip-right")]]) >= 0.999).all(axis=1)
+        reached = float(curve.eps[np.argmax(on_cone & (curve.eps > 0.02))])
+        simulated = result.events[0].eps
         theory = [follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(0.2, 5.0, 0.8), 0.3, offsets=o).events[0].eps
                   for o in (ContactOffsets(), THICK)]
-        print(f"  ({psi:g}, {phi:g}): simulation {simulated:.4f}, thick theory {theory[1]:.4f} "
-              f"({simulated - theory[1]:+.4f}), thin theory {theory[0]:.4f}", flush=True)
+        print(f"  ({psi:g}, {phi:g}): on the cone at {reached:.4f} ({reached - theory[1]:+.4f}), slip event {simulated:.4f} "
+              f"({simulated - theory[1]:+.4f}); thick theory {theory[1]:.4f}, thin theory {theory[0]:.4f}", flush=True)
 
 
 def post_slip() -> None:

@@ -30,7 +30,8 @@ class RunParams:
     engine: str = "mujoco"
 
     def __post_init__(self) -> None:
-        corner_centred_partition(self.opening.phi, self.opening.psi, self.numerics.segments // 2)  # raises if N is too few
+        corner_centred_partition(self.opening.phi, self.opening.psi, self.numerics.segments // 2,   # raises if N is
+                                 self.numerics.corner_link_ratio)                               # too few
         self._check_length()
         self._check_engine()
 
@@ -124,4 +125,5 @@ class RunParams:
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
                             corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max")),
-                   Numerics(**record["numerics"]), record.get("engine", "mujoco"))
+                   # a record from before the corner link was shortened had equal links
+                   Numerics(**{"corner_link_ratio": 1.0, **record["numerics"]}), record.get("engine", "mujoco"))

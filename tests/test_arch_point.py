@@ -72,8 +72,8 @@ def test_the_crown_pin_meets_the_crown_bead_only():
 @pytest.mark.parametrize("segments, within", [(60, 0.02), (120, 0.01)])
 def test_the_thin_arch_against_the_single_point_path(segments, within):
     """(0.6, μ 5: pinned), thin strip, over ε ∈ [0.02, 0.1]: the run's own theory is the single-point arch's path;
-    the simulated force is within 2 % of it at the default N = 60 (measured −0.7 … −1.4 %) and within 1 % at 2N
-    (measured +0.3 … −0.7 %): the concentrated crown load converges with the links."""
+    the simulated force is within 2 % of it at N = 60 (measured −0.6 … −1.6 %) and within 1 % at 2N
+    (measured +0.1 … −0.7 %; the default N = 48 is −1.0 … −2.4 %): the concentrated crown load converges with the links."""
     import mjsnap
 
     result = mjsnap.run(scenario="arch", phi=0.6, mu_i=5.0, eps_max=0.1, segments=segments,

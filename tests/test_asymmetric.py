@@ -136,11 +136,13 @@ def misaligned():
 def test_only_the_nearer_corner_touches_at_the_start_and_without_penetrating(misaligned):
     result, mirror = misaligned
     slots = {role.name: i for i, role in enumerate(result.params.scenario.roles)}
-    first = result.curve.active[0]
-    assert first[slots["edge-right"]] and not first[slots["edge-left"]]
-    assert mirror.curve.active[0][slots["edge-left"]] and not mirror.curve.active[0][slots["edge-right"]]
-    # placed exactly: the first sample's contact force on the touching corner is from the loading, not from overlap
-    assert result.curve.normal_force[0][slots["edge-right"]] < 0.05 * np.max(result.curve.force)
+    # At ε = 0 the nearer pin is at distance 0 from the shell (to 1e-12 R: whether MuJoCo counts it in the first
+    # record is round-off), so it touches from the first step of the loading; the far one stays clear.
+    early = slice(0, 10)
+    assert result.curve.active[1][slots["edge-right"]] and not result.curve.active[early, slots["edge-left"]].any()
+    assert mirror.curve.active[1][slots["edge-left"]] and not mirror.curve.active[early, slots["edge-right"]].any()
+    # placed exactly: the early contact force on the touching corner is from the loading, not from overlap
+    assert result.curve.normal_force[1][slots["edge-right"]] < 0.05 * np.max(result.curve.force)
     assert "sides" in result.to_dict() and result.to_dict()["params"]["obstacles"][1]["offset"] == 0.03
 
 

@@ -87,3 +87,21 @@ def test_the_control_interval_is_converged_past_the_first_slip(phi, psi, mu):
     (events, top, middle), (events_half, top_half, middle_half) = figures
     assert events == events_half
     assert abs(top - top_half) < 0.003 and abs(middle - middle_half) < 0.001
+
+
+def test_the_shorter_corner_link_brings_the_pinned_force_to_its_path():
+    """The corner's force is a kink in the bending moment at a link's middle; the hinges' trapezoid rule errs there
+    by (b − a)(h_c²/8 − h²/12) (Numerics).  Pinned, the paper's strip, (0.75, 0.15), at the shipped N: against the
+    run's own quasi-static path over ε ∈ [0.05, 0.3], equal links are 0.9 % stiff (measured), the shipped corner link
+    within 0.5 % (measured 0.37 %), and shortening it lowers F (the sign the kink term gives)."""
+    from mjsnap.theory.quasistatic import follow_quasistatic
+    from mjsnap.theory.quasistatic.system import ContactOffsets
+
+    run = simulate(RunParams.of(POINT, friction=Friction(5.0, 5.0)))
+    path = follow_quasistatic(POINT, Friction(5.0, 5.0), 0.32, points=161,
+                              offsets=ContactOffsets.of(run.params.material, run.params.scenario.corner_radius))
+    reference = np.interp(EPS, path.eps, path.force)
+    shipped = np.interp(EPS, run.curve.eps, run.curve.force) / reference - 1
+    equal = force(dataclasses.replace(Numerics(), corner_link_ratio=1.0)) / reference - 1
+    assert np.abs(shipped).max() < 0.005 < np.abs(equal).max()
+    assert np.all(equal > shipped)

@@ -162,6 +162,7 @@ def test_stress_free_start_nothing_moves():
     (dict(impratio=0.5), "impratio"), (dict(noslip_iterations=-1), "noslip_iterations"),
     (dict(noslip_iterations=2.5), "noslip_iterations"), (dict(facets=2), "facets"), (dict(facets=0), "facets"),
     (dict(timestep=0.01, friction_timeconst=0.004), "timestep"),     # the step is at fault, not the friction's
+    (dict(corner_link_ratio=0.1), "corner_link_ratio"), (dict(corner_link_ratio=float("nan")), "corner_link_ratio"),
 ])
 def test_bad_numerics_name_the_parameter(kwargs, parameter):
     with pytest.raises(InputError, match=parameter):
@@ -211,3 +212,21 @@ def test_the_collision_facets_lie_on_the_natural_arc_and_the_links_keep_their_ma
             body = model.body(f"link_{side}{k}")
             assert body.mass[0] == pytest.approx(chord, rel=1e-12)
             assert body.ipos[:2] == pytest.approx([0.5 * chord, 0.0], abs=1e-12)
+
+
+def test_the_corner_link_is_its_ratio_of_its_neighbours_and_an_old_record_had_equal_links():
+    """The shipped partition: the corner's link (Ψ at its middle) is ``corner_link_ratio`` of its neighbours' arc, the
+    arcs add up to Φ; a record written before the ratio existed reads back with equal links (ratio 1)."""
+    p = params(0.75, 0.15)
+    layout = ModelLayout.of(p)
+    angles = np.array(layout.link_angles)
+    k = layout.corner_link
+    assert angles.sum() == pytest.approx(p.opening.phi, abs=1e-12)
+    assert angles[:k].sum() + 0.5 * angles[k] == pytest.approx(p.opening.psi, abs=1e-12)
+    assert angles[k] / np.sqrt(angles[k - 1] * angles[k + 1]) == pytest.approx(p.numerics.corner_link_ratio, rel=0.05)
+    record = p.to_dict()
+    del record["numerics"]["corner_link_ratio"]
+    old = RunParams.from_dict(record)
+    assert old.numerics.corner_link_ratio == 1.0
+    equal = np.array(ModelLayout.of(old).link_angles)
+    assert equal[k] == pytest.approx(p.opening.phi / (p.numerics.segments // 2), rel=1e-12)

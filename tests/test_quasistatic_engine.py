@@ -86,9 +86,13 @@ def test_the_api_sweeps_on_it(tmp_path):
 
 
 def test_its_estimate_is_its_own():
-    """A sweep's estimate before it starts: the engine's points cost a fraction of a simulated point's."""
+    """A sweep's estimate before it starts: the engine's points take no steps, so a slower loading (twice the
+    simulated steps) leaves their estimate alone, and they cost less than a simulated point."""
     from mjsnap.batch.sweep import estimated_run_seconds
 
     simulated = run_params(phi=0.75, psi=0.15)
-    engine = dataclasses.replace(simulated, engine="quasistatic")
-    assert estimated_run_seconds([engine] * 100, 1) < 0.2 * estimated_run_seconds([simulated] * 100, 1)   # no steps
+    slower = run_params(phi=0.75, psi=0.15, speed=0.0075)
+    engine, engine_slower = (dataclasses.replace(p, engine="quasistatic") for p in (simulated, slower))
+    assert estimated_run_seconds([engine_slower] * 100, 1) == estimated_run_seconds([engine] * 100, 1)
+    assert estimated_run_seconds([slower] * 100, 1) > 1.5 * estimated_run_seconds([simulated] * 100, 1)
+    assert estimated_run_seconds([engine] * 100, 1) < 0.5 * estimated_run_seconds([simulated] * 100, 1)

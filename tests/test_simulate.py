@@ -116,11 +116,14 @@ def test_a_diverging_run_is_a_status_with_a_message_and_no_mode(capfd):
     """No armature at the largest allowed time step: the chain's explicit springs blow up."""
     from mjsnap.engines.mujoco.numerics import Numerics
 
-    run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(timestep=5e-3, armature=0.0)))
+    # the short links of N = 60 (N = 48's do not diverge here)
+    run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=60, timestep=5e-3,
+                                                                                     armature=0.0)))
     assert run.status is RunStatus.DIVERGED and "diverged" in run.message
-    # MuJoCo's own "WARNING: Nan ..." is in the message, and not on the process's output
+    # MuJoCo's own warnings are in the message (the bad acceleration that ended the run, and what MuJoCo said
+    # first: "Nan, Inf or huge value", or the arena the flailing shell's contacts filled), not on the output
     printed = capfd.readouterr()
-    assert "MuJoCo: Nan, Inf or huge value" in run.message
+    assert "mjWARN_BADQACC" in run.message and "; MuJoCo: " in run.message
     assert "WARNING" not in printed.out + printed.err
     assert np.all(np.isfinite(run.curve.force))  # what was recorded before the failure is clean
     assert run.classification.mode is None
@@ -133,10 +136,15 @@ def test_constraints_dropped_for_want_of_memory_fail_the_run(monkeypatch):
     import json
 
     import mjsnap.engines.mujoco.build as build
+    from mjsnap.engines.mujoco.numerics import Numerics
 
     monkeypatch.setattr(build, "_memory", lambda params: "60K")
-    dropped = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35)))
+    # at N = 60 the rows overflow the arena (MuJoCo drops them and warns); the smaller N = 48 model overflows the
+    # solver's stack on the very first pass, which is a diverged result too, never an exception
+    dropped = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(segments=60)))
     assert dropped.status is RunStatus.DIVERGED and "mjWARN_CNSTRFULL" in dropped.message
+    first_pass = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(segments=48)))
+    assert first_pass.status is RunStatus.DIVERGED and "MuJoCo stopped" in first_pass.message
     assert not dropped.success and dropped.classification.mode is None
     json.dumps(dropped.to_dict())                               # the record of a run with no sample is still valid
     monkeypatch.undo()

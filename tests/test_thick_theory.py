@@ -48,15 +48,21 @@ def test_the_pinned_strip_is_the_thick_theory(phi, psi):
 
 @pytest.mark.parametrize("phi, psi", [(0.78, 0.20), (0.80, 0.15)])
 def test_slip_onsets_at_the_papers_thickness(phi, psi):
-    """μ_i 0.2, corners held, the paper's strip: the tip reaches its cone (and slips dynamically: the path's snap)
-    where the simulation's tip slips, within 0.005 in ε (measured 0.004 and 0.005, the detector lagging a few
-    records); the thin theory's onset is 0.02-0.04 early."""
+    """μ_i 0.2, corners held, the paper's strip: the simulated tips reach their friction cone (|F_t| ≥ 0.999 μ F_n)
+    where the thick theory's tip does, within 0.003 in ε (measured 0.002 and 0.001 early); the slip event follows
+    once the tip slides at 5 % of the indenter's speed for two records (measured 0.004 and 0.007 later, the same at
+    2N); the thin theory's onset is 0.02-0.04 early."""
     result = mjsnap.run(phi=phi, psi=psi, mu_i=0.2, mu_e=5.0)
     simulated = result.events[0]
     assert simulated.slip.value == "tip-inward"
     theory = result.to_dict()["theory"]["quasistatic"]
     onset = theory["events"][0]["eps"]
-    assert 0.0 <= simulated.eps - onset < 0.005
+    curve = result.curve
+    names = [role.name for role in curve.roles]
+    tips = [names.index("tip-left"), names.index("tip-right")]
+    on_cone = (np.abs(curve.ratio[:, tips]) >= 0.999).all(axis=1) & (curve.eps > 0.02)
+    assert abs(curve.eps[np.argmax(on_cone)] - onset) < 0.003
+    assert 0.0 <= simulated.eps - onset < 0.01
     thin = follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(0.2, 5.0, 0.8), 0.3)
     assert simulated.eps - thin.events[0].eps > 0.02
 

@@ -130,9 +130,10 @@ def check_engine(engine: str, *, asymmetry: list[str], mcap) -> None:
 
 #: Wall time of one simulated step with its share of the control loop, and the fixed cost of a run (model,
 #: theory, database), on one worker of the project's 2-core VM: an estimate, shown before a sweep starts.  From
-#: ``mjsnap paper`` (858 points, 2 workers, 17 min 29 s on 2026-12-15): ``simulate()`` 2.09 s a run of 12,500
-#: steps, and 0.36 s of a core for the rest of each point.
-SECONDS_PER_STEP, SECONDS_PER_RUN = 1.7e-4, 0.36
+#: ``mjsnap paper`` (858 points of 12,500 steps at N = 48, 2 workers, 5 min 21 s on 2026-12-18: 0.75 s of a core a
+#: point), of which about 0.2 s is the rest of each point (the theory 0.08 s, the model, the classification, the
+#: database).  A step's cost is about proportional to the links (N^1.13 measured, benchmarks/bench_scale.py).
+SECONDS_PER_LINK_STEP, SECONDS_PER_RUN = 0.55 / (12500 * 48), 0.2
 
 
 #: A point of the quasi-static engine (its path, the theory beside it, the database), on one worker: 48 points of
@@ -167,8 +168,8 @@ def estimated_run_seconds(runs: list[RunParams], jobs: int) -> float:
     """Roughly how long these runs take on ``jobs`` workers (a sweep's points, a study's)."""
     workers = max(1, min(jobs, len(runs) or 1))
     simulated = [p for p in runs if p.engine == "mujoco"]
-    steps = sum(_simulated_time(p) / p.numerics.timestep for p in simulated)
-    seconds = steps * SECONDS_PER_STEP + len(simulated) * SECONDS_PER_RUN
+    link_steps = sum(_simulated_time(p) / p.numerics.timestep * p.numerics.segments for p in simulated)
+    seconds = link_steps * SECONDS_PER_LINK_STEP + len(simulated) * SECONDS_PER_RUN
     seconds += (len(runs) - len(simulated)) * SECONDS_PER_QUASISTATIC_POINT
     return seconds / workers + WORKER_START_SECONDS
 

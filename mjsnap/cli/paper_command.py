@@ -41,7 +41,7 @@ def add_commands(commands) -> None:
         "paper", help="reproduce the paper's Figs. 2, 3a and 4 with simulations, and a report",
         description=("Run the simulations behind the paper's figures (resumable: DIR/paper.db), draw Fig. 2, "
                      "Fig. 3a and Fig. 4a-e with simulation points, and write report.md. The default grid takes "
-                     "about 8 min on 2 cores; --quick a coarse one in about 2 min."))
+                     "about 6 min on 2 cores; --quick a coarse one in about 2 min."))
     paper.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     paper.add_argument("--quick", action="store_true", help="coarse grids (CI runs this)")
     paper.add_argument("--engine", choices=("mujoco", "quasistatic"), default="mujoco",

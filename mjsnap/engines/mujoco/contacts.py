@@ -118,14 +118,14 @@ class _ContactReading(NamedTuple):
     s: float           # signed arclength of the contact point
 
 
-def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: int,
-          indenter_speed: float) -> _ContactReading | None:
-    """One MuJoCo contact, in the shell's terms; None if it is not a shell-obstacle contact.
+def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: int, geoms: list[int],
+          frame: list[float], pos: list[float], indenter_speed: float) -> _ContactReading | None:
+    """MuJoCo's contact ``i`` (its geoms, frame and point, read for every contact at once), in the shell's terms;
+    None if it is not a shell-obstacle contact.
 
     Plain float arithmetic: this runs for every contact at every control step.
     """
-    contact = data.contact[i]
-    g1, g2 = int(contact.geom1), int(contact.geom2)
+    g1, g2 = geoms
     if g1 in index.obstacle_slot:
         slot, shell_geom, sign = index.obstacle_slot[g1], g2, 1.0
     elif g2 in index.obstacle_slot:
@@ -139,7 +139,6 @@ def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: in
     mujoco.mj_contactForce(model, data, i, _FORCE)
     # Python floats (tolist) from here: the same IEEE arithmetic as numpy's scalars, at a fraction of the cost
     f0, f1, f2 = _FORCE[:3].tolist()
-    frame = contact.frame.tolist()
     # force on geom2 in world = frame.T @ f; the shell gets ``sign`` times it
     fx = sign * (frame[0] * f0 + frame[3] * f1 + frame[6] * f2)
     fy = sign * (frame[1] * f0 + frame[4] * f1 + frame[7] * f2)
@@ -152,7 +151,7 @@ def _read(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, i: in
     tx, ty = -ny, nx
     if (tx * ax + ty * ay if index.toward_tip[slot] else tx * side_sign) < 0:
         tx, ty = -tx, -ty
-    px, py, _ = contact.pos.tolist()
+    px, py, _ = pos
     ox, oy, _ = data.xpos[body].tolist()
     lx, ly = px - ox, py - oy
     along = min(max((lx * ax + ly * ay) / chord, 0.0), 1.0)
@@ -178,8 +177,12 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, ind
     # per slot: Σ fn, Σ ft, Σ fn vt, Σ fn x, Σ fn y, Σ fn s, Σ fn nx, Σ fn ny, Σ fn tx, Σ fn ty
     sums = [[0.0] * 10 for _ in range(k)]
     indenter_force = 0.0
-    for i in range(data.ncon):
-        c = _read(model, data, index, i, indenter_speed)
+    ncon = data.ncon
+    contacts = data.contact   # every contact's geoms, frame and point in three reads, not a struct per contact
+    geoms, frames, points = (contacts.geom[:ncon].tolist(), contacts.frame[:ncon].tolist(),
+                             contacts.pos[:ncon].tolist()) if ncon else ([], [], [])
+    for i in range(ncon):
+        c = _read(model, data, index, i, geoms[i], frames[i], points[i], indenter_speed)
         if c is None:
             continue
         row, fn = sums[c.slot], c.fn

@@ -39,7 +39,7 @@ class ModelLayout:
         # the arch's crown pin sits on the middle vertex, each of its halves meeting one side's link (PointIndenter):
         # equal links; the hole's corners sit at a link's middle
         angles = ((op.phi / (n // 2),) * (n // 2) if params.scenario.setup == "arch"
-                  else corner_centred_partition(op.phi, op.psi, n // 2))
+                  else corner_centred_partition(op.phi, op.psi, n // 2, params.numerics.corner_link_ratio))
         shell = cls(segments=n, link_angles=angles, corner_link=int(np.searchsorted(np.cumsum(angles), op.psi)),
                     capsule_radius=params.material.half_thickness, tip_height=op.tip_height,
                     tip_x=math.sin(op.phi), psi=op.psi, facets=params.numerics.facets)

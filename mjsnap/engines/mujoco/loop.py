@@ -165,7 +165,6 @@ class _Session:
         self.step = 0
         # only a run until the snap reports its energy: the default push does not pay for the account
         self.energy = EnergyAccount(self.m.model, self.m.mocap) if params.scenario.until != "eps_max" else None
-        mujoco.mj_forward(self.m.model, self.m.data)
 
     def control(self, eps: float, speed: float, due: bool) -> str | None:
         """A control step of the push: contacts, friction and frame, and the load cell's sample at ``eps``;
@@ -308,6 +307,7 @@ def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> E
     started = time.perf_counter()
     session = _Session(params, progress, on_frame, frame_interval)
     try:
+        mujoco.mj_forward(session.m.model, session.m.data)   # inside: MuJoCo can give up on the first pass too
         status, message = _push(session)
         if params.scenario.until == "eps_max":
             return session.finish(status, message, started)

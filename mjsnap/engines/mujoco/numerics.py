@@ -58,13 +58,26 @@ class Numerics:
 
     ``control_interval`` is how many steps pass between control steps (the contacts measured, each contact's
     friction switched between static and kinetic, the load cell sampled); a record always gets a control step
-    of its own.  At 20 (it was 10) a run costs 0.93 of what it did (1.12 times a bare mj_step loop,
-    benchmarks/bench_loop.py, with the indenter's faces as planes), and what a user is given moves by less than its tolerance: the slip onsets not at
-    all, the pinned force by ≤ 0.09 %, the post-slip deviations by ≤ 0.1 points (tests/test_convergence.py; 5,
-    10, 20, 40 measured there and in benchmarks/convergence.py).
+    of its own.  At 20 (it was 10) a run costs 0.93 of what it did (1.12 times a bare mj_step loop at N = 60,
+    1.17-1.19 at N = 48, whose steps are cheaper; benchmarks/bench_loop.py), and what a user is given moves by less
+    than its tolerance: the slip onsets not at all, the pinned force by ≤ 0.13 %, the post-slip deviations by ≤ 0.1
+    points (tests/test_convergence.py; 5, 10, 20, 40 measured there and in benchmarks/convergence.py).  At 40 the
+    load cell has one or two samples a record: halving dt then moves F by 0.46 % (0.13 % at 20), and the post-slip
+    deviation at kinetic 0.8 doubles (0.23 → 0.53 %), so 20 stays.
+
+    ``segments`` and ``corner_link_ratio`` are the chain's resolution (issue 27, part 2).  The chain's error is
+    O(h²), h the links' arc, and most of it comes from the corner: its force is a kink in the bending moment, and
+    the hinges sample the compliance ∫ M m / B ds at the vertices (a trapezoid rule).  A kink at a link's middle
+    (where the pin sits) costs (b − a)(h_c²/8 − h²/12) of it, with a, b the integrand's slopes either side and
+    h_c the corner link's arc: zero at h_c = 0.82 h for equal neighbours (with equal links, N = 40 is 1.7 % stiff
+    at (0.75, 0.15), ε = 0.05; with h_c = 0.82 h, 0.5 %).  A second O(h²) term grows with ε; with both, a corner
+    link of 0.9 its neighbours' arc puts N = 48 within 0.37 % of the run's own quasi-static path at (0.75, 0.15),
+    (0.6, 0.15) and (0.7, 0.25), pinned, over ε in [0.05, 0.3], where equal links at N = 60 were within 0.77 %
+    (benchmarks/partition.py), at 0.68 of a run's cost.  Doubling N moves F by ≤ 0.32 % and no onset by more
+    than 0.002 (benchmarks/convergence.py).
     """
 
-    segments: int = 60
+    segments: int = 48
     timestep: float = 2e-3
     armature: float = 1e-4
     damping: float = 0.02
@@ -75,6 +88,7 @@ class Numerics:
     noslip_iterations: int = 10
     facets: int = 3
     control_interval: int = CONTROL_INTERVAL
+    corner_link_ratio: float = 0.9
 
     def __post_init__(self) -> None:
         for name in ("segments", "noslip_iterations", "facets", "control_interval"):   # numpy integers; not a bool
@@ -104,5 +118,8 @@ class Numerics:
             raise InputError("facets", self.facets, "an odd integer from 1 to 15")
         if not (isinstance(self.noslip_iterations, int) and 0 <= self.noslip_iterations <= 1000):
             raise InputError("noslip_iterations", self.noslip_iterations, "an integer from 0 to 1000")
+        if not (math.isfinite(self.corner_link_ratio) and 0.25 <= self.corner_link_ratio <= 2.0):
+            raise InputError("corner_link_ratio", self.corner_link_ratio, "0.25 <= corner_link_ratio <= 2 (the corner "
+                             "link's arc over its neighbours')")
         if not (isinstance(self.control_interval, int) and 1 <= self.control_interval <= 1000):
             raise InputError("control_interval", self.control_interval, "an integer from 1 to 1000 (steps)")
