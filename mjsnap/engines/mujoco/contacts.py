@@ -199,31 +199,22 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, ind
         if index.moving[c.slot]:
             indenter_force -= c.fy
     nan = math.nan
-    active, position, arclength, velocity, normal, tangent = [], [], [], [], [], []
-    for fn, _, fvt, fx, fy, fs, fnx, fny, ftx, fty in sums:
-        touching = fn > 0
-        active.append(touching)
-        if touching:   # force-weighted means; the directions made unit
-            position.append((fx / fn, fy / fn))
-            arclength.append(fs / fn)
-            velocity.append(fvt / fn)
-            normal.append(_unit(fnx, fny))
-            tangent.append(_unit(ftx, fty))
-        else:          # geometry is NaN where a role does not touch, its velocity 0
-            position.append((nan, nan))
-            arclength.append(nan)
-            velocity.append(0.0)
-            normal.append((nan, nan))
-            tangent.append((nan, nan))
+    rows = []   # per slot: fn, ft, vt, x, y, s, nx, ny, tx, ty, made one array (one conversion, not eight)
+    for fn, ft, fvt, fx, fy, fs, fnx, fny, ftx, fty in sums:
+        if fn > 0:   # force-weighted means; the directions made unit
+            rows.append((fn, ft, fvt / fn, fx / fn, fy / fn, fs / fn, *_unit(fnx, fny), *_unit(ftx, fty)))
+        else:        # geometry is NaN where a role does not touch, its velocity 0
+            rows.append((fn, ft, 0.0, nan, nan, nan, nan, nan, nan, nan))
+    table = np.array(rows)
     return ContactSnapshot(
-        active=np.array(active),
-        position=np.array(position),
-        arclength=np.array(arclength),
-        normal_force=np.array([row[0] for row in sums]),
-        tangential_force=np.array([row[1] for row in sums]),
-        tangential_velocity=np.array(velocity),
-        normal=np.array(normal),
-        tangent=np.array(tangent),
+        active=table[:, 0] > 0,
+        position=table[:, 3:5],
+        arclength=table[:, 5],
+        normal_force=table[:, 0],
+        tangential_force=table[:, 1],
+        tangential_velocity=table[:, 2],
+        normal=table[:, 6:8],
+        tangent=table[:, 8:10],
         indenter_force=indenter_force,
     )
 
