@@ -3,8 +3,9 @@
     python benchmarks/quasistatic_engine.py [--repeats 3]
 
 Prints the wall time of the paper's Fig. 3a grid (22 x 16 over its (Φ̃, Ψ̃) range, μ 0.2) on the quasi-static
-engine with 2 workers (median of the repeats), the same for a 4 x 3 sub-grid on both engines (the speed-up per
-point), and how often the two engines' modes agree on that sub-grid (the paper's strip, and thin).
+engine with 2 workers (median of the repeats); a 25 x 25 map of that range, and the 100 x 100 map's time from it
+(16 times its points; target 15 min); the same for a 4 x 3 sub-grid on both engines (the speed-up per point), and
+how often the two engines' modes agree on that sub-grid (the paper's strip, and thin).
 """
 
 from __future__ import annotations
@@ -37,6 +38,11 @@ def main() -> None:
         walls = [timed_sweep(Path(tmp), f"fig3a{k}", engine="quasistatic", **fig3a)[0] for k in range(repeats)]
         print(f"Fig. 3a grid (352 points) on the quasi-static engine, 2 workers: median {statistics.median(walls):.1f} s "
               f"of {repeats} ({', '.join(f'{w:.1f}' for w in walls)})", flush=True)
+        # the 100 x 100 map's target (15 min on 2 cores) from a 25 x 25 map of the same range: 16 times its points
+        square = {"phi": f"{PAPER_PHI_RANGE[0]}:{PAPER_PHI_RANGE[1]}:25", "psi": f"{PAPER_PSI_RANGE[0]}:{PAPER_PSI_RANGE[1]}:25"}
+        wall, points = timed_sweep(Path(tmp), "square", engine="quasistatic", **square)
+        print(f"25 x 25 map ({len(points)} points) on the quasi-static engine, 2 workers: {wall:.1f} s; a 100 x 100 map, "
+              f"16 times its points: about {16 * wall / 60:.1f} min (target 15 min)", flush=True)
         sub = {"phi": "0.6:0.9:4", "psi": "0.1:0.35:3"}
         for label, material in (("paper's strip", None), ("thin", mjsnap.Material(thickness=5e-5))):
             engine_wall, engine = timed_sweep(Path(tmp), f"q{label[0]}", engine="quasistatic", material=material, **sub)

@@ -18,6 +18,7 @@ from .analysis.theory import TheoryAtPoint
 from .engines.recording import EngineRun, Frame
 from .params import RunParams
 from .scenario import Scene
+from .theory.quasistatic import QuasiStaticPath
 from .theory.quasistatic.system import ContactOffsets
 
 #: The theory of a run until the snap goes to this indentation: the paper's (Fig. 2 ends at 0.3).
@@ -41,8 +42,9 @@ class Sink(Protocol):
     def finish(self, result: RunResult) -> None: ...
 
 
-def theory_at(params: RunParams) -> TheoryAtPoint:
-    """The theory beside a run: it depends on the parameters only, never on the engine's run."""
+def theory_at(params: RunParams, quasistatic: QuasiStaticPath | None = None) -> TheoryAtPoint:
+    """The theory beside a run: it depends on the parameters only, never on the engine's run.  ``quasistatic``: the
+    run's quasi-static path where it was already followed (the quasi-static engine's, at the records' spacing)."""
     # The symmetric theories hold up to the first slip, which is on the weaker side; past it, the quasi-static
     # path: the half shell's on a symmetric set-up, the whole shell's with per-side friction or an offset.
     # A run until the snap goes far past where the corners-only theories mean anything (the cavity): its theory
@@ -56,7 +58,7 @@ def theory_at(params: RunParams) -> TheoryAtPoint:
         whole = None if scenario.symmetric else params.friction
         return TheoryAtPoint.of(params.opening, params.friction.weakest, params.loading.eps_max,
                                 sliding=scenario.symmetric, whole=whole, offset=scenario.offset,
-                                arch=scenario.setup == "arch", offsets=offsets)
+                                arch=scenario.setup == "arch", offsets=offsets, quasistatic=quasistatic)
     # ... and a run until extract has the pull-out's path beside its extraction
     pulled = scenario.symmetric and scenario.until == "extract"
     return TheoryAtPoint.of(params.opening, params.friction.weakest, min(params.loading.eps_max, THEORY_EPS_MAX),
@@ -124,4 +126,6 @@ def _run_quasistatic(params: RunParams, sinks: Sequence[Sink]) -> RunResult:
     if sinks:
         raise InputError("engine", params.engine, "mujoco for a run that writes files (MCAP, a run folder): the "
                                                   "quasi-static engine has no frames to play back")
-    return analyse(params, quasistatic.simulate(params))
+    # the engine's path is the theory's too: followed once (it was 40 % of an engine's point)
+    path = quasistatic.follow(params)
+    return analyse(params, quasistatic.simulate(params, path), theory_at(params, quasistatic=path))

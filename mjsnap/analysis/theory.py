@@ -66,13 +66,14 @@ class TheoryAtPoint:
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
            insertion_eps: float | None = None, cavity_radius: float | None = None,
            whole: Friction | None = None, offset: float = 0.0, arch: bool = False,
-           offsets: ContactOffsets = ContactOffsets()) -> "TheoryAtPoint":
+           offsets: ContactOffsets = ContactOffsets(), quasistatic: QuasiStaticPath | None = None) -> "TheoryAtPoint":
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
         friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
         paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the half shell's
         quasi-static paths with the strip's thickness and the pins' radius (the linear theory, the elastica, the
-        whole shell's and the arch's paths are thin)."""
+        whole shell's and the arch's paths are thin); ``quasistatic``: the half shell's path to ``eps_max`` where the
+        caller has followed it already (at any spacing), used instead of following it again."""
         if arch:
             from ..theory.arch_path import follow_arch_elastica, follow_arch_quasistatic
 
@@ -92,8 +93,11 @@ class TheoryAtPoint:
                 return theory
             pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
             return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
-        sliding_path = (follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets)
-                        if sliding else None)
+        if quasistatic is not None:
+            sliding_path = quasistatic
+        else:
+            sliding_path = (follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets)
+                            if sliding else None)
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
             from ..theory.quasistatic.whole import follow_whole
 
