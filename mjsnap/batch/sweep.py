@@ -136,9 +136,9 @@ def check_engine(engine: str, *, asymmetry: list[str], mcap) -> None:
 SECONDS_PER_LINK_STEP, SECONDS_PER_RUN = 0.55 / (12500 * 48), 0.2
 
 
-#: A point of the quasi-static engine (its path, the theory beside it, the database), on one worker: 48 points of
-#: Φ̃ 0.55-0.9 by Ψ̃ 0.1-0.35 took 8.5 s on 2 workers (2026-12-18).
-SECONDS_PER_QUASISTATIC_POINT = 0.35
+#: A point of the quasi-static engine (its path, which is also the theory's, the elastica, the database), on one
+#: worker: a 25 x 25 map of the paper's range took 36.7 s on 2 workers (2026-12-18, benchmarks/quasistatic_engine.py).
+SECONDS_PER_QUASISTATIC_POINT = 0.23
 #: A worker's start (its interpreter, numpy, MuJoCo, mjsnap), paid once per worker: the whole of a small sweep's
 #: surprise ("about 1 s" took 3.5 s, issue 26).
 WORKER_START_SECONDS = 1.5
