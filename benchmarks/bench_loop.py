@@ -53,11 +53,13 @@ def main() -> None:
         walls["simulate(), shipped"].append(timed(shipped))
         walls["simulate(), control 10"].append(timed(before))
     reference = statistics.median(walls["bare mj_step loop"])
-    print(f"(0.15, 0.75), defaults (control interval {shipped.numerics.control_interval} steps), eps to "
-          f"{shipped.loading.eps_max:g}, median of {repeats}:")
+    print(f"(0.15, 0.75), defaults (N = {shipped.numerics.segments}, control interval "
+          f"{shipped.numerics.control_interval} steps), eps to {shipped.loading.eps_max:g}, median (min-max) of {repeats}:")
     for name, values in walls.items():
         median = statistics.median(values)
-        print(f"  {name:<24} {median:6.3f} s  ({median / reference:.3f} x the bare loop)")
+        print(f"  {name:<24} {median:6.3f} s ({min(values):.3f}-{max(values):.3f})  ({median / reference:.3f} x the bare loop)")
+    ratio = statistics.median(walls["simulate(), shipped"]) / reference
+    print(f"target: simulate() within 1.15 x the bare loop: {ratio:.3f} ({'met' if ratio <= 1.15 else 'missed'})")
 
 
 if __name__ == "__main__":

@@ -66,8 +66,9 @@ def cost(repeats: int) -> None:
             simulate(run)
             walls[key].append(time.perf_counter() - start)
     old, new = (statistics.median(walls[k]) for k in walls)
-    print(f"simulate() at (0.75, 0.15), median of {repeats}: N 60 equal links {old:.3f} s, N 48 corner link 0.9 "
-          f"{new:.3f} s: {new / old:.2f} x")
+    spread = {k: f"{min(v):.3f}-{max(v):.3f}" for k, v in walls.items()}
+    print(f"simulate() at (0.75, 0.15), median (min-max) of {repeats}: N 60 equal links {old:.3f} s ({spread[(60, 1.0)]}), "
+          f"N 48 corner link 0.9 {new:.3f} s ({spread[(48, 0.9)]}): {new / old:.2f} x")
 
 
 def main() -> None:
