@@ -126,6 +126,5 @@ def _run_quasistatic(params: RunParams, sinks: Sequence[Sink]) -> RunResult:
     if sinks:
         raise InputError("engine", params.engine, "mujoco for a run that writes files (MCAP, a run folder): the "
                                                   "quasi-static engine has no frames to play back")
-    # the engine's path is the theory's too: followed once (it was 40 % of an engine's point)
-    path = quasistatic.follow(params)
-    return analyse(params, quasistatic.simulate(params, path), theory_at(params, quasistatic=path))
+    engine_run, path = quasistatic.simulate(params)   # its path is the theory's too: followed once
+    return analyse(params, engine_run, theory_at(params, quasistatic=path))

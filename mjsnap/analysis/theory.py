@@ -93,11 +93,8 @@ class TheoryAtPoint:
                 return theory
             pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
             return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
-        if quasistatic is not None:
-            sliding_path = quasistatic
-        else:
-            sliding_path = (follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets)
-                            if sliding else None)
+        sliding_path = quasistatic if quasistatic is not None else (
+            follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets) if sliding else None)
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
             from ..theory.quasistatic.whole import follow_whole
 

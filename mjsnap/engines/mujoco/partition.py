@@ -23,7 +23,7 @@ def _partition(phi: float, psi: float, links_per_side: int, corner_ratio: float)
     return tuple(inner + [corner] + [outer_arc / outer_links] * outer_links)
 
 
-def corner_centred_partition(phi: float, psi: float, links_per_side: int, corner_ratio: float = 1.0) -> tuple[float, ...]:
+def corner_centred_partition(phi: float, psi: float, links_per_side: int, corner_ratio: float) -> tuple[float, ...]:
     """Arc angles of one side's links, middle outward, with the corner at a link's middle.
 
     A pin on a polygon vertex touches two capsules at one point, and MuJoCo then

@@ -34,22 +34,17 @@ from ..recording import Curve, EngineRun, RunStatus
 NAME = "quasistatic"
 
 
-def follow(params: RunParams) -> QuasiStaticPath:
-    """The run's quasi-static path, a state at every record's ε (``record_spacing``)."""
-    offsets = ContactOffsets.of(params.material, params.scenario.corner_radius)   # the run's strip
-    return follow_quasistatic(params.opening, params.friction.weakest, params.loading.eps_max,
-                              points=_records(params), offsets=offsets)
-
-
-def simulate(params: RunParams, path: QuasiStaticPath | None = None) -> EngineRun:
-    """The quasi-static path at ``params`` (``follow``'s, followed here unless given) as an engine's run, one record
-    per ``record_spacing``."""
+def simulate(params: RunParams) -> tuple[EngineRun, QuasiStaticPath]:
+    """The quasi-static path at ``params`` as an engine's run, one record per ``record_spacing``, and the path itself
+    (the theory beside the run is the same path: ``pipeline`` does not follow it twice)."""
     started = time.perf_counter()
-    path = follow(params) if path is None else path
-    grid = np.linspace(0.0, params.loading.eps_max, _records(params))
-    curve = _curve(params, _on_grid(path, grid), _slipping_at_zero(path))
+    load = params.loading
+    offsets = ContactOffsets.of(params.material, params.scenario.corner_radius)   # the run's strip
+    path = follow_quasistatic(params.opening, params.friction.weakest, load.eps_max, points=_records(params),
+                              offsets=offsets)
+    curve = _curve(params, _on_grid(path, np.linspace(0.0, load.eps_max, _records(params))), _slipping_at_zero(path))
     status, message = _status(path)
-    return EngineRun(curve, status, message, len(path.states), time.perf_counter() - started, "")
+    return EngineRun(curve, status, message, len(path.states), time.perf_counter() - started, ""), path
 
 
 def _records(params: RunParams) -> int:
