@@ -18,6 +18,7 @@ from .api_inputs import (
     _axis,
     _contact_offsets,
     _database,
+    _friction_axes,
     _integer,
     _loading,
     _material,
@@ -28,6 +29,7 @@ from .api_inputs import (
     _si_offset,
     _sinks,
     _theory_offset,
+    _theory_points,
 )
 from .errors import InputError
 from .scenario import Friction, Material, Opening
@@ -43,7 +45,8 @@ if TYPE_CHECKING:   # imported where used: the linear theory alone needs neither
 Angle = float | str
 
 
-def linear(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> LinearPrediction:
+def linear(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, material: Material | None = None,
+           corner_radius: float = 0.005) -> LinearPrediction:
     """The linear-response theory at one point: stiffnesses, slip ratios η_i and η_e, and the paper's mode.
 
     Parameters
@@ -52,6 +55,9 @@ def linear(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> L
         Half opening angles of the shell and the hole, over π (0 < psi < phi < 1), or with a unit.
     mu_i, mu_e : float
         Static friction at the indenter and at the hole's corners (≥ 0).
+    material : Material, optional
+        The strip's thickness in the theory (its contacts on the surface, the pins of ``corner_radius`` R, the tip's
+        round end: ``theory.thick``), as a run's own theory has it; without it, the paper's thin theory.
 
     Returns
     -------
@@ -60,14 +66,21 @@ def linear(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2) -> L
         (dF/dε, both tips), ``mode``, ``slip`` and ``violated``; ``to_dict()`` for JSON.
     """
     from .theory.linear import predict
+    from .theory.thick import predict_thick
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
+    offsets = _contact_offsets(material, corner_radius)
+    if material is not None:
+        return predict_thick(opening, friction.mu_i, friction.mu_e, offsets)
     return predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
 
 
 def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, eps_max: float = 0.3,
-             points: int = 31) -> ElasticaPrediction:
+             points: int = 31, material: Material | None = None, corner_radius: float = 0.005) -> ElasticaPrediction:
     """The pinned nonlinear elastica from ε = 0 to ``eps_max`` and its first slip.
+
+    ``material``: the strip's thickness in the theory, as ``linear``'s: the pinned path of the thick strip (both
+    contacts held, rolling on the pin and on the round end: a ``QuasiStaticPath`` as ``path``).
 
     Returns
     -------
@@ -78,18 +91,16 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
     from .scenario.shell import validate_eps_max
     from .theory.elastica import follow_path
     from .theory.onset import ElasticaPrediction, find_slip_onset
+    from .theory.thick import thick_elastica
 
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e)
     validate_eps_max(eps_max, opening)
-    points = _integer(points)
-    if not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
-        raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
+    points = _theory_points(points, required=True)
+    offsets = _contact_offsets(material, corner_radius)
+    if material is not None:
+        return thick_elastica(opening, friction, eps_max, offsets, points=points)
     path = follow_path(opening, eps_max, points=points)
     return ElasticaPrediction(path, find_slip_onset(path, friction.mu_i, friction.mu_e), friction.mu_i, friction.mu_e)
-
-
-#: The most points a theory path takes (10,000: about 10–20 s; more resolves nothing the events do not).
-THEORY_MAX_POINTS = 10_000
 
 
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
@@ -129,9 +140,7 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     opening, friction = _opening(phi, psi), Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}))
     if until not in ("eps_max", "extract"):
         raise InputError("until", until, "'eps_max' or 'extract'")
-    points = _integer(points)
-    if points is not None and not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
-        raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
+    points = _theory_points(points, required=False)
     offset = _theory_offset(offset, opening)
     if until == "extract":
         from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
@@ -185,23 +194,19 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     if scenario not in SETUPS:
         raise InputError("scenario", scenario, f"one of {', '.join(SETUPS)}")
     if scenario == "arch":
-        if psi is not None:
-            raise InputError("psi", psi, "no psi with scenario='arch' (the arch has no hole)")
-        if offset:
-            raise InputError("offset", offset, "offset = 0 with scenario='arch' (the arch has no hole to miss)")
         from .engines.mujoco.numerics import Numerics
         from .params import RunParams
 
-        if until != "eps_max":
-            raise InputError("until", until, "until='eps_max' with scenario='arch' (it has no hole to snap into)")
-        if cavity_radius is not None:
-            raise InputError("cavity_radius", cavity_radius, "None with scenario='arch' (it has no hole)")
-        if sides:
-            raise InputError("sides", sides, "None with scenario='arch' (both ends stand on one substrate, mu_i)")
-        if mu_e != 0.2:
-            raise InputError("mu_e", mu_e, "the default with scenario='arch' (its crown's indenter holds the crown)")
-        if corner_radius != 0.005:
-            raise InputError("corner_radius", corner_radius, "the default with scenario='arch' (it has no corners)")
+        for name, value, refused, allowed in (
+                ("psi", psi, psi is not None, "no psi (the arch has no hole)"),
+                ("offset", offset, bool(offset), "offset = 0 (the arch has no hole to miss)"),
+                ("until", until, until != "eps_max", "until='eps_max' (it has no hole to snap into)"),
+                ("cavity_radius", cavity_radius, cavity_radius is not None, "None (it has no hole)"),
+                ("sides", sides, bool(sides), "None (both ends stand on one substrate, mu_i)"),
+                ("mu_e", mu_e, mu_e != 0.2, "the default (its crown's indenter holds the crown)"),
+                ("corner_radius", corner_radius, corner_radius != 0.005, "the default (it has no corners)")):
+            if refused:
+                raise InputError(name, value, f"{allowed}, with scenario='arch'")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed))
         return RunParams(built, Numerics(**_numerics(segments, timestep)))
@@ -321,13 +326,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
                        cavity_radius=cavity_radius, corner_radius=corner_radius).with_changes(engine=engine)
-    for name in ("mu_i", "mu_e"):
-        for value in axes[name]:
-            Friction(**{name: value})
-    asymmetry = tuple((name, _axis(values, name)) for name, values in (sides or {}).items())
-    for name, values in asymmetry:
-        for value in values:
-            Friction(**{name: value})
+    asymmetry = _friction_axes(axes, sides)
     if offset is not None:
         asymmetry += (("offset", _axis(offset, "offset")),)
     if not (isinstance(frame_interval, (int, float)) and frame_interval > 0):

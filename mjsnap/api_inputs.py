@@ -164,3 +164,25 @@ def _contact_offsets(material: Material | None, corner_radius: float):
     return ContactOffsets.of(material, corner_radius)
 
 
+
+
+#: The most points a theory path takes (10,000: about 10–20 s; more resolves nothing the events do not).
+THEORY_MAX_POINTS = 10_000
+
+
+def _theory_points(points, *, required: bool):
+    """A theory path's count of ε values (None allowed where not ``required``: the path's default)."""
+    points = _integer(points)
+    if (required or points is not None) and not (isinstance(points, int) and 2 <= points <= THEORY_MAX_POINTS):
+        raise InputError("points", points, f"2 <= points <= {THEORY_MAX_POINTS}")
+    return points
+
+
+def _friction_axes(axes: dict, sides: dict | None) -> tuple:
+    """A sweep's friction values each a valid coefficient (``Friction``): its μ axes and its per-side axes, returned
+    as (name, values) pairs."""
+    per_side = tuple((name, _axis(values, name)) for name, values in (sides or {}).items())
+    for name, values in (("mu_i", axes["mu_i"]), ("mu_e", axes["mu_e"])) + per_side:
+        for value in values:
+            Friction(**{name: value})
+    return per_side

@@ -143,7 +143,7 @@ def test_the_linear_theory_is_a_plain_function_and_the_callable_package_is_depre
     import inspect
     import pydoc
 
-    assert list(inspect.signature(mjsnap.linear).parameters) == ["phi", "psi", "mu_i", "mu_e"]
+    assert list(inspect.signature(mjsnap.linear).parameters) == ["phi", "psi", "mu_i", "mu_e", "material", "corner_radius"]
     assert "mu_e" in pydoc.render_doc(mjsnap.linear) and "LinearPrediction" in pydoc.render_doc(mjsnap.linear)
     with pytest.warns(DeprecationWarning, match="mjsnap.linear"):
         old = mjsnap.theory(phi=0.75, psi=0.15)

@@ -57,6 +57,8 @@ def test_slip_onsets_at_the_papers_thickness(phi, psi):
     assert simulated.slip.value == "tip-inward"
     theory = result.to_dict()["theory"]["quasistatic"]
     onset = theory["events"][0]["eps"]
+    # the run's elastica is its strip's too (theory.thick): its first slip is the sliding path's first event
+    assert result.theory.elastica_eps_first_slip == pytest.approx(onset, abs=1e-4)
     curve = result.curve
     names = [role.name for role in curve.roles]
     tips = [names.index("tip-left"), names.index("tip-right")]

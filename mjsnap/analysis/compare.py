@@ -7,7 +7,8 @@ Three references for each simulated point:
   |η_e| > μ_e against sliding *out* of the hole is ``edge-outward`` (the paper's model
   assumes that slip away; the simulator has it);
 - ``elastica``: the first slip along the nonlinear elastica up to the run's ε_max, from the
-  run's theory (``unresolved`` where the elastica could not be followed);
+  run's theory, of the run's own strip (``theory.thick``: thin for records written before it;
+  ``unresolved`` where the elastica could not be followed);
 - ``quasistatic``: the first event of the quasi-static path with sliding contacts.
 
 Beside them, ``observable``: the simulated mode as the paper's experiments could see it, by

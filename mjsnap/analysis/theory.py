@@ -14,6 +14,7 @@ from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quas
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
 from ..theory.quasistatic.system import ContactOffsets
+from ..theory.thick import predict_thick, thick_elastica
 
 #: Points of the quasi-static path stored with every run (Δε = eps_max / 60).
 QUASISTATIC_POINTS = 61
@@ -37,6 +38,17 @@ def quasistatic_record(path: QuasiStaticPath) -> dict:
 FIND_ON_PATH = object()
 
 
+def _pinned(opening: Opening, friction: Friction, eps_max: float, offsets: ContactOffsets):
+    """The linear theory, the pinned elastica and its first slip for the run's strip: the paper's thin theory, or
+    with the contacts on the strip's surface (``theory.thick``)."""
+    if offsets == ContactOffsets():
+        path = follow_path(opening, eps_max)
+        return predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e), path, find_slip_onset(
+            path, friction.mu_i, friction.mu_e)
+    pinned = thick_elastica(opening, friction, eps_max, offsets)
+    return predict_thick(opening, friction.mu_i, friction.mu_e, offsets), pinned.path, pinned.onset
+
+
 @dataclass(frozen=True)
 class TheoryAtPoint:
     """What the linear theory, the pinned elastica and the quasi-static path say at one point.
@@ -58,9 +70,13 @@ class TheoryAtPoint:
     elastica_slip: str | None
     elastica_status: str
     quasistatic: dict | None = None
-    path: ElasticaPath | None = field(default=None, repr=False, compare=False)
+    #: the pinned elastica: the thin strip's, or the pinned quasi-static path of a strip with its thickness
+    path: ElasticaPath | QuasiStaticPath | None = field(default=None, repr=False, compare=False)
     insertion: dict | None = None
     extraction: dict | None = None
+    #: the strip's offsets in the linear theory and the elastica (``ContactOffsets``); None: the paper's thin theory
+    #: (as in every record written before the theory had the strip's thickness)
+    offsets: dict | None = None
 
     @classmethod
     def of(cls, opening: Opening, friction: Friction, eps_max: float, *, sliding: bool = True,
@@ -70,10 +86,11 @@ class TheoryAtPoint:
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
         friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
-        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the half shell's
-        quasi-static paths with the strip's thickness and the pins' radius (the linear theory, the elastica, the
-        whole shell's and the arch's paths are thin); ``quasistatic``: the half shell's path to ``eps_max`` where the
-        caller has followed it already (at any spacing), used instead of following it again."""
+        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the strip's thickness
+        and the pins' radius in the linear theory, the pinned elastica and the half shell's quasi-static paths
+        (``theory.thick``; the whole shell's, the arch's and the pull-out's paths are thin); ``quasistatic``: the half
+        shell's path to ``eps_max`` where the caller has followed it already (at any spacing), used instead of
+        following it again."""
         if arch:
             from ..theory.arch_path import follow_arch_elastica, follow_arch_quasistatic
 
@@ -84,11 +101,12 @@ class TheoryAtPoint:
             sliding_path = follow_arch_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
             path, onset = follow_arch_elastica(opening, eps_max, mu=friction.mu_i)
             return cls.from_parts(linear, path, friction, sliding_path, onset=onset)
-        linear = predict(opening.psi, opening.phi, friction.mu_i, friction.mu_e)
-        path = follow_path(opening, eps_max)
+        linear, path, onset = _pinned(opening, friction, eps_max, offsets)
+        strip = offsets.record().get("offsets")
         if insertion_eps is not None:
             sliding_path = follow_quasistatic(opening, friction, insertion_eps, points=INSERTION_POINTS, offsets=offsets)
-            theory = cls.from_parts(linear, path, friction, sliding_path, insertion=True)
+            theory = dataclasses.replace(cls.from_parts(linear, path, friction, sliding_path, insertion=True, onset=onset),
+                                         offsets=strip)
             if cavity_radius is None:
                 return theory
             pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
@@ -99,7 +117,7 @@ class TheoryAtPoint:
             from ..theory.quasistatic.whole import follow_whole
 
             sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS, offset=offset)
-        return cls.from_parts(linear, path, friction, sliding_path)
+        return dataclasses.replace(cls.from_parts(linear, path, friction, sliding_path, onset=onset), offsets=strip)
 
     @classmethod
     def from_parts(cls, linear: LinearPrediction, path: ElasticaPath, friction: Friction,

@@ -10,9 +10,7 @@ from typing import TextIO
 
 from ..errors import InputError
 from . import args as a
-
-#: The corners' pin radius (R) of the thick theory, the simulator's default (``Scenario.corner_radius``).
-DEFAULT_CORNER_RADIUS = 0.005
+from .strip import add_strip, strip_of, strip_record, strip_title
 
 
 def cmd_arch_theory(args: argparse.Namespace, out: TextIO) -> int:
@@ -41,9 +39,13 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import linear
 
     if a.check_scenario(args) == "arch":
+        if args.thickness_mm is not None:
+            raise InputError("thickness_mm", args.thickness_mm, "none with --scenario arch (the arch's theory is thin)")
         return cmd_arch_theory(args, out)
-    prediction = linear(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e)
-    result = prediction.to_dict()
+    material = strip_of(args)
+    prediction = linear(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, material=material,
+                        corner_radius=args.corner_radius)
+    result = prediction.to_dict() | strip_record(material, args)
     if args.json:
         a.print_json(result, out)
         return 0
@@ -64,7 +66,7 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
         rows.append(("note", "the corner would need more than μ_e against sliding OUT of the hole: "
                              "the paper's pinned-corner assumption fails here"))
     width = max(len(k) for k, _ in rows)
-    out.write("linear-response theory\n")
+    out.write(f"linear-response theory{strip_title(material, args)}\n")
     for key, value in rows:
         out.write(f"  {key:<{width}}  {value}\n")
     return 0
@@ -73,9 +75,11 @@ def cmd_theory(args: argparse.Namespace, out: TextIO) -> int:
 def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
     from ..api import elastica, linear
 
+    material = strip_of(args)
+    strip = {"material": material, "corner_radius": args.corner_radius}
     prediction = elastica(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e, eps_max=a.eps_max(args),
-                          points=args.points)
-    linear_prediction = linear(phi=args.phi, psi=args.psi)
+                          points=args.points, **strip)
+    linear_prediction = linear(phi=args.phi, psi=args.psi, **strip)
     path, onset = prediction.path, prediction.onset
     opening = path.opening
     result = {"phi": opening.phi_over_pi, "psi": opening.psi_over_pi, "phi_rad": opening.phi, "psi_rad": opening.psi,
@@ -85,8 +89,8 @@ def cmd_elastica(args: argparse.Namespace, out: TextIO) -> int:
     if args.json:
         a.print_json(result, out)
         return 0
-    out.write(f"nonlinear elastica, Φ/π = {opening.phi_over_pi:.4f}, Ψ/π = {opening.psi_over_pi:.4f}: "
-              f"{path.status.value} ({path.message})\n")
+    out.write(f"nonlinear elastica{strip_title(material, args)}, Φ/π = {opening.phi_over_pi:.4f}, "
+              f"Ψ/π = {opening.psi_over_pi:.4f}: {path.status.value} ({path.message})\n")
     out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'eta_i':>8} {'eta_e':>8}\n")
     step = max(1, len(path.states) // 10)
     for s in path.states[::step] + ((path.states[-1],) if (len(path.states) - 1) % step else ()):
@@ -115,7 +119,7 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
         return _extraction(args, sides, out)
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=a.kinetic(args), eps_max=a.eps_max(args),
-                       points=args.points or 61, sides=sides, offset=args.offset, material=_strip(args),
+                       points=args.points or 61, sides=sides, offset=args.offset, material=strip_of(args),
                        corner_radius=args.corner_radius)
     if sides or args.offset:
         return _whole(path, args, out)
@@ -181,22 +185,6 @@ def _arch_path(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
         out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {'the ends' if e.contact == 'tip' else 'the shell'} "
                   f"{e.direction or ''}\n")
     return 0
-
-
-def _strip(args: argparse.Namespace):
-    """The strip of ``--thickness-mm`` (with ``--radius-mm``) for the thick theory; None: the paper's thin one."""
-    if args.thickness_mm is None:
-        if args.corner_radius != DEFAULT_CORNER_RADIUS:
-            raise InputError("corner_radius", args.corner_radius, "--corner-radius with --thickness-mm (the thin "
-                                                                  "theory's contacts are on the centreline)")
-        return None
-    from ..scenario import Material
-
-    for option in ("thickness_mm", "radius_mm"):
-        value = getattr(args, option)
-        if not (math.isfinite(value) and value > 0):
-            raise InputError(option, value, f"{option} > 0")
-    return Material(thickness=args.thickness_mm * 1e-3, radius=args.radius_mm * 1e-3)
 
 
 def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
@@ -326,6 +314,7 @@ def add_commands(commands) -> None:
     a.add_scenario(theory)
     a.add_opening(theory, required=False)
     a.add_friction(theory)
+    add_strip(theory)
     a.add_output(theory)
     theory.set_defaults(handler=cmd_theory)
 
@@ -335,6 +324,7 @@ def add_commands(commands) -> None:
     a.add_friction(elastica)
     elastica.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
     elastica.add_argument("--points", type=a.integer, default=31, help="equally spaced eps values (default 31)")
+    add_strip(elastica)
     a.add_output(elastica)
     elastica.set_defaults(handler=cmd_elastica)
 
@@ -351,13 +341,7 @@ def add_commands(commands) -> None:
                              help="the shell's axis this far to the right of the hole's, over R (default 0: aligned): "
                                   "the whole shell's path, its far corner open until the shell touches it")
     quasistatic.add_argument("--eps-max", type=a.number, default=0.3, help="largest indentation Δy/R (default 0.3)")
-    strip = quasistatic.add_argument_group("the strip's thickness (default: the paper's thin theory)")
-    strip.add_argument("--thickness-mm", type=a.number, default=None, metavar="MM",
-                       help="the strip's thickness t [mm]: the contacts on its surface, the tip's end round (as a run's "
-                            "own theory)")
-    strip.add_argument("--radius-mm", type=a.number, default=19.0, metavar="MM", help="natural radius R [mm] (default 19)")
-    strip.add_argument("--corner-radius", type=a.number, default=DEFAULT_CORNER_RADIUS, metavar="R",
-                       help=f"the corners' pin radius over R, with --thickness-mm (default {DEFAULT_CORNER_RADIUS})")
+    add_strip(quasistatic)
     quasistatic.add_argument("--points", type=a.integer, default=None,
                              help="equally spaced eps values (default 61; with --until extract, hook travels "
                                   "over 3 R, default 301)")

@@ -199,7 +199,12 @@ def predict(psi: float, phi: float, mu_i: float, mu_e: float) -> LinearPredictio
     ``edge-outward``: the paper's pinned-corner assumption fails there, though its
     rule still says Pinning.  ``violated`` lists every broken condition.
     """
-    response = linear_response(psi, phi)
+    return prediction_of(linear_response(psi, phi), mu_i, mu_e)
+
+
+def prediction_of(response: LinearResponse, mu_i: float, mu_e: float) -> LinearPrediction:
+    """The paper's rule (``predict``) on one point's response, the thin strip's or a thick one's
+    (``thick.predict_thick``)."""
     eta_i, eta_e = float(response.eta_i), float(response.eta_e)
     mode = MODE_CODES[int(paper_mode_code(eta_i, eta_e, mu_i, mu_e))]
     violated = violated_conditions(eta_i, eta_e, mu_i, mu_e)

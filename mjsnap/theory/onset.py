@@ -8,6 +8,7 @@ Pinning can slip at a finite ε* (pitfall 4 of the physics notes).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,6 +16,9 @@ from ..results import Tabular
 from ..scenario.modes import Slip
 from .elastica import ElasticaPath, ElasticaState, PathStatus, solve_pinned
 from .linear import violated_conditions
+
+if TYPE_CHECKING:
+    from .quasistatic import QuasiStaticPath
 
 #: Slip onsets are refined to this ε accuracy (the issue asks for 1e-4).
 ONSET_EPS_TOLERANCE = 2e-5
@@ -48,34 +52,42 @@ def _margins(eta_i: float, eta_e: float, mu_i: float, mu_e: float) -> dict[Slip,
     }
 
 
-def find_slip_onset(path: ElasticaPath, mu_i: float, mu_e: float) -> SlipOnset | None:
+def find_slip_onset(path: ElasticaPath, mu_i: float, mu_e: float, *, solve=None) -> SlipOnset | None:
     """The first slip along ``path``, refined by Brent's method between path points.
 
     Returns None if every contact holds over the whole path.  At ε → 0 the ratios
     take their linear limits, so a point the linear theory already slips at has
-    its onset at ε = 0, named with the linear theory's precedence.
+    its onset at ε = 0, named with the linear theory's precedence.  ``solve(eps, near)``: the pinned state at ε
+    from the path's state ``near`` (None if it fails); by default the elastica's (``solve_pinned``), and a pinned
+    quasi-static path's with the strip's thickness (``theory.thick``).
     """
     states = path.states
     broken = violated_conditions(states[0].eta_i, states[0].eta_e, mu_i, mu_e)
     if broken:  # already at ε → 0: name it as the linear theory does
         return SlipOnset(0.0, broken[0], states[0])
+    solve = solve or _pinned_elastica(path)
     for before, after in zip(states, states[1:]):
         margins = _margins(after.eta_i, after.eta_e, mu_i, mu_e)
         crossed = [slip for slip, margin in margins.items() if margin >= 0.0]
         if crossed:
-            return min((_refine(path, before, after, slip, mu_i, mu_e) for slip in crossed), key=lambda o: o.eps)
+            return min((_refine(solve, before, after, slip, mu_i, mu_e) for slip in crossed), key=lambda o: o.eps)
     return None
 
 
-def _refine(path: ElasticaPath, before: ElasticaState, after: ElasticaState, slip: Slip,
-            mu_i: float, mu_e: float) -> SlipOnset:
-    def solve(eps: float) -> ElasticaState:
-        guess = before if eps - before.eps < after.eps - eps else after
-        return solve_pinned(path.opening, eps, guess=guess, grid=path.grid)
+def _pinned_elastica(path: ElasticaPath):
+    def solve(eps: float, near: ElasticaState) -> ElasticaState | None:
+        state = solve_pinned(path.opening, eps, guess=near, grid=path.grid)
+        return state if state.converged else None
+    return solve
+
+
+def _refine(solve, before, after, slip: Slip, mu_i: float, mu_e: float) -> SlipOnset:
+    def near(eps: float):
+        return before if eps - before.eps < after.eps - eps else after
 
     def margin(eps: float) -> float:
-        state = solve(eps)
-        if not state.converged:
+        state = solve(eps, near(eps))
+        if state is None:
             return np.nan
         return _margins(state.eta_i, state.eta_e, mu_i, mu_e)[slip]
 
@@ -86,14 +98,17 @@ def _refine(path: ElasticaPath, before: ElasticaState, after: ElasticaState, sli
         eps = before.eps
     else:
         eps = brentq(margin, before.eps, after.eps, xtol=ONSET_EPS_TOLERANCE)
-    return SlipOnset(float(eps), slip, solve(eps))
+    return SlipOnset(float(eps), slip, solve(eps, near(eps)) or near(eps))
 
 
 @dataclass(frozen=True)
 class ElasticaPrediction(Tabular):
-    """The pinned elastica followed to ``eps_max`` and its first slip (None: nothing slips on the path)."""
+    """The pinned elastica followed to ``eps_max`` and its first slip (None: nothing slips on the path).
 
-    path: ElasticaPath
+    ``path``: the thin strip's ``ElasticaPath``, or a strip with its thickness: the pinned quasi-static path
+    (``theory.thick``, a ``QuasiStaticPath`` whose ``offsets`` the record names)."""
+
+    path: ElasticaPath | QuasiStaticPath
     onset: SlipOnset | None
     mu_i: float
     mu_e: float
@@ -116,7 +131,7 @@ class ElasticaPrediction(Tabular):
     @property
     def success(self) -> bool:
         """False only if Newton's method failed; a contact turning tensile ends the path, as a result."""
-        return self.path.status is not PathStatus.NOT_CONVERGED
+        return self.path.status.value != PathStatus.NOT_CONVERGED.value
 
     def columns(self) -> dict[str, np.ndarray]:
         path = self.path
@@ -137,4 +152,4 @@ class ElasticaPrediction(Tabular):
                 "eps": onset.eps, "where": onset.where, "direction": onset.direction, "slip": onset.slip.value},
             "status": path.status.value, "message": path.message,
             "last_residual": float(last) if np.isfinite(last) else None,
-        }
+        } | (path.offsets.record() if hasattr(path, "offsets") else {})

@@ -96,10 +96,11 @@ class _Follower:
     """Solves the states along the path for one opening and friction."""
 
     def __init__(self, opening: Opening, friction: Friction, nodes: int, corner_held: bool = False,
-                 offsets: ContactOffsets = ContactOffsets()) -> None:
+                 offsets: ContactOffsets = ContactOffsets(), pinned: bool = False) -> None:
         self.system = HalfShell(opening, nodes, offsets)
         self.friction = friction
         self.corner_held = corner_held
+        self.pinned = pinned
         ratio = friction.kinetic_ratio or 1.0
         self.kinetic = (ratio * friction.mu_i, ratio * friction.mu_e)
 
@@ -114,7 +115,9 @@ class _Follower:
 
     def slips(self, state: QuasiStaticState) -> list[tuple[str, int, float]]:
         """Held contacts past their static cone: (contact, slide sign, margin ≥ 0)."""
-        found = []
+        found: list[tuple[str, int, float]] = []
+        if self.pinned:
+            return found
         contacts = (("tip", state.tip, state.eta_i, self.friction.mu_i),
                     ("edge", state.edge, state.eta_e, self.friction.mu_e))
         for contact, held, ratio, mu in contacts[:1] if self.corner_held else contacts:
@@ -138,6 +141,13 @@ class _Follower:
         """The contact held where ``state`` has it (what it keeps as it rolls, ``HalfShell.rolled``)."""
         tip, edge = self.system.rolled(state.z)
         return ContactState(0, tip if contact == "tip" else edge)
+
+
+def held_solver(path: QuasiStaticPath, nodes: int = 20):
+    """``solve(eps, near)``: the equilibrium of ``path``'s shell at ε with ``near``'s contact states, from ``near``
+    (None if Newton's method fails): the onset search of a pinned path (``theory.thick``)."""
+    follower = _Follower(path.opening, path.friction, nodes, offsets=path.offsets)
+    return lambda eps, near: follower.solve(eps, near.z, near.tip, near.edge)
 
 
 def _with(state_tip: ContactState, state_edge: ContactState, contact: str, new: ContactState):
@@ -166,6 +176,18 @@ class QuasiStaticPath(Tabular):
         return np.array([s.force for s in self.states])
 
     @property
+    def eta_i(self) -> np.ndarray:
+        return np.array([s.eta_i for s in self.states])
+
+    @property
+    def eta_e(self) -> np.ndarray:
+        return np.array([s.eta_e for s in self.states])
+
+    @property
+    def last_residual(self) -> float:
+        return self.states[-1].residual
+
+    @property
     def first_event(self) -> QuasiStaticEvent | None:
         return self.events[0] if self.events else None
 
@@ -180,9 +202,8 @@ class QuasiStaticPath(Tabular):
 
     def columns(self) -> dict[str, np.ndarray]:
         s = self.states
-        return {"eps": self.eps, "force": self.force, "eta_i": np.array([x.eta_i for x in s]),
-                "eta_e": np.array([x.eta_e for x in s]), "tip_x": np.array([x.tip_x for x in s]),
-                "s_c": np.array([x.s_c for x in s]), "energy": np.array([x.energy for x in s])}
+        return {"eps": self.eps, "force": self.force, "eta_i": self.eta_i, "eta_e": self.eta_e,
+                **{name: np.array([getattr(x, name) for x in s]) for name in ("tip_x", "s_c", "energy")}}
 
     def __repr__(self) -> str:
         return (f"{type(self).__name__}(phi={self.opening.phi_over_pi:.4g}π, psi={self.opening.psi_over_pi:.4g}π, "
@@ -203,17 +224,19 @@ class QuasiStaticPath(Tabular):
 
 def follow_quasistatic(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
                        nodes: int = 20, corner_held: bool = False,
-                       offsets: ContactOffsets = ContactOffsets()) -> QuasiStaticPath:
+                       offsets: ContactOffsets = ContactOffsets(), pinned: bool = False) -> QuasiStaticPath:
     """Follow the quasi-static path on ``points`` equally spaced ε in [0, eps_max].
 
     ``corner_held``: the corner neither slips nor leaves, whatever its force (the arch's crown, ``arch_path``: a
     point pin whose reaction is the two halves' sum, vertical and equal to the load; a half's share at s = Ψ is no
     condition of it).  ``offsets``: where the contacts act off the centreline (the strip's thickness and the pins'
-    radius, ``ContactOffsets``); none by default, the paper's thin theory."""
-    follower = _Follower(opening, friction, nodes, corner_held, offsets)
+    radius, ``ContactOffsets``); none by default, the paper's thin theory.  ``pinned``: no contact slips, whatever
+    its ratio (the pinned elastica of a strip with offsets, ``theory.thick``; ``friction`` is then not used)."""
+    follower = _Follower(opening, friction, nodes, corner_held, offsets, pinned)
     z0 = follower.system.unloaded()
     tip, edge = (ContactState(0, held) for held in follower.system.rolled(z0))
-    linear = linear_response(opening.psi, opening.phi)   # at ε → 0 the pinned ratios take their linear limits
+    # at ε → 0 the pinned ratios take their linear limits (the thin strip's in closed form)
+    linear = follower.system.linear_response() if offsets != ContactOffsets() else linear_response(opening.psi, opening.phi)
     start = QuasiStaticState(0.0, z0, 0.0, 0.0, 0.0, float(linear.eta_i), float(linear.eta_e), 0.0, float(z0[-1]),
                              opening.psi, tip, edge, 0.0, 0.0)
     states, events = [start], []

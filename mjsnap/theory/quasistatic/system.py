@@ -28,6 +28,7 @@ import numpy as np
 
 from ...scenario import Opening
 from ..chebyshev import _reference
+from ..linear import LinearResponse, slip_ratios
 from .newton import newton
 
 NEWTON_MAX_ITERATIONS = 30
@@ -263,6 +264,24 @@ class HalfShell:
         normal = -fcx * np.sin(corner) + fcy * np.cos(corner)
         with np.errstate(divide="ignore", invalid="ignore"):
             return float(f_lx / f_ly), float(tangential / normal), float(normal)
+
+    def linear_response(self) -> LinearResponse:
+        """The pinned shell's response per unit ε at ε → 0: both contacts held at the unloaded state z₀, the
+        derivative dz/dε solves J(z₀) dz/dε = −∂R/∂ε (the residual is affine in ε: only the tip's height has it).
+
+        Thin (no offsets) this is the closed-form linear theory (``linear.linear_response``, to round-off of the
+        collocation, tests/test_thick_linear.py); with offsets it is the thick strip's: its stiffnesses and its slip
+        ratios at the first touch, the corner's at its unloaded tangent Ψ (the forces vanish with ε, the angles do not).
+        """
+        op = self.opening
+        z0 = self.unloaded()
+        tip, edge = (ContactState(0, held) for held in self.rolled(z0))
+        at_rest, jac = self.jacobian(z0, 0.0, tip, edge, 0.0, 0.0)
+        rate = np.linalg.solve(jac, -(self.residual(z0, 1.0, tip, edge, 0.0, 0.0) - at_rest))
+        _, _, kbar_x, k_x, k_y, _, _ = (np.asarray(part) for part in self.split(rate))
+        eta_i, eta_e = slip_ratios(kbar_x, k_x, k_y, corner_angle=op.psi)
+        return LinearResponse(psi=np.asarray(op.psi), phi=np.asarray(op.phi), kbar_x=kbar_x, k_x=k_x, k_y=k_y,
+                              eta_i=eta_i, eta_e=eta_e)
 
     def bending_energy(self, z: np.ndarray) -> float:
         """½ ∫ (ϑ' − 1)² dτ over the half shell (units B/R)."""
