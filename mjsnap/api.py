@@ -164,9 +164,7 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     if offset or not friction.symmetric:
         from .theory.quasistatic.whole import follow_whole
 
-        if material is not None:
-            raise InputError("material", material, "None with sides or an offset (the whole shell's path is thin)")
-        return follow_whole(opening, friction, eps_max, points=points or 61, offset=offset)
+        return follow_whole(opening, friction, eps_max, points=points or 61, offset=offset, offsets=offsets)
     return follow_quasistatic(opening, friction, eps_max, points=points or 61, offsets=offsets)
 
 

@@ -58,10 +58,12 @@ def test_the_thick_strip_is_softer_at_first_order():
     assert (slopes[1] - thin) / (slopes[2] - thin) == pytest.approx(2.0, rel=0.01)
 
 
-@pytest.mark.parametrize("phi, psi, mu_i, mu_e", [(0.78, 0.20, 0.2, 5.0), (0.8, 0.15, 0.2, 5.0), (0.6, 0.15, 0.2, 0.2)])
+@pytest.mark.parametrize("phi, psi, mu_i, mu_e", [(0.78, 0.20, 0.2, 5.0), (0.8, 0.15, 0.2, 5.0), (0.6, 0.15, 0.2, 0.2),
+                                                  (0.633333, 0.2, 0.2, 0.2)])
 def test_the_thin_limit_of_the_thick_elastica_is_the_elastica(phi, psi, mu_i, mu_e):
     """No offsets: the held quasi-static path (its grid following the contact point) is the elastica's pinned path
-    (its grid split at Ψ) to 1e-9, and its onset is the elastica's to 1e-6."""
+    (its grid split at Ψ) to 1e-9, and its onset is the elastica's to 1e-6: at ε = 0 (the linear ratios past the
+    cone), later, and at (0.2, 0.633333) before the path's first step (at 6e-4: the search starts from ε = 0)."""
     opening, friction = Opening.from_over_pi(phi, psi), Friction(mu_i, mu_e)
     thick = thick_elastica(opening, friction, 0.3, ContactOffsets())
     thin_path = follow_path(opening, 0.3)

@@ -12,19 +12,26 @@ import pytest
 
 from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.quasistatic import EventKind, follow_quasistatic
+from mjsnap.theory.quasistatic.system import ContactOffsets, HalfShell
 from mjsnap.theory.quasistatic.whole import follow_whole
 from mjsnap.theory.quasistatic.whole_system import WholeShell
+
+PAPER_STRIP = ContactOffsets(0.5 / 38, 0.005)
 
 # (Ψ̃, Φ̃, μ, ε_max): unfolding (both contacts slip at once), folding (the corner slips later), and an insertion
 # whose tips stick and slip back outward
 SYMMETRIC = [(0.15, 0.6, 0.2, 0.3), (0.25, 0.85, 0.3, 0.3), (0.35, 0.6, 0.2, 0.5)]
 
 
+@pytest.mark.parametrize("strip", [ContactOffsets(), PAPER_STRIP], ids=["thin", "paper's strip"])
 @pytest.mark.parametrize("psi, phi, mu, eps_max", SYMMETRIC)
-def test_on_a_symmetric_set_up_the_whole_shell_is_the_half_shell_twice(psi, phi, mu, eps_max):
+def test_on_a_symmetric_set_up_the_whole_shell_is_the_half_shell_twice(psi, phi, mu, eps_max, strip):
+    """Thin, and at the paper's strip (the contacts on its surface, rolling while held: its positions are what a
+    held contact keeps, ``HalfShell.rolled``), to 1e-8 through the slips and sticks."""
     opening, friction = Opening.from_over_pi(phi, psi), Friction(mu, mu, 0.8)
-    half = follow_quasistatic(opening, friction, eps_max)
-    whole = follow_whole(opening, friction, eps_max)
+    half = follow_quasistatic(opening, friction, eps_max, offsets=strip)
+    whole = follow_whole(opening, friction, eps_max, offsets=strip)
+    rolled = HalfShell(opening, offsets=strip).rolled
     assert whole.status == half.status
     states = {round(s.eps, 12): s for s in whole.states}
     compared = 0
@@ -33,11 +40,12 @@ def test_on_a_symmetric_set_up_the_whole_shell_is_the_half_shell_twice(psi, phi,
         if w is None:
             continue
         compared += 1
+        tip_x, s_c = rolled(h.z)
         assert w.force == pytest.approx(h.force, abs=1e-8)
-        assert w.position("tip-right") == pytest.approx(h.tip_x, abs=1e-8)
-        assert w.position("tip-left") == pytest.approx(-h.tip_x, abs=1e-8)
-        assert w.position("edge-right") == pytest.approx(h.s_c, abs=1e-8)
-        assert w.position("edge-left") == pytest.approx(-h.s_c, abs=1e-8)
+        assert w.position("tip-right") == pytest.approx(tip_x, abs=1e-8)
+        assert w.position("tip-left") == pytest.approx(-tip_x, abs=1e-8)
+        assert w.position("edge-right") == pytest.approx(s_c, abs=1e-8)
+        assert w.position("edge-left") == pytest.approx(-s_c, abs=1e-8)
         assert w.normal("tip-left") == pytest.approx(w.normal("tip-right"), abs=1e-8)
     assert compared >= 0.9 * len(half.states)
     # each of the half shell's events happens on both sides, at the same ε
@@ -67,10 +75,11 @@ def test_unequal_tip_friction_against_the_simulation():
     record = result.to_dict()
     assert abs(record["sides"]["rotation_deg"]) < 0.1
     assert abs(WholeShell(path.opening).chord_rotation_deg(path.states[-1].z)) < 0.1
-    # the run's own theory is the whole shell's path
+    # the run's own theory is the whole shell's path, with the run's strip (t = 0.05 mm on pins of 0.005 R)
     theory = record["theory"]["quasistatic"]
     assert theory["events"][0]["contact"] == "tip-left"
-    assert theory["force"][-1] == pytest.approx(path.force[-1], rel=1e-9)
+    own = follow_whole(path.opening, path.friction, 0.3, offsets=ContactOffsets.of(result.params.material, 0.005))
+    assert theory["force"][-1] == pytest.approx(own.force[-1], rel=1e-9)
 
 
 def test_quasistatic_takes_the_per_side_friction():
@@ -102,3 +111,27 @@ def test_the_symmetric_path_bifurcates_where_a_small_asymmetry_is_amplified():
     star = bifurcation.eps
     assert at(star - 0.025) / at(star - 0.075) < 5
     assert at(star + 0.025) / at(star - 0.025) > 20
+
+
+def test_the_whole_shell_at_the_papers_strip():
+    """The whole shell's path with the strip's thickness (its contacts on the surface, rolling while held) is a run's
+    own reference: at (0.6, 0.15), μ_i 0.1 left and 0.3 right, corners held, the paper's strip (t/R = 0.026), the
+    simulated F within 1 % of it over ε ∈ [0.05, 0.3] (measured: median 0.34 %, max 0.77 %), where the thin path is
+    4.5 % off (median; max 5.3 %); the left tip slips outward in both."""
+    import mjsnap
+
+    result = mjsnap.run(phi=0.6, psi=0.15, mu_i=0.2, mu_e=5.0, sides={"mu_i_left": 0.1, "mu_i_right": 0.3})
+    theory = result.to_dict()["theory"]["quasistatic"]
+    assert theory["offsets"] == {"half_thickness": pytest.approx(0.5 / 38), "pin_radius": 0.005}
+    friction = Friction(0.2, 5.0, 0.8, mu_i_left=0.1, mu_i_right=0.3)
+    opening = Opening.from_over_pi(0.6, 0.15)
+    eps, force = result.curve.eps, result.curve.force
+    window = (eps >= 0.05) & (eps <= 0.3)
+
+    def error(path) -> np.ndarray:
+        return np.abs(force[window] / np.interp(eps[window], path.eps, path.force) - 1.0)
+
+    assert error(follow_whole(opening, friction, 0.3, points=121, offsets=PAPER_STRIP)).max() < 0.01
+    assert np.median(error(follow_whole(opening, friction, 0.3, points=121))) > 0.03
+    assert theory["events"][0]["contact"] == "tip-left" and theory["events"][0]["direction"] == "outward"
+    assert {(e.contact, e.slip.value) for e in result.events} == {("tip-left", "tip-outward")}

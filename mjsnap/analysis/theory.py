@@ -29,7 +29,7 @@ def _finite(x: float | None) -> float | None:
 
 def quasistatic_record(path: QuasiStaticPath) -> dict:
     """What a run keeps of the quasi-static path: its curve, its events and how it ended."""
-    offsets = getattr(path, "offsets", ContactOffsets())   # the whole shell's and the arch's paths are thin
+    offsets = getattr(path, "offsets", ContactOffsets())   # the arch's paths are thin
     return {"eps": path.eps.tolist(), "force": path.force.tolist(), "events": [e.to_dict() for e in path.events],
             "status": path.status.value, "message": path.message} | offsets.record()
 
@@ -88,7 +88,7 @@ class TheoryAtPoint:
         friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
         paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the strip's thickness
         and the pins' radius in the linear theory, the pinned elastica and the half shell's quasi-static paths
-        (``theory.thick``; the whole shell's, the arch's and the pull-out's paths are thin); ``quasistatic``: the half
+        (``theory.thick``) and the whole shell's path (the arch's and the pull-out's paths are thin); ``quasistatic``: the half
         shell's path to ``eps_max`` where the caller has followed it already (at any spacing), used instead of
         following it again."""
         if arch:
@@ -116,7 +116,8 @@ class TheoryAtPoint:
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
             from ..theory.quasistatic.whole import follow_whole
 
-            sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS, offset=offset)
+            sliding_path = follow_whole(opening, whole, eps_max, points=QUASISTATIC_POINTS, offset=offset,
+                                        offsets=offsets)
         return dataclasses.replace(cls.from_parts(linear, path, friction, sliding_path, onset=onset), offsets=strip)
 
     @classmethod

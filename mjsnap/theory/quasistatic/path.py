@@ -144,10 +144,10 @@ class _Follower:
 
 
 def held_solver(path: QuasiStaticPath, nodes: int = 20):
-    """``solve(eps, near)``: the equilibrium of ``path``'s shell at ε with ``near``'s contact states, from ``near``
-    (None if Newton's method fails): the onset search of a pinned path (``theory.thick``)."""
+    """``solve(eps, near)``: the state at ε with ``near``'s contacts, from ``near`` (None if Newton fails), for a pinned
+    path's onset (``theory.thick``).  At ε = 0 the forces vanish, their ratios the path's linear limits."""
     follower = _Follower(path.opening, path.friction, nodes, offsets=path.offsets)
-    return lambda eps, near: follower.solve(eps, near.z, near.tip, near.edge)
+    return lambda eps, near: path.states[0] if eps == 0.0 else follower.solve(eps, near.z, near.tip, near.edge)
 
 
 def _with(state_tip: ContactState, state_edge: ContactState, contact: str, new: ContactState):

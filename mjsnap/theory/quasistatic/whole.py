@@ -25,7 +25,7 @@ from .path import (
     snapped,
     take_step,
 )
-from .system import ContactState
+from .system import ContactOffsets, ContactState
 from .whole_system import CONTACTS, SIDES, Corners, WholeShell
 
 #: An unloaded corner farther than this (R) from the centreline is open (the offset shell's far corner).
@@ -75,7 +75,8 @@ class WholePath(QuasiStaticPath):
         per_contact = {f"{field}_{name.replace('-', '_')}": [getattr(x, field)(name) for x in s]
                        for name in CONTACTS for field in ("ratio", "normal", "position")}
         return {"eps": [x.eps for x in s], "force": [x.force for x in s], **per_contact,
-                "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message}
+                "events": [e.to_dict() for e in self.events], "status": self.status.value, "message": self.message,
+                } | self.offsets.record()
 
 
 
@@ -85,8 +86,9 @@ def _static(friction: Friction) -> tuple[float, ...]:
 
 
 class _Follower:
-    def __init__(self, opening: Opening, friction: Friction, nodes: int, offset: float = 0.0) -> None:
-        self.system = WholeShell(opening, nodes, Corners.of(opening, offset))
+    def __init__(self, opening: Opening, friction: Friction, nodes: int, offset: float = 0.0,
+                 offsets: ContactOffsets = ContactOffsets()) -> None:
+        self.system = WholeShell(opening, nodes, Corners.of(opening, offset, offsets.corner_arm), offsets)
         self.static = _static(friction)
         ratio = friction.kinetic_ratio or 1.0
         self.kinetic = tuple(ratio * mu for mu in self.static)
@@ -150,13 +152,14 @@ def _replace(states: tuple, k: int, new: ContactState) -> tuple:
 
 
 def follow_whole(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
-                 nodes: int = 20, offset: float = 0.0) -> WholePath:
+                 nodes: int = 20, offset: float = 0.0, offsets: ContactOffsets = ContactOffsets()) -> WholePath:
     """Follow the whole shell's quasi-static path on ``points`` equally spaced ε in [0, eps_max]; ``offset``: the
-    shell's axis that far (R) to the right of the hole's, its far corner open until the shell comes down on it."""
-    follower = _Follower(opening, friction, nodes, offset)
+    shell's axis that far (R) to the right of the hole's, its far corner open until the shell comes down on it;
+    ``offsets``: the strip's thickness and the pins' radius, as the half shell's (``ContactOffsets``)."""
+    follower = _Follower(opening, friction, nodes, offset, offsets)
     z0 = follower.system.unloaded()
-    s_l, s_r = follower.system.corners.material_points(opening)
-    held = tuple(ContactState(0, position) for position in (-np.sin(opening.phi), s_l, s_r, np.sin(opening.phi)))
+    at_rest = follower.system.contacts(z0)
+    held = tuple(ContactState(0, at_rest[name][2]) for name in CONTACTS)
     held = tuple(dataclasses.replace(state, open=True) if name.startswith("edge")
                  and follower.system.gap(z0, name) > GAP_TOLERANCE else state for name, state in zip(CONTACTS, held))
     start = WholeState(0.0, z0, follower.system.contacts(z0), held, 0.0, 0.0)
@@ -164,9 +167,9 @@ def follow_whole(opening: Opening, friction: Friction, eps_max: float, *, points
     for eps in np.linspace(0.0, eps_max, points)[1:]:
         stop = _advance(follower, states, float(eps), events)
         if stop is not None:
-            return WholePath(opening, friction, tuple(states), tuple(events), *stop)
+            return WholePath(opening, friction, tuple(states), tuple(events), *stop, offsets)
     return WholePath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.COMPLETE,
-                     f"followed to eps_max = {eps_max:g}")
+                     f"followed to eps_max = {eps_max:g}", offsets)
 
 
 def _advance(follower: _Follower, states: list, eps: float, events: list):

@@ -28,7 +28,7 @@ import numpy as np
 from ...scenario import Opening
 from ..chebyshev import _reference
 from .newton import newton
-from .system import ContactState
+from .system import ContactOffsets, ContactState
 
 NEWTON_MAX_ITERATIONS = 30
 COMPLEX_STEP = 1e-30
@@ -46,12 +46,22 @@ class Corners:
     tip_height: float
 
     @classmethod
-    def of(cls, opening: Opening, offset: float = 0.0) -> "Corners":
+    def of(cls, opening: Opening, offset: float = 0.0, arm: float = 0.0) -> "Corners":
         """The corners of the hole; ``offset`` moves the shell's axis that far to the right of the hole's, as the
         simulator places it (``HoleCorners``): the mouth keeps its width and sits where its corner nearer the
         shell's axis touches the unloaded centreline; the other corner is a gap below the shell.  The frame is
-        the shell's (its axis at x = 0), the corners at y = 0."""
+        the shell's (its axis at x = 0), the corners at y = 0.
+
+        ``arm`` (``ContactOffsets.corner_arm``: the strip's half thickness and the pins' radius): the corners are
+        the pins' centres, ``arm`` beyond the unloaded centreline, as the simulator places them: at
+        ±(1 + arm) sin Ψ less the offset, the nearer one touching; the unloaded arc's centre is then cos Ψ above
+        the frame's y = 0, as the half shell's."""
         half = float(np.sin(opening.psi))
+        if arm:
+            left, right = -(1.0 + arm) * half - offset, (1.0 + arm) * half - offset
+            nearer = right if abs(right) < abs(left) else left
+            y = float(np.cos(opening.psi)) - float(np.sqrt((1.0 + arm) ** 2 - nearer**2))
+            return cls((left, y), (right, y), float(opening.tip_height))
         if offset == 0.0:
             return cls((-half, 0.0), (half, 0.0), float(opening.tip_height))
         left, right = -half - offset, half - offset
@@ -69,9 +79,11 @@ class Corners:
 class WholeShell:
     """The equations of one opening with ``nodes`` + 1 Chebyshev nodes a segment; z packs the unknowns."""
 
-    def __init__(self, opening: Opening, nodes: int = 20, corners: Corners | None = None) -> None:
+    def __init__(self, opening: Opening, nodes: int = 20, corners: Corners | None = None,
+                 offsets: ContactOffsets = ContactOffsets()) -> None:
         self.opening = opening
-        self.corners = corners or Corners.of(opening)
+        self.offsets = offsets
+        self.corners = corners or Corners.of(opening, arm=offsets.corner_arm)
         x, d, w = _reference(nodes)
         self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
         self.n1 = nodes + 1
@@ -132,49 +144,59 @@ class WholeShell:
         slope = lambda theta, h, k: (theta @ self.d1.T)[..., k] / h   # noqa: E731 - ϑ' at node k
         (x_l, y_l), (x_r, y_r), (x_d, y_d) = self.points(p)
         face = self.corners.tip_height - eps
+        tau = self.offsets.half_thickness
+        along = lambda px, py, angle: px * np.cos(angle) + py * np.sin(angle)   # noqa: E731 - a load along +s
+        # the corners' friction acts τ off the centreline (a couple τ P·t), the tips' τ above the round end's centre
         rows = [a[..., -1] - b[..., 0], b[..., -1] - c[..., 0],
-                slope(a, h_a, -1) - slope(b, h_b, 0), slope(b, h_b, -1) - slope(c, h_c, 0),
-                slope(a, h_a, 0) - 1.0, slope(c, h_c, -1) - 1.0,
+                slope(a, h_a, -1) - slope(b, h_b, 0) - tau * along(p["pb_x"], p["pb_y"], b[..., 0]),
+                slope(b, h_b, -1) - slope(c, h_c, 0) - tau * along(p["pc_x"], p["pc_y"], c[..., 0]),
+                slope(a, h_a, 0) - 1.0 - tau * p["pa_x"], slope(c, h_c, -1) - 1.0 + tau * p["pd_x"],
                 p["y_a"] - face, y_d - face,
                 *self._corner_rows(states[1], (x_l, y_l), a[..., -1], self.corners.left, p["pb_x"], p["pb_y"]),
                 *self._corner_rows(states[2], (x_r, y_r), c[..., 0], self.corners.right, p["pc_x"], p["pc_y"])]
-        tips = {"tip-left": (p["pa_x"], p["pa_y"], p["x_a"]), "tip-right": (p["pd_x"], p["pd_y"], x_d)}
-        edges = {"edge-left": (p["pb_x"], p["pb_y"], p["s_l"], b[..., 0]),
-                 "edge-right": (p["pc_x"], p["pc_y"], p["s_r"], c[..., 0])}
+        rolled = self._rolled(p, x_d)
         for name, state, coefficient in zip(CONTACTS, states, mu):
             side = SIDES[name]
-            if name in tips:
-                px, py, x = tips[name]
-                rows.append(px - side * state.sign * coefficient * (-py) if state.sliding else x - state.held_at)
+            px, py, angle = {"tip-left": (p["pa_x"], p["pa_y"], None), "tip-right": (p["pd_x"], p["pd_y"], None),
+                             "edge-left": (p["pb_x"], p["pb_y"], b[..., 0]),
+                             "edge-right": (p["pc_x"], p["pc_y"], c[..., 0])}[name]
+            if state.open:
+                continue   # a corner's two rows above: no load, and the nearest material point
+            if not state.sliding:
+                rows.append(rolled[name] - state.held_at)   # what a held contact keeps, rolling
+            elif angle is None:
+                rows.append(px - side * state.sign * coefficient * (-py))
             else:
-                px, py, s, angle = edges[name]
-                if state.open:
-                    continue   # its two rows above: no load, and the nearest material point
-                if state.sliding:
-                    tangential = side * (px * np.cos(angle) + py * np.sin(angle))
-                    normal = -px * np.sin(angle) + py * np.cos(angle)
-                    rows.append(tangential - state.sign * coefficient * normal)
-                else:
-                    rows.append(s - state.held_at)
+                normal = -px * np.sin(angle) + py * np.cos(angle)
+                rows.append(side * along(px, py, angle) - state.sign * coefficient * normal)
         return np.concatenate([*ode, np.stack(rows, axis=-1)], axis=-1)
 
-    @staticmethod
-    def _corner_rows(state: ContactState, point, angle, corner, px, py) -> list:
-        """A touching corner: the shell's point at it (two rows).  An open one: no load, and its point the
-        material point nearest the corner (the tangent there normal to the way to it): three rows, the law's
-        place among them."""
+    def _rolled(self, p: dict, x_d) -> dict:
+        """What each contact keeps while held (the half shell's ``rolled``): a tip's x less τ ϑ at its end (the
+        round end rolls on the indenter), a corner's material point plus r ϑ there (the strip rolls on the pin)."""
+        tau, pin = self.offsets.half_thickness, self.offsets.pin_radius
+        a, c = p["a"], p["c"]
+        return {"tip-left": p["x_a"] - tau * a[..., 0], "edge-left": p["s_l"] + pin * a[..., -1],
+                "edge-right": p["s_r"] + pin * c[..., 0], "tip-right": x_d - tau * c[..., -1]}
+
+    def _corner_rows(self, state: ContactState, point, angle, corner, px, py) -> list:
+        """A touching corner: the shell's point at it (two rows), ``arm`` from the pin's centre along the shell's
+        inner normal.  An open one: no load, and its point the material point nearest the corner (the tangent
+        there normal to the way to it): three rows, the law's place among them."""
         if not state.open:
-            return [point[0] - corner[0], point[1] - corner[1]]
+            arm = self.offsets.corner_arm
+            return [point[0] - corner[0] + arm * np.sin(angle), point[1] - corner[1] - arm * np.cos(angle)]
         return [px, py, (corner[0] - point[0]) * np.cos(angle) + (corner[1] - point[1]) * np.sin(angle)]
 
     def gap(self, z: np.ndarray, name: str) -> float:
-        """How far the shell's centreline is from the corner ``name`` along its inner normal (0 touching,
-        positive with the corner clear below the shell)."""
+        """How far the shell's outer surface is from the corner ``name``'s pin along its inner normal (0 touching,
+        positive with the corner clear below the shell; the centreline and a point corner when thin)."""
         p = self.split(z)
         (x_l, y_l), (x_r, y_r), _ = self.points(p)
         point, angle, corner = (((x_l, y_l), p["b"][0], self.corners.left) if name == "edge-left"
                                 else ((x_r, y_r), p["c"][0], self.corners.right))
-        return float(-(point[0] - corner[0]) * np.sin(angle) + (point[1] - corner[1]) * np.cos(angle))
+        return float(-(point[0] - corner[0]) * np.sin(angle) + (point[1] - corner[1]) * np.cos(angle)
+                     - self.offsets.corner_arm)
 
     def jacobian(self, z: np.ndarray, *args) -> tuple[np.ndarray, np.ndarray]:
         probes = z[None, :] + 1j * COMPLEX_STEP * np.eye(self.size)
@@ -194,18 +216,20 @@ class WholeShell:
 
     def contacts(self, z: np.ndarray) -> dict[str, tuple[float, float, float]]:
         """Each contact's (ratio, normal force, position): the ratio as the half shell's (η_i: tangential over
-        normal, positive inward), the position the tip's x or the corner's material point s_c."""
+        normal, positive inward), the position what a held contact keeps (``_rolled``): the tip's x or the
+        corner's material point s_c when thin."""
         p = self.split(z)
         (_, _), (_, _), (x_d, _) = self.points(p)
+        rolled = self._rolled(p, x_d)
         out = {}
-        for name, px, py, x in (("tip-left", p["pa_x"], p["pa_y"], p["x_a"]), ("tip-right", p["pd_x"], p["pd_y"], x_d)):
+        for name, px, py in (("tip-left", p["pa_x"], p["pa_y"]), ("tip-right", p["pd_x"], p["pd_y"])):
             normal = -float(py)
-            out[name] = (SIDES[name] * float(px) / normal if normal != 0 else 0.0, normal, float(x))
-        for name, px, py, s, angle in (("edge-left", p["pb_x"], p["pb_y"], p["s_l"], p["b"][0]),
-                                       ("edge-right", p["pc_x"], p["pc_y"], p["s_r"], p["c"][0])):
+            out[name] = (SIDES[name] * float(px) / normal if normal != 0 else 0.0, normal, float(rolled[name]))
+        for name, px, py, angle in (("edge-left", p["pb_x"], p["pb_y"], p["b"][0]),
+                                    ("edge-right", p["pc_x"], p["pc_y"], p["c"][0])):
             tangential = SIDES[name] * float(px * np.cos(angle) + py * np.sin(angle))
             normal = float(-px * np.sin(angle) + py * np.cos(angle))
-            out[name] = (tangential / normal if normal != 0 else 0.0, normal, float(s))
+            out[name] = (tangential / normal if normal != 0 else 0.0, normal, float(rolled[name]))
         return out
 
     def material_point(self, z: np.ndarray, s: float, samples: int = 400) -> tuple[float, float]:
