@@ -6,7 +6,8 @@ theory and the thick one (``ContactOffsets``).
 Prints, at t/R = 0.026: the pinned force's max / median |F/F_theory − 1| over ε ∈ [0.05, 0.3] at (0.15, 0.75) and
 (0.15, 0.6), N = 60 and 120 (target 0.7 %), with the thin strip against the thin theory for the chain's own
 discretisation; the tips' slip onsets at (0.2, 0.78) and (0.15, 0.8), μ_i 0.2, corners held (target 0.005); the
-post-slip points of benchmarks/post_slip.py at the paper's strip (target 2 %).
+post-slip points of benchmarks/post_slip.py at the paper's strip (target 2 %); the whole shell's path at unequal tip
+friction, thin and thick (the thin strip's target, 2 %); the run's own linear slope and elastica onset (``theory.thick``).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import mjsnap
 from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.quasistatic import follow_quasistatic
 from mjsnap.theory.quasistatic.system import ContactOffsets
+from mjsnap.theory.quasistatic.whole import follow_whole
 
 PAPER = mjsnap.Material()
 THICK = ContactOffsets(PAPER.half_thickness, 0.005)
@@ -57,8 +59,11 @@ def onsets() -> None:
         simulated = result.events[0].eps
         theory = [follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(0.2, 5.0, 0.8), 0.3, offsets=o).events[0].eps
                   for o in (ContactOffsets(), THICK)]
+        own = result.theory
         print(f"  ({psi:g}, {phi:g}): on the cone at {reached:.4f} ({reached - theory[1]:+.4f}), slip event {simulated:.4f} "
-              f"({simulated - theory[1]:+.4f}); thick theory {theory[1]:.4f}, thin theory {theory[0]:.4f}", flush=True)
+              f"({simulated - theory[1]:+.4f}); thick theory {theory[1]:.4f}, thin theory {theory[0]:.4f}; the run's "
+              f"elastica {own.elastica_eps_first_slip:.4f}, its linear slope {own.force_slope:.3f} (thin "
+              f"{mjsnap.linear(phi=phi, psi=psi).force_slope:.3f})", flush=True)
 
 
 def post_slip() -> None:
@@ -71,7 +76,21 @@ def post_slip() -> None:
               f"thick {thick[0]:.2f} / {thick[1]:.2f} %", flush=True)
 
 
+def whole_shell() -> None:
+    print("the whole shell, (0.15, 0.6), mu_i 0.1 left / 0.3 right, corners held, the paper's strip: max / median "
+          "(target 2 %)")
+    friction = Friction(0.2, 5.0, 0.8, mu_i_left=0.1, mu_i_right=0.3)
+    result = mjsnap.run(phi=0.6, psi=0.15, mu_i=0.2, mu_e=5.0, sides={"mu_i_left": 0.1, "mu_i_right": 0.3})
+    curve = result.curve
+    window = (curve.eps >= 0.05) & (curve.eps <= 0.3)
+    for name, offsets in (("thin", ContactOffsets()), ("thick", THICK)):
+        path = follow_whole(result.params.opening, friction, 0.32, points=161, offsets=offsets)
+        error = np.abs(curve.force[window] / np.interp(curve.eps[window], path.eps, path.force) - 1.0)
+        print(f"  {name} whole path: {100 * error.max():.2f} / {100 * np.median(error):.2f} %", flush=True)
+
+
 if __name__ == "__main__":
     pinned()
     onsets()
     post_slip()
+    whole_shell()

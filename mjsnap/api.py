@@ -200,13 +200,14 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                 ("offset", offset, bool(offset), "offset = 0 (the arch has no hole to miss)"),
                 ("until", until, until != "eps_max", "until='eps_max' (it has no hole to snap into)"),
                 ("cavity_radius", cavity_radius, cavity_radius is not None, "None (it has no hole)"),
-                ("sides", sides, bool(sides), "None (both ends stand on one substrate, mu_i)"),
+                ("sides", sides, bool(set(sides or {}) - {"mu_i_left", "mu_i_right"}),
+                 "only mu_i_left / mu_i_right (the ends'; the crown's indenter holds the crown)"),
                 ("mu_e", mu_e, mu_e != 0.2, "the default (its crown's indenter holds the crown)"),
                 ("corner_radius", corner_radius, corner_radius != 0.005, "the default (it has no corners)")):
             if refused:
                 raise InputError(name, value, f"{allowed}, with scenario='arch'")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
-                              loading=_loading(eps_max, speed))
+                              loading=_loading(eps_max, speed), ends=sides or {})
         return RunParams(built, Numerics(**_numerics(segments, timestep)))
     if psi is None:
         raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")

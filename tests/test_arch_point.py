@@ -102,7 +102,7 @@ def test_the_arch_path_stops_where_its_end_turns_onto_the_plate():
     """(0.9, μ 0.5), the paper's strip: the simulated force follows the arch's path over ε ∈ [0.1, 0.3] (the
     post-slip targets: median within 1 %, every sample within 2 %; measured 0.4 % and 1.5 %; below ε ≈ 0.06 the
     start rings, ±3 % about the path) until the path's end tangent passes the plate's plane (event roll,
-    measured ε = 0.313); past it the simulated contact leaves the tip for the strip's side (measured at
+    measured ε = 0.324 on both ends); past it the simulated contact leaves the tip for the strip's side (measured at
     ε = 0.346: 0.01 R in from the end, where the force is 3.7 % above the path) and the force rises above the
     path, which keeps its contact at the end (+27 % at ε = 0.6): the event says where the path stops being a
     reference."""
@@ -110,8 +110,8 @@ def test_the_arch_path_stops_where_its_end_turns_onto_the_plate():
 
     result = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.5, eps_max=0.4)
     theory = result.to_dict()["theory"]["quasistatic"]
-    rolls = [e["eps"] for e in theory["events"] if e["kind"] == "roll"]
-    assert len(rolls) == 1 and 0.25 < rolls[0] < 0.35
+    rolls = [e["eps"] for e in theory["events"] if e["kind"] == "roll"]   # the whole arch's: both ends at once
+    assert len(rolls) == 2 and rolls[0] == pytest.approx(rolls[1], abs=1e-9) and 0.25 < rolls[0] < 0.35
     turned = rolls[0]
     curve = result.curve
     window = (curve.eps >= 0.1) & (curve.eps <= 0.3)

@@ -207,7 +207,8 @@ BAD = [
     (["run", "--scenario", "arch", "--phi", "0.9", "--until", "snap", "--out", "{tmp}/out"], "until", "snap"),
     # issue 28: what the arch does not use is refused, named by itself
     (["run", "--scenario", "arch", "--phi", "0.9", "--cavity-radius", "1", "--out", "{tmp}/out"], "cavity_radius", "1"),
-    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-i-left", "0.1", "--out", "{tmp}/out"], "mu_i_left", "0.1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-e-left", "0.1", "--out", "{tmp}/out"], "mu_e_left", "0.1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--mu-i-left", "-0.1", "--out", "{tmp}/out"], "mu_i_left", "-0.1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--mu-e", "0.5", "--out", "{tmp}/out"], "mu_e", "0.5"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--corner-radius", "0.01", "--out", "{tmp}/out"], "corner_radius",
      "0.01"),

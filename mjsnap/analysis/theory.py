@@ -86,19 +86,24 @@ class TheoryAtPoint:
         """The theories to ``eps_max``; with ``insertion_eps``, the quasi-static path to there instead, and its
         insertion; with ``cavity_radius`` too, the pull-out's path from that cavity; with ``whole`` (per-side
         friction, or an ``offset``), the whole shell's quasi-static path with it; ``arch``: the single-point arch's
-        paths (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0); ``offsets``: the strip's thickness
+        linear theory and elastica (``arch_path``: the hole's at three small Ψ, extrapolated to Ψ = 0) and the whole
+        arch's quasi-static path (``whole_arch``); ``offsets``: the strip's thickness
         and the pins' radius in the linear theory, the pinned elastica and the half shell's quasi-static paths
         (``theory.thick``) and the whole shell's path (the arch's and the pull-out's paths are thin); ``quasistatic``: the half
         shell's path to ``eps_max`` where the caller has followed it already (at any spacing), used instead of
         following it again."""
         if arch:
-            from ..theory.arch_path import follow_arch_elastica, follow_arch_quasistatic
+            from ..theory.arch_path import follow_arch_elastica
+            from ..theory.quasistatic.whole_arch import follow_whole_arch
 
             # the crown's pin is a point: its ratio at Ψ → 0 (the hole's corner force over a vanishing segment) is no
             # condition of the arch's; the crown holds
             linear = predict(opening.psi, opening.phi, friction.mu_i, math.inf)
 
-            sliding_path = follow_arch_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS) if sliding else None
+            # past the first slip, the whole arch: its crown free to turn (the antisymmetric mode), its ends each on
+            # their own
+            sliding_path = (follow_whole_arch(opening, whole or friction, eps_max, points=QUASISTATIC_POINTS)
+                            if sliding or whole is not None else None)
             path, onset = follow_arch_elastica(opening, eps_max, mu=friction.mu_i)
             return cls.from_parts(linear, path, friction, sliding_path, onset=onset)
         linear, path, onset = _pinned(opening, friction, eps_max, offsets)

@@ -298,17 +298,18 @@ def arch_params(args: argparse.Namespace):
         raise InputError("until", args.until, "--until eps_max with --scenario arch (it has no hole to snap into)")
     if getattr(args, "cavity_radius", None) is not None:
         raise InputError("cavity_radius", args.cavity_radius, "no --cavity-radius with --scenario arch (it has no hole)")
-    # what the arch does not use is refused, not ignored (issue 28): one substrate, one crown indenter
-    for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right"):
+    # what the arch does not use is refused, not ignored (issue 28): one crown indenter
+    for name in ("mu_e_left", "mu_e_right"):
         if getattr(args, name, None) is not None:
-            raise InputError(name, getattr(args, name), "no per-side friction with --scenario arch (both ends stand "
-                                                        "on one substrate of friction --mu-i)")
+            raise InputError(name, getattr(args, name), "no --mu-e-left/right with --scenario arch (its crown's "
+                                                        "indenter holds the crown; --mu-i-left/right are the ends')")
     if getattr(args, "mu_e", 0.2) != 0.2:
         raise InputError("mu_e", args.mu_e, "no --mu-e with --scenario arch (its crown's indenter holds the crown)")
     if getattr(args, "corner_radius", 0.005) != 0.005:
         raise InputError("corner_radius", args.corner_radius, "no --corner-radius with --scenario arch (it has no "
                                                               "corners)")
-    return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i,
+    ends = {name: getattr(args, name) for name in ("mu_i_left", "mu_i_right") if getattr(args, name, None) is not None}
+    return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i, sides=ends,
                           kinetic_ratio=friction(args).kinetic_ratio, eps_max=eps_max(args), speed=args.speed,
                           segments=args.segments, timestep=args.timestep, material=material(args))
 

@@ -149,15 +149,16 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
 
 
 def _arch_path(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
-    """``quasistatic --scenario arch``: the single-point arch's path (``theory.arch_path``), ends on a substrate of
-    friction --mu-i, the crown held by its pin."""
+    """``quasistatic --scenario arch``: the whole arch's path (``theory.quasistatic.whole_arch``), ends on a
+    substrate of friction --mu-i, the crown held by its pin and free to turn on it."""
     from ..scenario import Friction, Opening
     from ..scenario.angles import parse_angle_over_pi
     from ..scenario.scenario import ARCH_INDENTER_MU, ARCH_INDENTER_PSI, validate_arch_phi
-    from ..theory.arch_path import follow_arch_quasistatic
+    from ..theory.quasistatic.whole_arch import ENDS, follow_whole_arch
 
     for name, value, allowed in (("mu_e", args.mu_e != 0.2, "no --mu-e (the crown's pin holds the crown)"),
-                                 ("sides", sides, "no per-side friction (both ends stand on one substrate)"),
+                                 ("sides", set(sides) - {"mu_i_left", "mu_i_right"},
+                                  "only --mu-i-left/right (the ends'; the crown's pin holds the crown)"),
                                  ("offset", args.offset, "--offset 0 (the arch has no hole to miss)"),
                                  ("until", args.until != "eps_max", "--until eps_max (the arch has no cavity)"),
                                  ("thickness_mm", args.thickness_mm is not None, "none (the arch's path is thin)")):
@@ -169,21 +170,23 @@ def _arch_path(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
     eps_max = a.eps_max(args)
     if not 0.0 < eps_max < 2.0 * (1.0 - math.cos(opening.phi)):
         raise InputError("eps_max", eps_max, "0 < eps_max < the arch's height")
-    path = follow_arch_quasistatic(opening, Friction(args.mu_i, ARCH_INDENTER_MU, a.kinetic(args)), eps_max,
-                                   points=args.points or 61)
+    path = follow_whole_arch(opening, Friction(args.mu_i, ARCH_INDENTER_MU, a.kinetic(args), **sides), eps_max,
+                             points=args.points or 61)
     record = {"scenario": "arch", "phi": phi, "mu": args.mu_i, "kinetic_ratio": path.friction.kinetic_ratio,
               **path.to_dict()}
     if args.json:
         a.print_json(record, out)
         return 0
-    out.write(f"the single-point arch's quasi-static path, Φ/π = {phi:.4f}, μ = {args.mu_i:g}: {path.status.value} "
+    out.write(f"the whole arch's quasi-static path, Φ/π = {phi:.4f}, μ = {args.mu_i:g}: {path.status.value} "
               f"({path.message})\n")
-    out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'eta_i':>8} {'tip x':>8}  ends\n")
+    out.write(f"  {'eps':>7} {'F_y R²/B':>10} {'crown °':>8} " + " ".join(f"{'ratio ' + e:>16}" for e in ENDS)
+              + "  ends\n")
     for s in path.states[1::max(1, len(path.states) // 10)]:
-        out.write(f"  {s.eps:7.4f} {s.force:10.4f} {s.eta_i:+8.4f} {s.tip_x:8.4f}  {s.tip.name}\n")
+        out.write(f"  {s.eps:7.4f} {s.force:10.4f} {math.degrees(s.crown_angle):+8.3f} "
+                  + " ".join(f"{s.ratio(k):+16.4f}" for k in range(2)) + "  "
+                  + " / ".join(state.name for state in s.states) + "\n")
     for e in path.events:
-        out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {'the ends' if e.contact == 'tip' else 'the shell'} "
-                  f"{e.direction or ''}\n")
+        out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {e.contact or 'the arch'} {e.direction or ''}\n")
     return 0
 
 

@@ -37,15 +37,18 @@ def validate_arch_phi(phi_over_pi: float) -> None:
 
 
 def arch_scenario(phi_over_pi: float, mu: float, *, kinetic_ratio: float | None = 0.8,
-                  material: Material | None = None, loading: DisplacementRamp | None = None) -> "Scenario":
+                  material: Material | None = None, loading: DisplacementRamp | None = None,
+                  ends: dict | None = None) -> "Scenario":
     """Yoshida & Wada's arch on a substrate of friction ``mu``, pushed at its middle (arXiv:2311.11504).
 
     Upside down, it is the hole problem with the mouth closed: the flat indenter is the substrate
     (relative motion is all that matters without gravity), and the corners merge into the indenter.
+    ``ends``: ``mu_i_left`` / ``mu_i_right``, one end's friction other than ``mu`` (a rougher patch of substrate:
+    the imperfection that makes the arch lean at its bifurcation).
     """
     validate_arch_phi(phi_over_pi)
     opening = Opening.from_over_pi(phi_over_pi, ARCH_INDENTER_PSI, warn=False)
-    return Scenario(opening, material or Material(), Friction(mu, ARCH_INDENTER_MU, kinetic_ratio),
+    return Scenario(opening, material or Material(), Friction(mu, ARCH_INDENTER_MU, kinetic_ratio, **(ends or {})),
                     loading or DisplacementRamp(), setup="arch")
 
 

@@ -35,20 +35,21 @@ class QuasiStaticStatus(enum.StrEnum):
     SNAPPED = "snapped"
     CONTACT_LOST = "contact_lost"
     NOT_CONVERGED = "not_converged"
+    ENDS_MEET = "ends_meet"   # the whole arch's path: its ends meet, and it has no contact between them
 
 
 class EventKind(enum.StrEnum):
     SLIP = "slip"
     STICK = "stick"
     SNAP = "snap"
-    #: the whole shell's path only (``whole``): its equilibrium's Jacobian turns singular, with an antisymmetric
-    #: null vector (the shell can leave the symmetric path to one side) or a symmetric one
+    #: the whole shell's and arch's paths: the Jacobian turns singular, its null vector antisymmetric (the shell can
+    #: leave the symmetric path to one side) or symmetric
     BIFURCATION = "bifurcation"
     LIMIT = "limit"
     #: the whole shell's path only: an open corner (an offset shell's far one) comes into contact
     TOUCH = "touch"
-    #: the half shell's path: the end's tangent passes the indenter's plane, and past it the strip's side, not its
-    #: end, would touch the indenter (``_note_roll``); the path keeps the end's contact, so past it it is no reference
+    #: the end's tangent passes the indenter's plane: past it the strip's side, not its end, would touch it
+    #: (``_note_roll``); the path keeps the end's contact, so past it it is no reference
     ROLL = "roll"
 
 
@@ -182,10 +183,6 @@ class QuasiStaticPath(Tabular):
     @property
     def eta_e(self) -> np.ndarray:
         return np.array([s.eta_e for s in self.states])
-
-    @property
-    def last_residual(self) -> float:
-        return self.states[-1].residual
 
     @property
     def first_event(self) -> QuasiStaticEvent | None:
