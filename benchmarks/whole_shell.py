@@ -113,8 +113,29 @@ def bifurcation() -> None:
               f"max {100 * before:.2f} % before it (from 0.05), {100 * after:.2f} % after it")
 
 
+def leaving_the_symmetric_path(speeds=(0.015, 0.0025, 0.001)) -> None:
+    """(0.35, 0.9), μ 0.2, kinetic off, 1 % more friction on the left corner: where the tips' loads first differ by
+    5 % of F, on the imperfect whole path and in the simulation as the speed falls (issue 25, part 1's bifurcation
+    target; the arch's: benchmarks/arch.py)."""
+    opening, friction = Opening.from_over_pi(0.9, 0.35), Friction(0.2, 0.2, None, mu_e_left=0.202)
+    path = follow_whole(opening, friction, 0.3, points=151)
+    apart = np.abs(path.normal("tip-left") - path.normal("tip-right"))[1:] / path.force[1:]
+    print(f"(0.35, 0.9), mu 0.2, kinetic off, mu_e left 0.202: the imperfect path's tips differ by 5 % at "
+          f"{np.interp(0.05, apart, path.eps[1:]):.4f} (the symmetric path bifurcates at 0.152)", flush=True)
+    for speed in speeds:
+        result = mjsnap.run(phi=0.9, psi=0.35, mu_i=0.2, mu_e=0.2, sides={"mu_e_left": 0.202}, kinetic_ratio=None,
+                            speed=speed, material=THIN)
+        curve, names = result.curve, [role.name for role in result.curve.roles]
+        tips = np.abs(curve.normal_force[:, names.index("tip-left")] - curve.normal_force[:, names.index("tip-right")])
+        apart = tips / np.maximum(curve.force, 1e-12)
+        late = (curve.eps > 0.02) & (apart > 0.05)
+        print(f"  speed {speed:g}: the simulated tips differ by 5 % from eps {curve.eps[late][0] if late.any() else None}"
+              f", by {100 * apart[-1]:.1f} % at 0.3", flush=True)
+
+
 if __name__ == "__main__":
     unequal_friction()
     offset()
     symmetric_sides()
     bifurcation()
+    leaving_the_symmetric_path()

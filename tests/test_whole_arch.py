@@ -63,8 +63,8 @@ def test_the_arch_leans_at_its_bifurcation():
     antisymmetric null vector (the crown turning).  Past it Newton's method, pushed along the null vector, finds the
     asymmetric equilibria of the same equations (crown ±11.6° at ε = 0.1): the bifurcation is real.  Along the null
     vector both ends move the same way, one against its slide, so the arch leaves the symmetric path by one end
-    sticking: the imperfect path (1e-3 more friction on the left end) sticks that end at ε ≈ 0.028 and leans, 0.5° by
-    ε = 0.040 and 3° by 0.1 (with 1e-4 more: 0.5° by 0.044; the lean is the bifurcation's, not the imperfection's)."""
+    sticking: the imperfect path (1e-3 more friction on the left end, 1 %) sticks that end at ε ≈ 0.028 and leans,
+    0.5° by ε = 0.040 and 3° by 0.1 (1e-4 more: 0.5° by 0.044; the lean is the bifurcation's, not the imperfection's)."""
     path = follow_whole_arch(_opening(0.9), Friction(0.1, ARCH_INDENTER_MU, None), 0.2, points=41)
     [bifurcation] = [e for e in path.events if e.kind.value == "bifurcation"]
     assert 0.025 < bifurcation.eps < 0.04 and bifurcation.direction == "antisymmetric"
@@ -87,10 +87,12 @@ def test_the_arch_leans_at_its_bifurcation():
 
 def test_the_simulated_arch_leans_where_its_path_does_as_the_speed_falls():
     """The same arch with 1 % more friction on its left end (``--mu-i-left 0.101``), thin strip.  Slowly pushed
-    (speed 0.001, a fifteenth of the default) the simulated crown turns past 0.5° within 0.03 in ε of where the whole
-    arch's imperfect path does (measured 0.053 against 0.029) and by 1° by ε = 0.08 (path 2.5°).  At the default speed
-    it has not yet leaned by ε = 0.1 (0.03°; 0.45° at 0.096 at a quarter of the speed): the unstable mode grows over
-    time units while the indenter moves on.  The run's own theory is the imperfect whole arch's path."""
+    (speed 0.001, a fifteenth of the default) the simulated crown turns past 0.5° within 0.02 in ε of where the whole
+    arch's imperfect path does (the issue's target; measured 0.054 against 0.040) and by 1° by ε = 0.08.  At the
+    default speed it has not yet leaned by ε = 0.1 (0.03°; at a quarter of the speed it passes 0.5° at 0.098): the
+    unstable mode grows over time units while the indenter moves on.  At 0.0005 the ends stick and slip (kinetic
+    0.8) and the crossing comes at 0.068 (benchmarks/arch.py).  The run's own theory is the imperfect whole arch's
+    path."""
     path = follow_whole_arch(_opening(0.9), Friction(0.1, ARCH_INDENTER_MU, 0.8, mu_i_left=0.101), 0.1, points=101)
     crown = np.degrees([s.crown_angle for s in path.states])
     leaned = float(np.interp(0.5, crown, path.eps))
@@ -99,7 +101,7 @@ def test_the_simulated_arch_leans_where_its_path_does_as_the_speed_falls():
     theory = slow.to_dict()["theory"]["quasistatic"]
     assert any(e["kind"] == "stick" and e["contact"] == "tip-left" for e in theory["events"])
     simulated = _crown_deg(slow)
-    assert abs(slow.curve.eps[np.argmax(simulated > 0.5)] - leaned) < 0.03 and simulated[-1] > 1.0
+    assert abs(slow.curve.eps[np.argmax(simulated > 0.5)] - leaned) < 0.02 and simulated[-1] > 1.0
     default = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.1, sides={"mu_i_left": 0.101}, eps_max=0.1, material=THIN)
     assert np.abs(_crown_deg(default)).max() < 0.1
 
