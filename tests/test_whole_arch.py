@@ -129,3 +129,9 @@ def test_the_arch_held_by_its_ends_slips_where_its_path_snaps():
     assert {e.contact for e in slips} == {"tip-left", "tip-right"}
     assert all(abs(e.eps - snap) < 0.01 for e in slips)
     assert force[-1] < 0.9 * force[eps < snap].max()
+    # the force figure marks where the path snaps, beside the simulated drop
+    from mjsnap import plots
+
+    marks = [line for line in plots.run_force_figure(result).axes[0].get_lines()
+             if line.get_label() == "quasi-static snap"]
+    assert len(marks) == 1 and float(marks[0].get_xdata()[0]) == pytest.approx(snap)

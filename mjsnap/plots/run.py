@@ -21,7 +21,7 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
                        elastica: tuple[np.ndarray, np.ndarray] | None = None,
                        quasistatic: tuple[np.ndarray, np.ndarray] | None = None,
                        band: tuple[np.ndarray, np.ndarray] | None = None, force_unit_N: float | None = None,
-                       title: str = "") -> Figure:
+                       title: str = "", path_events: list[tuple[float, str]] = ()) -> Figure:
     """F_y(ε) with × at each contact's first slip and the linear slope dashed (the paper's Fig. 2).
 
     Every later slip is a tick on a rug along the bottom, in its contact's colour, so that
@@ -30,7 +30,9 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
 
     ``events`` are (eps, contact name, direction) tuples; ``elastica`` is the
     pinned elastica's (ε, F), ``quasistatic`` the quasi-static path with sliding contacts;
-    ``band`` the (min, max) of F within each record interval, drawn where it is wider than the line.
+    ``band`` the (min, max) of F within each record interval, drawn where it is wider than the line;
+    ``path_events`` the quasi-static path's (ε, kind) where it snaps or turns singular (a bifurcation, a limit): a
+    vertical line each, where the simulation should drop or leave the symmetric path.
     """
     fig = Figure(figsize=(6.0, 4.8), layout="constrained")
     ax = fig.add_subplot()
@@ -48,6 +50,9 @@ def force_curve_figure(eps, force, events, *, linear_slope: float | None = None,
         ax.plot(eps, linear_slope * np.asarray(eps), color="k", linestyle="--", linewidth=1.0,
                 label=f"linear theory, slope {linear_slope:.3g}")
     _draw_slips(ax, eps, force, events)
+    for kind in dict.fromkeys(kind for _, kind in path_events):   # one legend entry a kind, in order of appearance
+        for k, (where, _) in enumerate(e for e in path_events if e[1] == kind):
+            ax.axvline(where, color="tab:red", linestyle=":", linewidth=1.0, label=f"quasi-static {kind}" if k == 0 else None)
     ax.set_xlabel(r"$\varepsilon=\Delta_y/R$")
     ax.set_ylabel(r"$F_y R^2/B$")
     top = max(float(np.nanmax(force)) if len(force) else 1.0, 1e-9) * 1.15
@@ -174,10 +179,12 @@ def run_force_figure(result) -> Figure:
     sliding = result.theory.quasistatic
     curve = result.curve
     band = (curve.force_min, curve.force_max) if curve.force_min is not None else None
+    singular = [] if sliding is None else [(e["eps"], e["kind"]) for e in sliding["events"]
+                                            if e["kind"] in ("snap", "bifurcation", "limit")]
     return force_curve_figure(curve.eps, curve.force, events, linear_slope=result.theory.force_slope,
                               elastica=None if path is None else (path.eps, path.force),
                               quasistatic=None if sliding is None else (sliding["eps"], sliding["force"]),
-                              band=band, force_unit_N=p.material.force_unit, title=title)
+                              band=band, force_unit_N=p.material.force_unit, title=title, path_events=singular)
 
 
 def run_shapes_figure(result, scene: Scene) -> Figure:
