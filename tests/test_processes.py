@@ -104,8 +104,15 @@ def _wait_for(condition, timeout: float) -> bool:
 
 
 def _points(db: Path) -> int:
+    """The points finished so far; 0 while the sweep has made the file but not yet its tables (a race a clean
+    clone's CI run met once: the file exists a moment before its schema)."""
     with contextlib.closing(sqlite3.connect(db)) as connection:
-        return connection.execute("SELECT count(*) FROM points").fetchone()[0]
+        try:
+            return connection.execute("SELECT count(*) FROM points").fetchone()[0]
+        except sqlite3.OperationalError as error:
+            if "no such table" in str(error):
+                return 0
+            raise
 
 
 @pytest.mark.skipif(not Path("/proc").is_dir(), reason="reads the process table in /proc")
