@@ -135,3 +135,30 @@ def test_the_whole_shell_at_the_papers_strip():
     assert np.median(error(follow_whole(opening, friction, 0.3, points=121))) > 0.03
     assert theory["events"][0]["contact"] == "tip-left" and theory["events"][0]["direction"] == "outward"
     assert {(e.contact, e.slip.value) for e in result.events} == {("tip-left", "tip-outward")}
+
+
+def test_a_slow_shell_leaves_the_symmetric_path_at_its_bifurcation():
+    """(0.35, 0.9), μ 0.2, kinetic off, 1 % more friction on the left corner, thin strip.  The imperfect whole path
+    (its left corner sticks at ε = 0.130) sets the tips' loads 5 % of F apart at 0.138, just before the symmetric
+    path's bifurcation (0.152).  Pushed slowly (speed 0.001) the simulated tips are 5 % apart before ε = 0.16
+    (measured from 0.104: the run's own asymmetry, 0.4-1 %, adds to the 1 %); at the default speed they never are
+    to ε = 0.3 (measured at most 3.7 %, 1.9 % at 0.3): the unstable mode grows over time units
+    (benchmarks/whole_shell.py)."""
+    import mjsnap
+
+    friction = Friction(0.2, 0.2, None, mu_e_left=0.202)
+    path = follow_whole(Opening.from_over_pi(0.9, 0.35), friction, 0.3, points=151)
+    apart = np.abs(path.normal("tip-left") - path.normal("tip-right"))[1:] / path.force[1:]
+    assert 0.13 < float(np.interp(0.05, apart, path.eps[1:])) < 0.152
+    assert any(e.kind is EventKind.STICK and e.contact == "edge-left" for e in path.events)
+
+    def tips_apart(result) -> np.ndarray:
+        curve, names = result.curve, [role.name for role in result.curve.roles]
+        tips = np.abs(curve.normal_force[:, names.index("tip-left")] - curve.normal_force[:, names.index("tip-right")])
+        return tips / np.maximum(curve.force, 1e-12)
+
+    common = dict(phi=0.9, psi=0.35, mu_i=0.2, mu_e=0.2, sides={"mu_e_left": 0.202}, kinetic_ratio=None,
+                  material=mjsnap.Material(thickness=5e-5))
+    slow = mjsnap.run(**common, eps_max=0.16, speed=0.001)
+    assert tips_apart(slow)[slow.curve.eps > 0.02].max() > 0.05
+    assert tips_apart(mjsnap.run(**common, eps_max=0.3))[1:].max() < 0.05
