@@ -106,14 +106,15 @@ def test_the_simulated_arch_leans_where_its_path_does_as_the_speed_falls():
     assert np.abs(_crown_deg(default)).max() < 0.1
 
 
-def test_the_arch_held_by_its_ends_slips_where_its_path_snaps():
+def test_the_arch_held_by_its_ends_slips_where_its_path_snaps(tmp_path):
     """(0.6, μ 1), thin strip, to the plate (ε < H = 1 − cos Φ = 1.309).  The simulated force follows the whole arch's
     path within 1.5 % over ε ∈ [0.05, 1.29] (measured −1.3 % at 0.05 to −0.03 %, median −0.5 %: the chain's crown
     load on a vertex at N = 48, which 2N halves, tests/test_arch_point.py) through its smooth maximum (9.43 at ε
     1.144; the path's 9.455 at 1.126: within 0.5 % and 0.03).  The ends hold until their ratio reaches μ at ε =
     1.2956, where the path snaps (with kinetic 0.8 they can neither hold nor slide: they slip dynamically); the
     simulated ends slip outward within 0.01 of it (measured 1.302) and the force falls (9.09 to 7.47 within 0.003)."""
-    result = mjsnap.run(scenario="arch", phi=0.6, mu_i=1.0, eps_max=1.305, material=THIN)
+    result = mjsnap.run(scenario="arch", phi=0.6, mu_i=1.0, eps_max=1.305, material=THIN, mcap=tmp_path / "arch.mcap",
+                        frame_interval=50.0)
     theory = result.to_dict()["theory"]["quasistatic"]
     assert theory["status"] == "snapped" and theory["events"][-1]["kind"] == "snap"
     snap = theory["events"][-1]["eps"]
@@ -135,3 +136,13 @@ def test_the_arch_held_by_its_ends_slips_where_its_path_snaps():
     marks = [line for line in plots.run_force_figure(result).axes[0].get_lines()
              if line.get_label() == "quasi-static snap"]
     assert len(marks) == 1 and float(marks[0].get_xdata()[0]) == pytest.approx(snap)
+    # ... and the MCAP's /events carry it beside the simulated slips, read back by the mcap library
+    import json
+
+    from mcap.reader import make_reader
+
+    with open(tmp_path / "arch.mcap", "rb") as stream:
+        events = [json.loads(message.data) for _, channel, message in make_reader(stream).iter_messages(topics=["/events"])]
+    [snapped] = [e for e in events if e["kind"] == "path_snap"]
+    assert snapped["eps"] == pytest.approx(snap) and "neither hold" in snapped["message"]
+    assert {e["contact"] for e in events if e["kind"] == "slip" and abs(e["eps"] - snap) < 0.01} == {"tip-left", "tip-right"}

@@ -11,7 +11,8 @@ is shown as one second):
 - ``/contacts`` (JSON ``mjsnap.Contacts``), at every recorded sample: one object
   per contact, keyed by its stable name, so Plot paths such as
   ``/contacts.tip_right.ratio`` are continuous.
-- ``/events`` (JSON ``mjsnap.Event``): the slip events, the end of the run, the mode.
+- ``/events`` (JSON ``mjsnap.Event``): the slip events, the quasi-static path's snaps and singular points beside
+  them (``path_snap``, ``path_bifurcation``, ``path_limit``), the end of the run, the mode.
 - metadata ``mjsnap``: parameters, versions, the MJCF, the summary.
 
 The file is written under a temporary name and renamed when it is complete.
@@ -99,6 +100,16 @@ def _num(x) -> float | None:
 def _present(record: dict) -> dict:
     """The record without its missing (None) values: an absent field is how a JSON message says 'no value'."""
     return {k: _present(v) if isinstance(v, dict) else v for k, v in record.items() if v is not None}
+
+
+def _path_events(result) -> list[tuple[float, str, str]]:
+    """The quasi-static path's snaps and singular points beside the run: (ε, kind, what it says)."""
+    path = result.theory.quasistatic if result.theory is not None else None
+    if path is None:
+        return []
+    return [(e["eps"], e["kind"], f"the quasi-static path: {e['kind']}" + (f" ({e['direction']})" if e["direction"] else "")
+             + (f"; {path['message']}" if e["kind"] == "snap" else ""))
+            for e in path["events"] if e["kind"] in ("snap", "bifurcation", "limit")]
 
 
 def _point(x: float, y: float, scale: float) -> Point3:
@@ -241,6 +252,11 @@ class McapSink:
             i = int(np.searchsorted(curve.eps, event.eps))
             self.channels["/events"].log({"kind": "slip", **event.to_dict()},
                                          log_time=_ns(curve.time[min(i, len(curve.time) - 1)]))
+        for where, kind, message in _path_events(result):   # where the theory says the run should drop or lean
+            i = int(np.searchsorted(curve.eps, where))
+            if i < len(curve.eps):
+                self.channels["/events"].log({"kind": f"path_{kind}", "eps": float(where), "message": message},
+                                             log_time=_ns(curve.time[i]))
         end = _ns(curve.time[-1]) if len(curve.time) else 0
         self.channels["/events"].log(_present({"kind": "end", "eps": _num(curve.eps[-1]) if len(curve.eps) else None,
                                                "mode": result.mode.value if result.mode else None,
