@@ -6,7 +6,8 @@ Prints, thin strip (t = 0.05 mm):
 - the whole arch against the single-point arch's path (extrapolated from three small mouths), symmetric, ε ≤ 0.3;
 - (0.6, μ 1) to the plate: the force against the path (max / median), its maximum, and where the path snaps
   (the ends' ratio reaching μ, kinetic 0.8) against where the simulated ends slip (target: within 0.03);
-- (0.9, μ 0.3): the path's snap (its ends slipping) against the simulated slip;
+- (0.9, μ 0.3), and (0.75, μ 0.3) past its roll, at N and 2N: the same; and where the simulated force falls below
+  half its maximum (target: within 0.03 of the path's snap);
 - (0.9, μ 0.1) with 1 % more friction on the left end: where the crown has turned 0.5°, the path's against the
   simulation's at four speeds (the lean of the antisymmetric bifurcation; target within 0.02-0.03 as the speed falls).
 CI's quick variants: tests/test_whole_arch.py.
@@ -48,18 +49,21 @@ def symmetric() -> None:
 
 def snaps() -> None:
     print("the ends' dynamic slip: the path's snap against the simulated slip (target 0.03)")
-    for phi, mu, eps_max in ((0.6, 1.0, 1.305), (0.9, 0.3, 0.36)):
-        path = follow_whole_arch(opening(phi), Friction(mu, ARCH_INDENTER_MU, 0.8), eps_max, points=262)
-        result = mjsnap.run(scenario="arch", phi=phi, mu_i=mu, eps_max=eps_max, material=THIN)
+    for phi, mu, eps_max, segments in ((0.6, 1.0, 1.3085, None), (0.9, 0.3, 0.36, None), (0.75, 0.3, 1.64, None),
+                                       (0.75, 0.3, 1.64, 96)):
+        path = follow_whole_arch(opening(phi), Friction(mu, ARCH_INDENTER_MU, 0.8), eps_max, points=411)
+        result = mjsnap.run(scenario="arch", phi=phi, mu_i=mu, eps_max=eps_max, material=THIN, segments=segments)
         eps, force = result.curve.eps, result.curve.force
         window = (eps >= 0.05) & (eps <= min(eps_max, path.eps[-1]) - 0.01)
         error = force[window] / np.interp(eps[window], path.eps, path.force) - 1.0
-        slip = next((e.eps for e in result.events if e.eps > 0.02), None)
+        slip = next((e.eps for e in result.events if e.eps > 0.5 * path.eps[-1]), None)
+        dropped = eps[force < 0.5 * np.maximum.accumulate(force)]
         peak, theory_peak = int(np.argmax(force[window])), int(np.argmax(path.force))
-        print(f"  ({phi:g}, mu {mu:g}): F against the path {100 * error.min():+.2f} .. {100 * error.max():+.2f} % "
-              f"(median {100 * np.median(error):+.2f} %); peak {force[window][peak]:.3f} at {eps[window][peak]:.3f} "
-              f"(path {path.force[theory_peak]:.3f} at {path.eps[theory_peak]:.3f}); path {path.status.value} at "
-              f"{path.eps[-1]:.4f}, simulated ends slip at {slip}", flush=True)
+        print(f"  ({phi:g}, mu {mu:g}), N {segments or 48}: F against the path {100 * error.min():+.2f} .. "
+              f"{100 * error.max():+.2f} % (median {100 * np.median(error):+.2f} %); peak {force[window][peak]:.3f} at "
+              f"{eps[window][peak]:.3f} (path {path.force[theory_peak]:.3f} at {path.eps[theory_peak]:.3f}); path "
+              f"{path.status.value} at {path.eps[-1]:.4f}, simulated ends slip at {slip}, F below half its maximum "
+              f"from {dropped[0] if dropped.size else None} ({result.status.value})", flush=True)
 
 
 def lean(speeds=(0.015, 0.00375, 0.001, 0.0005)) -> None:

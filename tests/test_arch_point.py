@@ -103,9 +103,8 @@ def test_the_arch_path_stops_where_its_end_turns_onto_the_plate():
     post-slip targets: median within 1 %, every sample within 2 %; measured 0.4 % and 1.5 %; below ε ≈ 0.06 the
     start rings, ±3 % about the path) until the path's end tangent passes the plate's plane (event roll,
     measured ε = 0.324 on both ends); past it the simulated contact leaves the tip for the strip's side (measured at
-    ε = 0.346: 0.01 R in from the end, where the force is 3.7 % above the path) and the force rises above the
-    path, which keeps its contact at the end (+27 % at ε = 0.6): the event says where the path stops being a
-    reference."""
+    ε = 0.346: 0.01 R in from the end): the whole arch's path moves its contact onto the strip's side there
+    (tests/test_whole_arch.py), where the half shell's path would keep it at the end (27 % low at ε = 0.6)."""
     import mjsnap
 
     result = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.5, eps_max=0.4)

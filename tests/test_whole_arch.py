@@ -112,13 +112,14 @@ def test_the_arch_held_by_its_ends_slips_where_its_path_snaps(tmp_path):
     load on a vertex at N = 48, which 2N halves, tests/test_arch_point.py) through its smooth maximum (9.43 at ε
     1.144; the path's 9.455 at 1.126: within 0.5 % and 0.03).  The ends hold until their ratio reaches μ at ε =
     1.2956, where the path snaps (with kinetic 0.8 they can neither hold nor slide: they slip dynamically); the
-    simulated ends slip outward within 0.01 of it (measured 1.302) and the force falls (9.09 to 7.47 within 0.003)."""
-    result = mjsnap.run(scenario="arch", phi=0.6, mu_i=1.0, eps_max=1.305, material=THIN, mcap=tmp_path / "arch.mcap",
+    simulated ends slip outward within 0.01 of it (measured 1.302) and the force falls by more than half within 0.03
+    (the issue's target; measured 9.76 to 0 by 1.306, just before the crown reaches the plate at H)."""
+    result = mjsnap.run(scenario="arch", phi=0.6, mu_i=1.0, eps_max=1.3085, material=THIN, mcap=tmp_path / "arch.mcap",
                         frame_interval=50.0)
     theory = result.to_dict()["theory"]["quasistatic"]
     assert theory["status"] == "snapped" and theory["events"][-1]["kind"] == "snap"
     snap = theory["events"][-1]["eps"]
-    path = follow_whole_arch(_opening(0.6), Friction(1.0, ARCH_INDENTER_MU, 0.8), 1.305, points=262)
+    path = follow_whole_arch(_opening(0.6), Friction(1.0, ARCH_INDENTER_MU, 0.8), 1.3085, points=262)
     assert path.events[-1].eps == pytest.approx(snap, abs=1e-3)
     eps, force = result.curve.eps, result.curve.force
     window = (eps >= 0.05) & (eps <= 1.29)
@@ -129,7 +130,8 @@ def test_the_arch_held_by_its_ends_slips_where_its_path_snaps(tmp_path):
     slips = [e for e in result.events if e.slip.value == "tip-outward"]
     assert {e.contact for e in slips} == {"tip-left", "tip-right"}
     assert all(abs(e.eps - snap) < 0.01 for e in slips)
-    assert force[-1] < 0.9 * force[eps < snap].max()
+    dropped = eps[force < 0.5 * np.maximum.accumulate(force)]
+    assert dropped.size and 0.0 < dropped[0] - snap < 0.03
     # the force figure marks where the path snaps, beside the simulated drop
     from mjsnap import plots
 
@@ -146,3 +148,40 @@ def test_the_arch_held_by_its_ends_slips_where_its_path_snaps(tmp_path):
     [snapped] = [e for e in events if e["kind"] == "path_snap"]
     assert snapped["eps"] == pytest.approx(snap) and "neither hold" in snapped["message"]
     assert {e["contact"] for e in events if e["kind"] == "slip" and abs(e["eps"] - snap) < 0.01} == {"tip-left", "tip-right"}
+
+
+def test_past_the_roll_the_side_lies_on_the_substrate():
+    """(0.9, μ 0.5), the paper's strip: the ends' tangents pass the substrate's plane at ε = 0.324 (both ends, one
+    event each); from there the whole arch's contact is on the strip's side, its overhang free.  The simulated force
+    follows it over ε ∈ [0.35, 0.8]: median within 1.5 %, max within 5 % (measured 1.0 % and 4.2 %, the largest right
+    after the roll, where the simulated contact leaves the capsule's end; the thin strip 1.1 % and 4.7 %), where the
+    half shell's path, which keeps the end's contact, is 27 % below at ε = 0.6."""
+    path = follow_whole_arch(_opening(0.9), Friction(0.5, ARCH_INDENTER_MU, 0.8), 0.8, points=201)
+    rolls = [e for e in path.events if e.kind.value == "roll"]
+    assert {e.contact for e in rolls} == {"tip-left", "tip-right"} and all(abs(e.eps - 0.324) < 0.002 for e in rolls)
+    assert path.status.value == "complete" and path.states[-1].on_side == (True, True)
+    result = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.5, eps_max=0.8)
+    eps, force = result.curve.eps, result.curve.force
+    window = (eps >= 0.35) & (eps <= 0.8)
+    error = np.abs(force[window] / np.interp(eps[window], path.eps, path.force) - 1.0)
+    assert np.median(error) < 0.015 and error.max() < 0.05
+    half = follow_arch_quasistatic(_opening(0.9), Friction(0.5, ARCH_INDENTER_MU, 0.8), 0.6, points=61)
+    assert half.force[-1] < 0.8 * float(np.interp(0.6, eps, force))
+
+
+def test_the_arch_on_its_sides_snaps_where_its_path_does():
+    """(0.75, μ 0.3), thin strip, at 2N (96 links): past the roll (ε = 0.85) the sides' ratio reaches μ and the path
+    snaps at ε = 1.568 (kinetic 0.8: they can neither hold nor slide).  The simulated ends slip outward within 0.01
+    of it (measured 1.570) and the force falls by more than half within 0.03 (measured 1.596), and the shell leaves
+    the plate (status released, 1.604).  At the default N = 48 the slip comes at 1.580 and the drop at 1.606 (0.038
+    after: the chain's discretisation; 1.604 at half the speed, so not inertia)."""
+    path = follow_whole_arch(_opening(0.75), Friction(0.3, ARCH_INDENTER_MU, 0.8), 1.64, points=411)
+    assert path.status.value == "snapped" and abs(path.events[-1].eps - 1.568) < 0.002
+    snap = path.events[-1].eps
+    result = mjsnap.run(scenario="arch", phi=0.75, mu_i=0.3, eps_max=1.64, segments=96, material=THIN)
+    assert result.status.value == "released"
+    slips = [e for e in result.events if e.eps > 1.0]
+    assert slips and all(e.slip.value == "tip-outward" and abs(e.eps - snap) < 0.01 for e in slips)
+    eps, force = result.curve.eps, result.curve.force
+    dropped = eps[force < 0.5 * np.maximum.accumulate(force)]
+    assert dropped.size and 0.0 < dropped[0] - snap < 0.03

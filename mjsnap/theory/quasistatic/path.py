@@ -48,8 +48,8 @@ class EventKind(enum.StrEnum):
     LIMIT = "limit"
     #: the whole shell's path only: an open corner (an offset shell's far one) comes into contact
     TOUCH = "touch"
-    #: the end's tangent passes the indenter's plane: past it the strip's side, not its end, would touch it
-    #: (``_note_roll``); the path keeps the end's contact, so past it it is no reference
+    #: the end's tangent passes the indenter's plane, past which the strip's side touches it: the half shell's path
+    #: keeps the end's contact (``_note_roll``: no reference past it), the whole arch's moves onto the side
     ROLL = "roll"
 
 

@@ -13,6 +13,13 @@ P_L, P_R on the ends (the crown's, −P_L − P_R, closes the force balance).  C
 - each end on the face; each end's law: held, it keeps its x; sliding, P_x = side σ μ N (N = −P_y the substrate's
   push, side −1 left / +1 right, σ = +1 inward: toward the axis).
 
+Where an end's tangent reaches the substrate's plane (ϑ = ±π there: a ``roll``), the strip's side, not its end,
+lies on the substrate from then on: the contact moves onto the strip, at the material point s_R (or −s_L) where
+its tangent lies in the plane, and the overhang beyond carries nothing (its natural curvature: ϑ' = 1 at s_R).
+The loaded halves' lengths s_L, s_R are unknowns: Φ while the ends touch, set by ϑ(±s) = ±π once the sides do.
+A held side rolls without slipping: its contact point on the plane moves by the arc rolled (x_R + s_R and
+x_L − s_L keep).
+
 Symmetric, it is the single-point arch of ``arch_path`` (the hole's paths at small Ψ with the corner held,
 extrapolated to Ψ = 0: tests/test_whole_arch.py).  What only the whole arch has is the crown's freedom to turn:
 the antisymmetric mode the two-pin grip used to suppress.  Where the equilibrium's Jacobian turns singular the
@@ -51,41 +58,55 @@ class WholeArch:
         x, d, w = _reference(nodes)
         self.xi, self.d1, self.d2, self.w = x, d, d @ d, w
         self.n1 = nodes + 1
-        self.size = 2 * self.n1 + 4
-        self.h = 0.5 * phi   # each half's half length (fixed: the crown is a material point)
+        self.size = 2 * self.n1 + 6
 
     def split(self, z: np.ndarray):
+        """ϑ on the left half's nodes [−s_L, 0] and the right's [0, s_R], P_L, P_R, s_L, s_R."""
         n1 = self.n1
-        return z[..., :n1], z[..., n1:2 * n1], z[..., 2 * n1], z[..., 2 * n1 + 1], z[..., 2 * n1 + 2], z[..., 2 * n1 + 3]
+        return (z[..., :n1], z[..., n1:2 * n1], *(z[..., 2 * n1 + k] for k in range(6)))
 
     def unloaded(self) -> np.ndarray:
-        """The stress-free arc: ϑ = s, no loads."""
-        a = -self.phi + self.h * (self.xi + 1.0)
-        return np.concatenate([a, self.h * (self.xi + 1.0), np.zeros(4)])
+        """The stress-free arc: ϑ = s, no loads, both ends on the substrate."""
+        half = 0.5 * self.phi
+        return np.concatenate([-self.phi + half * (self.xi + 1.0), half * (self.xi + 1.0), np.zeros(4),
+                               [self.phi, self.phi]])
 
     def ends(self, z: np.ndarray):
-        """(x, y) of the left end and the right one, from the crown at the origin."""
-        a, b, *_ = self.split(z)
-        return ((-self.h * (np.cos(a) @ self.w), -self.h * (np.sin(a) @ self.w)),
-                (self.h * (np.cos(b) @ self.w), self.h * (np.sin(b) @ self.w)))
+        """(x, y) of the left contact and the right one (the loaded halves' ends), from the crown at the origin."""
+        a, b, *_, s_l, s_r = self.split(z)
+        h_a, h_b = 0.5 * s_l, 0.5 * s_r
+        return ((-h_a * (np.cos(a) @ self.w), -h_a * (np.sin(a) @ self.w)),
+                (h_b * (np.cos(b) @ self.w), h_b * (np.sin(b) @ self.w)))
 
-    def _ode(self, theta, n_x, n_y):
+    def rolled(self, z: np.ndarray):
+        """What a held contact keeps: its x plus the arc it has rolled (``x_L − s_L``, ``x_R + s_R``; at the ends,
+        where s is Φ, their x)."""
+        *_, s_l, s_r = self.split(z)
+        (x_l, _), (x_r, _) = self.ends(z)
+        return x_l - s_l, x_r + s_r
+
+    def _ode(self, theta, h, n_x, n_y):
         inner = slice(1, self.n1 - 1)
-        return ((theta @ self.d2.T) / self.h ** 2)[..., inner] - n_x[..., None] * np.sin(theta[..., inner]) \
+        return ((theta @ self.d2.T) / h[..., None] ** 2)[..., inner] - n_x[..., None] * np.sin(theta[..., inner]) \
             + n_y[..., None] * np.cos(theta[..., inner])
 
     def residual(self, z: np.ndarray, eps: float, states: tuple[ContactState, ContactState],
-                 mu: tuple[float, float]) -> np.ndarray:
-        """All conditions at ε (``mu``: each end's coefficient); ``z`` may carry leading batch axes and be complex."""
-        a, b, pl_x, pl_y, pr_x, pr_y = self.split(z)
-        slope = lambda theta, k: (theta @ self.d1.T)[..., k] / self.h   # noqa: E731 - ϑ' at node k
-        (x_l, y_l), (x_r, y_r) = self.ends(z)
+                 mu: tuple[float, float], on_side: tuple[bool, bool] = (False, False)) -> np.ndarray:
+        """All conditions at ε (``mu``: each end's coefficient; ``on_side``: whose side, not end, lies on the
+        substrate); ``z`` may carry leading batch axes and be complex (for the Jacobian)."""
+        a, b, pl_x, pl_y, pr_x, pr_y, s_l, s_r = self.split(z)
+        h_a, h_b = 0.5 * s_l, 0.5 * s_r
+        slope = lambda theta, h, k: (theta @ self.d1.T)[..., k] / h   # noqa: E731 - ϑ' at node k
+        (_, y_l), (_, y_r) = self.ends(z)
         face = self.height - eps
-        rows = [a[..., -1] - b[..., 0], slope(a, -1) - slope(b, 0), slope(a, 0) - 1.0, slope(b, -1) - 1.0,
-                y_l - face, y_r - face]
-        for state, side, coefficient, px, py, x in zip(states, SIDES, mu, (pl_x, pr_x), (pl_y, pr_y), (x_l, x_r)):
-            rows.append(px - side * state.sign * coefficient * (-py) if state.sliding else x - state.held_at)
-        return np.concatenate([self._ode(a, -pl_x, -pl_y), self._ode(b, pr_x, pr_y), np.stack(rows, axis=-1)], axis=-1)
+        rows = [a[..., -1] - b[..., 0], slope(a, h_a, -1) - slope(b, h_b, 0), slope(a, h_a, 0) - 1.0,
+                slope(b, h_b, -1) - 1.0, y_l - face, y_r - face]
+        for k, (state, side, coefficient, px, py, held, length, angle) in enumerate(zip(
+                states, SIDES, mu, (pl_x, pr_x), (pl_y, pr_y), self.rolled(z), (s_l, s_r), (a[..., 0], b[..., -1]))):
+            rows.append(angle - side * np.pi if on_side[k] else length - self.phi)
+            rows.append(px - side * state.sign * coefficient * (-py) if state.sliding else held - state.held_at)
+        return np.concatenate([self._ode(a, h_a, -pl_x, -pl_y), self._ode(b, h_b, pr_x, pr_y), np.stack(rows, axis=-1)],
+                              axis=-1)
 
     def jacobian(self, z: np.ndarray, *args) -> tuple[np.ndarray, np.ndarray]:
         """The residual and its complex-step Jacobian (every operation in it is analytic)."""
@@ -106,15 +127,17 @@ class WholeArch:
 
 @dataclass(frozen=True)
 class ArchState:
-    """One equilibrium: the ends' loads (B/R²), positions and states, the crown's turn (rad)."""
+    """One equilibrium: the ends' loads (B/R²), contact points and states, the crown's turn (rad)."""
 
     eps: float
     z: np.ndarray
     loads: tuple[tuple[float, float], tuple[float, float]]
-    x: tuple[float, float]
+    x: tuple[float, float]          # the contacts' x (the ends', or the sides' past a roll)
+    held: tuple[float, float]       # what a held contact keeps (``WholeArch.rolled``)
     states: tuple[ContactState, ContactState]
     crown_angle: float
     residual: float
+    on_side: tuple[bool, bool] = (False, False)
     stiffness_sign: int = 0
 
     @property
@@ -158,17 +181,24 @@ class _Follower:
         """Each end's coefficient: kinetic while it slides."""
         return tuple(k if s.sliding else m for k, m, s in zip(self.kinetic, self.mu, states))
 
-    def solve(self, eps: float, guess: np.ndarray, states) -> ArchState | None:
-        z, residual, ok = self.system.solve(guess, eps, states, self.coefficient(states))
+    def args(self, eps: float, states, on_side) -> tuple:
+        return eps, states, self.coefficient(states), on_side
+
+    def solve(self, eps: float, guess: np.ndarray, states, on_side=(False, False)) -> ArchState | None:
+        z, residual, ok = self.system.solve(guess, *self.args(eps, states, on_side))
         if not ok:
             return None
-        a, b, pl_x, pl_y, pr_x, pr_y = self.system.split(z)
+        return self.state(eps, z, states, on_side, residual)
+
+    def state(self, eps, z, states, on_side, residual=0.0) -> ArchState:
+        a, b, pl_x, pl_y, pr_x, pr_y, *_ = self.system.split(z)
         (x_l, _), (x_r, _) = self.system.ends(z)
+        held = tuple(float(h) for h in self.system.rolled(z))
         return ArchState(eps, z, ((float(pl_x), float(pl_y)), (float(pr_x), float(pr_y))), (float(x_l), float(x_r)),
-                         states, float(b[0]), residual)
+                         held, states, float(b[0]), residual, tuple(on_side))
 
     def signed(self, state: ArchState) -> ArchState:
-        jac = self.system.jacobian(state.z, state.eps, state.states, self.coefficient(state.states))[1]
+        jac = self.system.jacobian(state.z, *self.args(state.eps, state.states, state.on_side))[1]
         return dataclasses.replace(state, stiffness_sign=int(np.linalg.slogdet(jac)[0]))
 
 
@@ -178,9 +208,8 @@ def follow_whole_arch(opening: Opening, friction: Friction, eps_max: float, *, p
     substrate's, at both ends, or ``mu_i_left`` / ``mu_i_right`` on one; kinetic while sliding)."""
     follower = _Follower(opening, friction, nodes)
     z0 = follower.system.unloaded()
-    (x_l, _), (x_r, _) = follower.system.ends(z0)
-    held = (ContactState(0, float(x_l)), ContactState(0, float(x_r)))
-    states = [follower.signed(ArchState(0.0, z0, ((0.0, 0.0), (0.0, 0.0)), (float(x_l), float(x_r)), held, 0.0, 0.0))]
+    held = tuple(ContactState(0, float(h)) for h in follower.system.rolled(z0))
+    states = [follower.signed(follower.state(0.0, z0, held, (False, False)))]
     events: list[QuasiStaticEvent] = []
     for eps in np.linspace(0.0, eps_max, points)[1:]:
         while states[-1].eps < eps - 1e-15:
@@ -191,12 +220,12 @@ def follow_whole_arch(opening: Opening, friction: Friction, eps_max: float, *, p
                 ended = snapped(before.eps, cycling, events)   # its snap event first, then the path that ends on it
                 return ArchPath(opening, friction, tuple(states), tuple(events), *ended)
             after = follower.signed(after)
-            # a singular point: the determinant's sign changes within one contact set (a slip or stick changes the
-            # equations, and with them the sign, without one)
-            if len(events) == count and after.states == before.states and after.stiffness_sign != before.stiffness_sign:
+            # a singular point: the determinant's sign changes within one contact set (a slip, a stick or a roll
+            # changes the equations, and with them the sign, without one)
+            if (len(events) == count and after.states == before.states and after.on_side == before.on_side
+                    and after.stiffness_sign != before.stiffness_sign):
                 events.append(_singular(follower, before, after))
             states.append(after)
-            _note_rolls(follower.system, before, after, events)
             if after.force <= 0 or min(after.normal(0), after.normal(1)) <= 0:
                 return ArchPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.CONTACT_LOST,
                                 f"a contact force turned tensile at eps = {after.eps:.4g}")
@@ -208,24 +237,25 @@ def follow_whole_arch(opening: Opening, friction: Friction, eps_max: float, *, p
 
 
 def _consistent(follower: _Follower, before: ArchState, eps: float, events: list) -> ArchState | str | None:
-    """The state at ε whose ends' states agree with their loads and motion (their slips and sticks recorded)."""
-    current = before.states
-    tried: list[tuple[int, int]] = []
-    for _ in range(6):
-        signs = tuple(s.sign for s in current)
+    """The state at ε whose ends' states agree with their loads and motion (their slips, sticks and rolls
+    recorded)."""
+    current, on_side = before.states, before.on_side
+    tried: list[tuple] = []
+    for _ in range(8):
+        signs = (tuple(s.sign for s in current), on_side)
         if signs in tried:
             return "ends"
         tried.append(signs)
-        after = follower.solve(eps, before.z, current)
+        after = follower.solve(eps, before.z, current, on_side)
         if after is None:
             return None
         changed = False
         for k, name in enumerate(ENDS):
             state = current[k]
-            inward = -SIDES[k] * (after.x[k] - before.x[k])
+            inward = -SIDES[k] * (after.held[k] - before.held[k])
             if state.sliding and state.sign * inward < 0:   # its slide reversed: it sticks where it was
                 events.append(QuasiStaticEvent(before.eps, name, EventKind.STICK, _direction(state.sign)))
-                current = _replace(current, k, ContactState(0, before.x[k]))
+                current = _replace(current, k, ContactState(0, before.held[k]))
                 changed = True
             elif not state.sliding and abs(after.ratio(k)) > follower.mu[k]:
                 sign = 1 if after.ratio(k) > 0 else -1
@@ -233,8 +263,27 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
                                                _direction(sign)))
                 current = _replace(current, k, ContactState(sign, 0.0))
                 changed = True
+            turned = _turned(follower.system, before, after, k)
+            if turned is not None:   # the end's tangent passed the plane: its side lies on the substrate now
+                events.append(QuasiStaticEvent(turned, name, EventKind.ROLL, None))
+                on_side = _replace(on_side, k, True)
+                changed = True
+            elif on_side[k] and float(follower.system.split(after.z)[6 + k]) > follower.system.phi:
+                on_side = _replace(on_side, k, False)   # the contact rolled back onto the end
+                changed = True
         if not changed:
             return after
+    return None
+
+
+def _turned(system: WholeArch, before: ArchState, after: ArchState, k: int) -> float | None:
+    """Where the end ``k``'s tangent passes the substrate's plane between two states (ϑ(±Φ) past ±π), by linear
+    interpolation; None if it does not, or its side lies on the substrate already."""
+    if after.on_side[k]:
+        return None
+    low, high = (SIDES[k] * float(system.split(s.z)[k][-1 if k else 0]) for s in (before, after))
+    if high > np.pi >= low:
+        return float(before.eps + (np.pi - low) / (high - low) * (after.eps - before.eps))
     return None
 
 
@@ -246,7 +295,7 @@ def _slip_eps(follower: _Follower, before: ArchState, eps: float, k: int) -> flo
         return 0.0
 
     def margin(e: float) -> float:
-        state = follower.solve(e, before.z, before.states)
+        state = follower.solve(e, before.z, before.states, before.on_side)
         return np.nan if state is None else abs(state.ratio(k)) - follower.mu[k]
 
     low, high = margin(before.eps), margin(eps)
@@ -261,26 +310,14 @@ def _singular(follower: _Follower, before: ArchState, after: ArchState) -> Quasi
     low, high, nearest = before, after, after
     for _ in range(SINGULAR_BISECTIONS):
         # from between the two states: Newton from one side only steps across the singular point badly
-        middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states)
+        middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states, before.on_side)
         if middle is None:
             break
         nearest = middle = follower.signed(middle)
         low, high = (middle, high) if middle.stiffness_sign == before.stiffness_sign else (low, middle)
-    mode = follower.system.null_mode(nearest.z, nearest.eps, nearest.states, follower.coefficient(nearest.states))
+    mode = follower.system.null_mode(nearest.z, *follower.args(nearest.eps, nearest.states, nearest.on_side))
     kind = EventKind.BIFURCATION if mode == "antisymmetric" else EventKind.LIMIT
     return QuasiStaticEvent(0.5 * (low.eps + high.eps), None, kind, mode)
-
-
-def _note_rolls(system: WholeArch, before: ArchState, after: ArchState, events: list) -> None:
-    """A ``roll`` event for each end, once: its tangent passes the substrate's plane (ϑ(±Φ) past ±π; as the half
-    shell's ``_note_roll``), its ε by linear interpolation.  Past it the strip's side would lie on the substrate."""
-    for k, name in enumerate(ENDS):
-        if any(e.kind is EventKind.ROLL and e.contact == name for e in events):
-            continue
-        low, high = (SIDES[k] * float(system.split(s.z)[k][-1 if k else 0]) for s in (before, after))
-        if high > np.pi >= low:
-            eps = before.eps + (np.pi - low) / (high - low) * (after.eps - before.eps)
-            events.append(QuasiStaticEvent(float(eps), name, EventKind.ROLL, None))
 
 
 def _direction(sign: int) -> str:
