@@ -78,6 +78,13 @@ class WholeArch:
         return ((-h_a * (np.cos(a) @ self.w), -h_a * (np.sin(a) @ self.w)),
                 (h_b * (np.cos(b) @ self.w), h_b * (np.sin(b) @ self.w)))
 
+    def tips_x(self, z: np.ndarray) -> tuple[float, float]:
+        """The ends' x: the contacts', or past a roll the free overhangs' ends (natural curvature from the contact,
+        where the tangent lies in the plane: x_R − sin(Φ − s_R) on the right, x_L + sin(Φ − s_L) on the left)."""
+        *_, s_l, s_r = self.split(z)
+        (x_l, _), (x_r, _) = self.ends(z)
+        return float(x_l + np.sin(self.phi - s_l)), float(x_r - np.sin(self.phi - s_r))
+
     def rolled(self, z: np.ndarray):
         """What a held contact keeps: its x plus the arc it has rolled (``x_L − s_L``, ``x_R + s_R``; at the ends,
         where s is Φ, their x)."""
@@ -229,7 +236,8 @@ def follow_whole_arch(opening: Opening, friction: Friction, eps_max: float, *, p
             if after.force <= 0 or min(after.normal(0), after.normal(1)) <= 0:
                 return ArchPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.CONTACT_LOST,
                                 f"a contact force turned tensile at eps = {after.eps:.4g}")
-            if after.x[1] <= after.x[0]:
+            tip_left, tip_right = follower.system.tips_x(after.z)
+            if tip_right <= tip_left:
                 return ArchPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.ENDS_MEET,
                                 f"the ends meet at eps = {after.eps:.4g}: the path has no contact between them")
     return ArchPath(opening, friction, tuple(states), tuple(events), QuasiStaticStatus.COMPLETE,
