@@ -100,6 +100,8 @@ def test_the_simulated_arch_leans_where_its_path_does_as_the_speed_falls():
                       material=THIN)
     theory = slow.to_dict()["theory"]["quasistatic"]
     assert any(e["kind"] == "stick" and e["contact"] == "tip-left" for e in theory["events"])
+    sides = slow.to_dict()["sides"]   # the arch's per-side record: its ends and its crown's turn, no corners
+    assert "corner_left" not in sides and sides["rotation_deg"] > 0.5
     simulated = _crown_deg(slow)
     assert abs(slow.curve.eps[np.argmax(simulated > 0.5)] - leaned) < 0.02 and simulated[-1] > 1.0
     default = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.1, sides={"mu_i_left": 0.101}, eps_max=0.1, material=THIN)

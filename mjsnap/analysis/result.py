@@ -135,8 +135,12 @@ class RunResult(Tabular):
 
     @property
     def sides(self) -> dict:
-        """Each tip's and corner's outcome, rolling and asymmetry (``analysis.sides``)."""
-        return side_outcomes(self.events, self.curve.vertices, self.params.opening.psi)
+        """Each tip's and corner's outcome, rolling and asymmetry (``analysis.sides``); the arch has no corners (its
+        chord between s = ±Ψ, Ψ → 0, is the crown's turn)."""
+        outcomes = side_outcomes(self.events, self.curve.vertices, self.params.opening.psi)
+        if self.params.scenario.setup == "arch":
+            return {k: v for k, v in outcomes.items() if not k.startswith("corner_")}
+        return outcomes
 
     def timing(self) -> dict:
         """The machine-dependent part, kept out of ``to_dict`` so that stays reproducible."""

@@ -60,9 +60,11 @@ def _print_run(record: dict, out: TextIO) -> None:
         out.write(f"  slip events: {len(events)}; peak force {peak:.4g} B/R² = {record['peak_force_N']:.4g} N\n")
     sides = record.get("sides")
     if sides is not None:   # a set-up that is not mirror-symmetric
-        out.write(f"  tips: left {sides['tip_left']}, right {sides['tip_right']}; corners: left {sides['corner_left']}, "
-                  f"right {sides['corner_right']}; chord turned {sides['rotation_deg']:.3g}°"
-                  + (" (rolling)" if sides["rolling"] else "") + ("; asymmetric" if sides["asymmetric"] else "") + "\n")
+        corners = (f"corners: left {sides['corner_left']}, right {sides['corner_right']}; chord"
+                   if "corner_left" in sides else "crown")   # the arch has no corners: its chord is the crown's
+        out.write(f"  tips: left {sides['tip_left']}, right {sides['tip_right']}; {corners} turned "
+                  f"{sides['rotation_deg']:.3g}°" + (" (rolling)" if sides["rolling"] else "")
+                  + ("; asymmetric" if sides["asymmetric"] else "") + "\n")
     inserted = record.get("insertion")
     if inserted is not None:   # a run until the snap
         out.write(f"  insertion: peak {inserted['peak_force']:.4g} B/R² at ε = {inserted['peak_eps']:.4g}, "
