@@ -10,6 +10,7 @@ Prints, thin strip (t = 0.05 mm):
   half its maximum (target: within 0.03 of the path's snap);
 - (0.9, μ 0.1) with 1 % more friction on the left end: where the crown has turned 0.5°, the path's against the
   simulation's at four speeds (the lean of the antisymmetric bifurcation; target within 0.02-0.03 as the speed falls).
+- the slips, drops and the past-the-roll deviation under dt/2, speed/2 and 2N.
 CI's quick variants: tests/test_whole_arch.py.
 """
 
@@ -84,7 +85,30 @@ def lean(speeds=(0.015, 0.00375, 0.001, 0.0005)) -> None:
               f"eps {result.curve.eps[-1]:.3f} ({result.wall_time:.1f} s)", flush=True)
 
 
+def convergence() -> None:
+    """The reported arch figures under dt/2, speed/2 and 2N (thin strip): the ends' slip and the drop below half
+    the maximum at (0.6, μ 1) and (0.75, μ 0.3), and the median / max deviation past the roll at (0.9, μ 0.5)."""
+    print("convergence: the slip and the drop (eps), and past the roll F against the path (median / max)")
+    variants = {"default": {}, "dt/2": {"timestep": 0.001}, "speed/2": {"speed": 0.0075}, "2N": {"segments": 96}}
+    rolled = follow_whole_arch(opening(0.9), Friction(0.5, ARCH_INDENTER_MU, 0.8), 0.8, points=201)
+    for name, change in variants.items():
+        cells = []
+        for phi, mu, eps_max in ((0.6, 1.0, 1.3085), (0.75, 0.3, 1.64)):
+            result = mjsnap.run(scenario="arch", phi=phi, mu_i=mu, eps_max=eps_max, material=THIN, **change)
+            eps, force = result.curve.eps, result.curve.force
+            slip = next((e.eps for e in result.events if e.eps > 0.5 * eps_max), None)
+            dropped = eps[force < 0.5 * np.maximum.accumulate(force)]
+            drop = float(dropped[0]) if dropped.size else None
+            cells.append(f"({phi:g}, mu {mu:g}) slip {slip}, drop {drop} ({result.status.value})")
+        result = mjsnap.run(scenario="arch", phi=0.9, mu_i=0.5, eps_max=0.8, material=THIN, **change)
+        window = (result.curve.eps >= 0.35) & (result.curve.eps <= 0.8)
+        error = np.abs(result.curve.force[window] / np.interp(result.curve.eps[window], rolled.eps, rolled.force) - 1.0)
+        cells.append(f"(0.9, mu 0.5) past the roll {100 * np.median(error):.2f} / {100 * error.max():.2f} %")
+        print(f"  {name:8s} " + "; ".join(cells), flush=True)
+
+
 if __name__ == "__main__":
     symmetric()
     snaps()
     lean()
+    convergence()

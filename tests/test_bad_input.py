@@ -108,6 +108,15 @@ BAD = [
     (["run", *GEOMETRY, "--corner-radius", "100", "--out", "{tmp}/out"], "corner_radius", "100"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "100000000"], "points", "100000000"),
     (["elastica", *GEOMETRY, "--points", "100000"], "points", "100000"),
+    # the strip's thickness in the linear theory and the elastica (issue 25, part 3)
+    (["theory", *GEOMETRY, "--thickness-mm", "-1"], "thickness_mm", "-1"),
+    (["theory", *GEOMETRY, "--corner-radius", "0.01"], "corner_radius", "0.01"),
+    (["elastica", *GEOMETRY, "--thickness-mm", "0"], "thickness_mm", "0"),
+    (["elastica", *GEOMETRY, "--thickness-mm", "0.5", "--radius-mm", "nan"], "radius_mm", "nan"),
+    (["theory", "--scenario", "arch", "--phi", "0.9", "--thickness-mm", "0.5"], "thickness_mm", "0.5"),
+    # the arch's per-end friction: its ends only
+    (["quasistatic", "--scenario", "arch", "--phi", "0.9", "--mu-e-right", "0.3"], "sides", "mu_e_right"),
+    (["quasistatic", "--scenario", "arch", "--phi", "0.9", "--mu-i-left", "-1"], "mu_i_left", "-1"),
     (["snapfit", "--phi", "0.6", "--psi", "0.3:0.35:1000", "--mu-e", "0:0.4:1000", "--out", "{tmp}/sf"], "psi",
      "0.3:0.35:1000"),
     (["theory", "--scenario", "arch", "--phi", "1e-6"], "phi", "1e-06"),

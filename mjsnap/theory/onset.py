@@ -141,7 +141,7 @@ class ElasticaPrediction(Tabular):
     def to_dict(self) -> dict:
         """The path (ε, F_y R²/B both tips, ratios, forces per half shell, residuals) and the onset."""
         path, onset = self.path, self.onset
-        last = path.last_residual if hasattr(path, "last_residual") else path.states[-1].residual   # a pinned path's
+        last = path.last_residual
         return {
             "mu_i": self.mu_i, "mu_e": self.mu_e,
             "eps": path.eps.tolist(), "force": path.force.tolist(),

@@ -20,6 +20,7 @@ import numpy as np
 from ...results import Tabular
 from ...scenario import Friction, Opening
 from ..linear import linear_response
+from .branching import direction
 from .system import ContactOffsets, ContactState, HalfShell
 
 #: ε accuracy of a refined slip event.
@@ -87,10 +88,6 @@ class QuasiStaticState:
     def force(self) -> float:
         """F_y R²/B, both tips."""
         return 2.0 * self.f_ly
-
-
-def _direction(sign: int) -> str:
-    return "inward" if sign > 0 else "outward"
 
 
 class _Follower:
@@ -183,6 +180,10 @@ class QuasiStaticPath(Tabular):
     @property
     def eta_e(self) -> np.ndarray:
         return np.array([s.eta_e for s in self.states])
+
+    @property
+    def last_residual(self) -> float:
+        return self.states[-1].residual
 
     @property
     def first_event(self) -> QuasiStaticEvent | None:
@@ -336,11 +337,11 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         for contact in sticks:
             sign = (tip if contact == "tip" else edge).sign
             events.append(QuasiStaticEvent(_stick_eps(follower, states, after, contact), contact, EventKind.STICK,
-                                           _direction(sign)))
+                                           direction(sign)))
             tip, edge = _with(tip, edge, contact, follower.held(before, contact))
         for contact, sign, _ in slips:
             events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
-                                           EventKind.SLIP, _direction(sign)))
+                                           EventKind.SLIP, direction(sign)))
             tip, edge = _with(tip, edge, contact, ContactState(sign, 0.0))
     return None
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...scenario import Friction, Opening
+from .branching import bisect_singular, direction, replace_at
 from .newton import RESIDUAL_TOLERANCE
 from .path import (
     EVENT_EPS_TOLERANCE,
@@ -143,14 +144,6 @@ class _Follower:
         return found
 
 
-def _direction(sign: int) -> str:
-    return "inward" if sign > 0 else "outward"
-
-
-def _replace(states: tuple, k: int, new: ContactState) -> tuple:
-    return states[:k] + (new,) + states[k + 1:]
-
-
 def follow_whole(opening: Opening, friction: Friction, eps_max: float, *, points: int = 61,
                  nodes: int = 20, offset: float = 0.0, offsets: ContactOffsets = ContactOffsets()) -> WholePath:
     """Follow the whole shell's quasi-static path on ``points`` equally spaced ε in [0, eps_max]; ``offset``: the
@@ -203,18 +196,14 @@ SINGULAR_BISECTIONS = 12
 def _singular(follower: _Follower, before: WholeState, after: WholeState) -> QuasiStaticEvent:
     """The singular point between two states of one contact set, by bisection on the determinant's sign, as a
     bifurcation (an antisymmetric null vector) or a limit (a symmetric one)."""
-    low, high, nearest = before, after, after
-    for _ in range(SINGULAR_BISECTIONS):
-        # from between the two states: Newton from one side only steps across the singular point badly
-        middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states, near_singular=True)
-        if middle is None:
-            break
-        middle = follower.signed(middle)
-        nearest = middle
-        low, high = (middle, high) if middle.stiffness_sign == before.stiffness_sign else (low, middle)
+
+    def solve_between(eps: float, z):
+        return follower.solve(eps, z, before.states, near_singular=True)
+
+    eps, nearest = bisect_singular(before, after, solve_between, follower.signed, SINGULAR_BISECTIONS)
     mode = follower.null_mode(nearest)
     kind = EventKind.BIFURCATION if mode == "antisymmetric" else EventKind.LIMIT
-    return QuasiStaticEvent(0.5 * (low.eps + high.eps), None, kind, mode)
+    return QuasiStaticEvent(eps, None, kind, mode)
 
 
 def _solve_from(follower, states, eps, contact_states) -> WholeState | None:
@@ -247,20 +236,20 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         for k in touches:
             where, s = _touch(follower, states, eps, k, current)
             events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.TOUCH, "inward"))
-            current = _replace(current, k, ContactState(0, s))
+            current = replace_at(current, k, ContactState(0, s))
         for k in sticks:
             name = CONTACTS[k]
             events.append(QuasiStaticEvent(_stick_eps(states, after, name), name, EventKind.STICK,
-                                           _direction(current[k].sign)))
-            current = _replace(current, k, ContactState(0, before.position(name)))
+                                           direction(current[k].sign)))
+            current = replace_at(current, k, ContactState(0, before.position(name)))
         # tips before corners, as the half shell takes them; both sides of one kind in the same context, so a
         # symmetric set-up's left and right slip at the same ε
         for kind in ("tip", "edge"):
             found = [(k, sign, _slip_eps(follower, states, eps, k, current))
                      for k, sign in slips if CONTACTS[k].startswith(kind)]
             for k, sign, where in found:
-                events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.SLIP, _direction(sign)))
-                current = _replace(current, k, ContactState(sign, 0.0))
+                events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.SLIP, direction(sign)))
+                current = replace_at(current, k, ContactState(sign, 0.0))
     return None
 
 
@@ -271,7 +260,7 @@ def _slip_eps(follower: _Follower, states: list, eps: float, k: int, current: tu
     before = states[-1]
     if before.eps == 0.0:
         return 0.0
-    held = _replace(current, k, before.states[k])
+    held = replace_at(current, k, before.states[k])
     name = CONTACTS[k]
 
     def margin(e: float) -> float:

@@ -36,6 +36,7 @@ import numpy as np
 
 from ...scenario import Friction, Opening
 from ..chebyshev import _reference
+from .branching import bisect_singular, direction, replace_at
 from .newton import newton
 from .path import EVENT_EPS_TOLERANCE, EventKind, QuasiStaticEvent, QuasiStaticPath, QuasiStaticStatus, snapped, take_step
 from .system import ContactState
@@ -77,6 +78,11 @@ class WholeArch:
         h_a, h_b = 0.5 * s_l, 0.5 * s_r
         return ((-h_a * (np.cos(a) @ self.w), -h_a * (np.sin(a) @ self.w)),
                 (h_b * (np.cos(b) @ self.w), h_b * (np.sin(b) @ self.w)))
+
+    def loaded_lengths(self, z: np.ndarray) -> tuple[float, float]:
+        """s_L and s_R: how far from the crown each half carries load (Φ while its end touches)."""
+        *_, s_l, s_r = self.split(z)
+        return float(s_l), float(s_r)
 
     def tips_x(self, z: np.ndarray) -> tuple[float, float]:
         """The ends' x: the contacts', or past a roll the free overhangs' ends (natural curvature from the contact,
@@ -262,22 +268,22 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
             state = current[k]
             inward = -SIDES[k] * (after.held[k] - before.held[k])
             if state.sliding and state.sign * inward < 0:   # its slide reversed: it sticks where it was
-                events.append(QuasiStaticEvent(before.eps, name, EventKind.STICK, _direction(state.sign)))
-                current = _replace(current, k, ContactState(0, before.held[k]))
+                events.append(QuasiStaticEvent(before.eps, name, EventKind.STICK, direction(state.sign)))
+                current = replace_at(current, k, ContactState(0, before.held[k]))
                 changed = True
             elif not state.sliding and abs(after.ratio(k)) > follower.mu[k]:
                 sign = 1 if after.ratio(k) > 0 else -1
                 events.append(QuasiStaticEvent(_slip_eps(follower, before, eps, k), name, EventKind.SLIP,
-                                               _direction(sign)))
-                current = _replace(current, k, ContactState(sign, 0.0))
+                                               direction(sign)))
+                current = replace_at(current, k, ContactState(sign, 0.0))
                 changed = True
             turned = _turned(follower.system, before, after, k)
             if turned is not None:   # the end's tangent passed the plane: its side lies on the substrate now
                 events.append(QuasiStaticEvent(turned, name, EventKind.ROLL, None))
-                on_side = _replace(on_side, k, True)
+                on_side = replace_at(on_side, k, True)
                 changed = True
-            elif on_side[k] and float(follower.system.split(after.z)[6 + k]) > follower.system.phi:
-                on_side = _replace(on_side, k, False)   # the contact rolled back onto the end
+            elif on_side[k] and follower.system.loaded_lengths(after.z)[k] > follower.system.phi:
+                on_side = replace_at(on_side, k, False)   # the contact rolled back onto the end
                 changed = True
         if not changed:
             return after
@@ -315,25 +321,14 @@ def _slip_eps(follower: _Follower, before: ArchState, eps: float, k: int) -> flo
 def _singular(follower: _Follower, before: ArchState, after: ArchState) -> QuasiStaticEvent:
     """The singular point between two states whose Jacobians' determinants differ in sign, by bisection, and its
     null vector's kind: ``bifurcation`` (antisymmetric) or ``limit`` (symmetric)."""
-    low, high, nearest = before, after, after
-    for _ in range(SINGULAR_BISECTIONS):
-        # from between the two states: Newton from one side only steps across the singular point badly
-        middle = follower.solve(0.5 * (low.eps + high.eps), 0.5 * (low.z + high.z), before.states, before.on_side)
-        if middle is None:
-            break
-        nearest = middle = follower.signed(middle)
-        low, high = (middle, high) if middle.stiffness_sign == before.stiffness_sign else (low, middle)
+
+    def solve_between(eps: float, z):
+        return follower.solve(eps, z, before.states, before.on_side)
+
+    eps, nearest = bisect_singular(before, after, solve_between, follower.signed, SINGULAR_BISECTIONS)
     mode = follower.system.null_mode(nearest.z, *follower.args(nearest.eps, nearest.states, nearest.on_side))
     kind = EventKind.BIFURCATION if mode == "antisymmetric" else EventKind.LIMIT
-    return QuasiStaticEvent(0.5 * (low.eps + high.eps), None, kind, mode)
-
-
-def _direction(sign: int) -> str:
-    return "inward" if sign > 0 else "outward"
-
-
-def _replace(states: tuple, k: int, new: ContactState) -> tuple:
-    return states[:k] + (new,) + states[k + 1:]
+    return QuasiStaticEvent(eps, None, kind, mode)
 
 
 __all__ = ["ArchPath", "ArchState", "WholeArch", "follow_whole_arch"]
