@@ -6,11 +6,15 @@ For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 
 into the cavity and prints, beside the quasi-static path followed to the plate (``theory.insertion``):
 - the insertion peak over the path's: the largest record (the load cell's mean over a record), and the peak of F
   averaged over 0.02 in ε (``smoothed_peak_force``: the ringing averaged out), with its value (target: within 5 %);
-- where the indenter lets the shell go (``release_eps``: the first record past the peak from which F stays below
-  2 % of the peak for 0.02 in ε) against the path's ``end_eps`` (target: within 0.02);
+- the end against the path's ``end_eps`` (target: within 0.02): where the path loses the indenter (the shell goes in
+  by itself), where the indenter lets the shell go (``release_eps``: the first record past the peak from which F
+  stays below 2 % of the peak for 0.02 in ε); where the path ends in a snap (a limit point, or a contact that can
+  neither hold nor slide), where F first falls below half its peak (``drop_eps``);
 - the energy account's remainder over the work (target: ≤ 1 %), with what friction and the contacts' softness
   (the impacts: the snap into the cavity) took;
 each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the smoothed peak by ≤ 3 %).
+``--speeds`` prints the peaks and ends at 1, 1/2 and 1/4 of the shipped speed instead (the speed study in
+benchmarks/README.md).
 """
 
 from __future__ import annotations
@@ -50,23 +54,45 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         theory = result.theory.insertion
         record = result.to_dict()["insertion"]
         energy = record["energy"]
-        lost = record["release_eps"]
+        snapped = theory["end"] == "snap"
+        lost = record["drop_eps"] if snapped else record["release_eps"]
         peak, smooth = record["peak_force"], record["smoothed_peak_force"]
         base = smooth if name == "shipped" else base
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
         lost_text = f"{lost:.3f}" if lost is not None else "never"
         print(f"  {label:<32} {name:<8} peak {peak / theory['peak_force']:.3f}, smoothed {smooth:.4f} / path "
-              f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  indenter lost at "
-              f"{lost_text} / path {theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
+              f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  "
+              f"{'F drops' if snapped else 'indenter lost'} at {lost_text} / path {theory['end']} "
+              f"{theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
               f"(friction {100 * energy['friction_dissipated'] / energy['work']:.1f} %, contacts' softness "
               f"{100 * energy['contact_dissipated'] / energy['work']:.1f} %)"
               f"  {result.status.value}", flush=True)
 
 
+def speeds(psi, phi, mu_e, kinetic) -> None:
+    """The peaks and the end at the shipped speed, half and a quarter of it."""
+    label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
+    shipped = params_at(psi, phi, mu_e, kinetic).loading.speed
+    for fraction in (1.0, 0.5, 0.25):
+        result = run(params_at(psi, phi, mu_e, kinetic, speed=fraction * shipped))
+        theory, record = result.theory.insertion, result.to_dict()["insertion"]
+        end = record["drop_eps"] if theory["end"] == "snap" else record["release_eps"]
+        print(f"  {label:<32} speed {fraction * shipped:<8g} largest {record['peak_force'] / theory['peak_force']:.3f}"
+              f"  smoothed {record['smoothed_peak_force'] / theory['peak_force']:.3f}  end "
+              f"{'never' if end is None else f'{end:.3f}'} / path {theory['end']} {theory['end_eps']:.3f}", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, shipped numerics only")
+    parser.add_argument("--speeds", action="store_true", help="the speed study: 1, 1/2 and 1/4 of the shipped speed")
     args = parser.parse_args()
+    if args.speeds:
+        print("insertion: the peaks over the path's and the end, against the loading speed")
+        for psi, phi, mu_e in POINTS:
+            for kinetic in (None, 0.8):
+                speeds(psi, phi, mu_e, kinetic)
+        return
     points = POINTS[:1] if args.quick else POINTS
     names = ("shipped",) if args.quick else ("shipped", "dt/2", "speed/2", "2N")
     print("insertion: simulated against the quasi-static path to the plate (targets: peak within 5 %, "

@@ -7,6 +7,7 @@ record and the command line that carry it.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import numpy as np
@@ -62,3 +63,37 @@ def test_quasistatic_json_gives_the_insertion(capsys):
     assert insertion["peak_force"] == pytest.approx(max(record["force"]))
     assert insertion["peak_eps"] == record["eps"][int(np.argmax(record["force"]))]
     assert insertion["end"] == "indenter_lost" and insertion["units"]["work"] == "B/R"
+
+
+def test_a_tip_that_can_neither_hold_nor_slide_ends_the_insertion_where_it_reaches_its_cone():
+    """(0.3, 0.6), μ 0.2, kinetic 0.8: the corner slides in from the first touch and the tip holds, until the tip
+    reaches its static cone; sliding at kinetic friction its slide would reverse, so the shell snaps there.  The
+    corner never stops before: its own slide does not reverse (a held branch with both contacts where they were is
+    admitted by Coulomb's law, and the path took it once, F rising 8 % within 2e-4 of ε; the simulation below
+    does not)."""
+    path = path_to_plate(0.6, 0.3, Friction(0.2, 0.2, 0.8))
+    insertion = insertion_theory(path)
+    assert insertion.end is InsertionEnd.SNAP
+    last = path.states[-1]
+    assert not last.tip.sliding and last.edge.sliding
+    assert abs(last.eta_i) == pytest.approx(0.2, abs=1e-3)
+    assert not any(not s.tip.sliding and not s.edge.sliding for s in path.states[1:])
+    assert insertion.peak_force == pytest.approx(last.force)
+
+
+@pytest.mark.parametrize("kinetic", [0.8, None])
+def test_the_slow_simulated_insertion_snaps_where_its_path_does(kinetic):
+    """The simulation as the independent reference of a snap (issue 24, part 2): at a quarter of the paper's speed the
+    load cell's largest record is within 5 % of the path's peak (measured 0.981 with kinetic 0.8, 0.984 without; 0.906
+    against the held branch's peak of the last paragraph), and F falls below half of it within 0.02 of the path's
+    snap (measured 0.056 against 0.0559 and 0.076 against 0.068)."""
+    from mjsnap.pipeline import run
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.3), friction=Friction(0.2, 0.2, kinetic), until="snap",
+                          cavity_radius=1.0).to_plate()
+    params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.00375))
+    result = run(params)
+    theory, record = result.theory.insertion, result.to_dict()["insertion"]
+    assert theory["end"] == "snap"
+    assert record["peak_force"] == pytest.approx(theory["peak_force"], rel=0.05)
+    assert record["drop_eps"] == pytest.approx(theory["end_eps"], abs=0.02)

@@ -9,6 +9,9 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
 - ``release_eps``: where the indenter lets the shell go, the first record past the peak from which F stays below
   ``RELEASE_FRACTION`` of the peak for ``SMOOTHING_EPS``: the simulated counterpart of the quasi-static path's
   ``indenter_lost`` (None if F never falls so far);
+- ``drop_eps``: where the load cell sees the shell snap, the first record past the peak with F below
+  ``DROP_FRACTION`` of it: the simulated counterpart of a quasi-static path that ends in a ``snap`` (a limit point,
+  or a contact that can neither hold nor slide), where F falls at once but the indenter keeps pushing;
 - ``work``: what the indenter did on the shell over the whole run (in, and back out of the way);
 - ``snap_eps``: where the shell snapped in (None if it did not); ``snapped_in``, ``at_rest``;
 - ``energy``: the account of the push and the settling (``engines.mujoco.energy``): work = elastic + kinetic +
@@ -75,6 +78,21 @@ def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
     return None
 
 
+#: F below this fraction of its peak, past the peak, is the snap seen by the load cell (``drop_eps``): the ringing
+#: after the first slip swings F by ±15 % of it at the default speed, a snap by more than half.
+DROP_FRACTION = 0.5
+
+
+def drop_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
+    """The first ε past the largest F where F is below DROP_FRACTION of it (None if it never falls so far)."""
+    force = np.where(np.isfinite(force), force, np.nan)
+    if np.isnan(force).all():
+        return None
+    peak = int(np.nanargmax(force))
+    below = np.nonzero(force[peak:] < DROP_FRACTION * force[peak])[0]
+    return float(eps[peak + below[0]]) if len(below) else None
+
+
 def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]:
     finite = np.isfinite(force)
     if not finite.any():
@@ -129,6 +147,7 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
     energy = {k: float(v) for k, v in insertion.energy.items()}
     record = {"peak_force": peak, "peak_eps": where, "smoothed_peak_force": smooth_peak,
               "smoothed_peak_eps": smooth_where, "release_eps": release_eps(curve.eps, curve.force),
+              "drop_eps": drop_eps(curve.eps, curve.force),
               "work": energy["indenter_work"], "snap_eps": insertion.snap_eps,
               "snapped_in": insertion.snap_eps is not None, "snap_during_push": insertion.during_push,
               "at_rest": insertion.at_rest, "settle_time": insertion.settle_time, "energy": energy,

@@ -20,7 +20,7 @@ import numpy as np
 from ...results import Tabular
 from ...scenario import Friction, Opening
 from ..linear import linear_response
-from .branching import direction
+from .branching import cycling, direction, others, rate_zero_eps
 from .system import ContactOffsets, ContactState, HalfShell
 
 #: ε accuracy of a refined slip event.
@@ -321,16 +321,19 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
     tip, edge = before.tip, before.edge
     tried: list[tuple[int, int]] = []
     changed: list[set[str]] = []
+    slipped_in: dict[int, tuple] = {}   # the contacts (0 tip, 1 edge) that slipped at this ε, and their others then
     for _ in range(6):
         if (tip.sign, edge.sign) in tried:   # back to a contact state already tried at this ε: a cycle
-            cycled = set().union(*changed[tried.index((tip.sign, edge.sign)):])
-            return " and ".join(name for contact, name in (("tip", "tip"), ("edge", "corner")) if contact in cycled)
+            return _names(set().union(*changed[tried.index((tip.sign, edge.sign)):]))
         tried.append((tip.sign, edge.sign))
         after = _solve_from(follower, states, eps, tip, edge)
         if after is None:
             return None
-        slips = follower.slips(after)
-        sticks = follower.sticks(before, after)
+        slips, sticks = follower.slips(after), follower.sticks(before, after)
+        signs = (tip.sign, edge.sign)
+        cycled = cycling([CONTACT_INDEX[c] for c in sticks], slipped_in, signs)
+        if cycled:
+            return _names({("tip", "edge")[k] for k in cycled})
         if not slips and not sticks:
             return after
         changed.append(set(sticks) | {contact for contact, _, _ in slips})
@@ -343,7 +346,16 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
             events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
                                            EventKind.SLIP, direction(sign)))
             tip, edge = _with(tip, edge, contact, ContactState(sign, 0.0))
+            slipped_in[CONTACT_INDEX[contact]] = others(signs, CONTACT_INDEX[contact])
     return None
+
+
+CONTACT_INDEX = {"tip": 0, "edge": 1}
+
+
+def _names(contacts) -> str:
+    """The cycling contacts as the snap's message names them."""
+    return " and ".join(name for contact, name in (("tip", "tip"), ("edge", "corner")) if contact in contacts)
 
 
 def _solve_from(follower, states, eps, tip, edge) -> QuasiStaticState | None:
@@ -379,20 +391,6 @@ def _stick_eps(follower: _Follower, states: list, after: QuasiStaticState, conta
     (``HalfShell.rolled``: the slide less the rolling, as ``sticks`` measures it)."""
     which = 0 if contact == "tip" else 1
     return rate_zero_eps(states, after, lambda s: follower.system.rolled(s.z)[which])
-
-
-def rate_zero_eps(states: list, after, position) -> float:
-    """Where the rate of ``position(state)`` crossed zero between the last states and ``after`` (linear in the
-    rates of the last two steps): a stick's ε."""
-    if len(states) < 2:
-        return states[-1].eps
-    s0, s1 = states[-2], states[-1]
-    r1 = (position(s1) - position(s0)) / (s1.eps - s0.eps)
-    r2 = (position(after) - position(s1)) / (after.eps - s1.eps)
-    if r1 == r2:
-        return s1.eps
-    mid1, mid2 = 0.5 * (s0.eps + s1.eps), 0.5 * (s1.eps + after.eps)
-    return float(np.clip(mid1 + (mid2 - mid1) * r1 / (r1 - r2), s0.eps, after.eps))
 
 
 __all__ = ["QuasiStaticEvent", "QuasiStaticPath", "QuasiStaticState", "QuasiStaticStatus", "follow_quasistatic"]

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...scenario import Friction, Opening
-from .branching import bisect_singular, direction, replace_at
+from .branching import bisect_singular, cycling, direction, others, rate_zero_eps, replace_at
 from .newton import RESIDUAL_TOLERANCE
 from .path import (
     EVENT_EPS_TOLERANCE,
@@ -22,7 +22,6 @@ from .path import (
     QuasiStaticPath,
     QuasiStaticStatus,
     _guess,
-    rate_zero_eps,
     snapped,
     take_step,
 )
@@ -220,6 +219,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
     current = before.states
     tried: list[tuple[int, ...]] = []
     changed: list[set[int]] = []
+    slipped_in: dict[int, tuple] = {}   # the contacts that slipped at this ε, and their others then (``cycling``)
     for _ in range(8):
         signs = tuple(2 if s.open else s.sign for s in current)
         if signs in tried:
@@ -230,6 +230,9 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
         if after is None:
             return None
         slips, sticks, touches = follower.slips(after), follower.sticks(before, after), follower.touches(after)
+        cycled = cycling(sticks, slipped_in, signs)
+        if cycled:
+            return " and ".join(CONTACTS[k] for k in sorted(cycled))
         if not slips and not sticks and not touches:
             return after
         changed.append(set(sticks) | {k for k, _ in slips} | set(touches))
@@ -250,6 +253,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
             for k, sign, where in found:
                 events.append(QuasiStaticEvent(where, CONTACTS[k], EventKind.SLIP, direction(sign)))
                 current = replace_at(current, k, ContactState(sign, 0.0))
+                slipped_in[k] = others(signs, k)
     return None
 
 

@@ -36,7 +36,7 @@ import numpy as np
 
 from ...scenario import Friction, Opening
 from ..chebyshev import _reference
-from .branching import bisect_singular, direction, replace_at
+from .branching import bisect_singular, cycling, direction, others, replace_at
 from .newton import newton
 from .path import EVENT_EPS_TOLERANCE, EventKind, QuasiStaticEvent, QuasiStaticPath, QuasiStaticStatus, snapped, take_step
 from .system import ContactState
@@ -255,6 +255,7 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
     recorded)."""
     current, on_side = before.states, before.on_side
     tried: list[tuple] = []
+    slipped_in: dict[int, tuple] = {}   # the ends that slipped at this ε, and the other's state then (``cycling``)
     for _ in range(8):
         signs = (tuple(s.sign for s in current), on_side)
         if signs in tried:
@@ -263,11 +264,15 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
         after = follower.solve(eps, before.z, current, on_side)
         if after is None:
             return None
+        trial = tuple(zip((s.sign for s in current), on_side))
+        reversed_ends = [k for k in range(len(ENDS)) if current[k].sliding
+                         and current[k].sign * -SIDES[k] * (after.held[k] - before.held[k]) < 0]
+        if cycling(reversed_ends, slipped_in, trial):
+            return "ends"
         changed = False
         for k, name in enumerate(ENDS):
             state = current[k]
-            inward = -SIDES[k] * (after.held[k] - before.held[k])
-            if state.sliding and state.sign * inward < 0:   # its slide reversed: it sticks where it was
+            if k in reversed_ends:   # its slide reversed: it sticks where it was
                 events.append(QuasiStaticEvent(before.eps, name, EventKind.STICK, direction(state.sign)))
                 current = replace_at(current, k, ContactState(0, before.held[k]))
                 changed = True
@@ -276,6 +281,7 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
                 events.append(QuasiStaticEvent(_slip_eps(follower, before, eps, k), name, EventKind.SLIP,
                                                direction(sign)))
                 current = replace_at(current, k, ContactState(sign, 0.0))
+                slipped_in[k] = others(trial, k)
                 changed = True
             turned = _turned(follower.system, before, after, k)
             if turned is not None:   # the end's tangent passed the plane: its side lies on the substrate now
