@@ -22,6 +22,9 @@ from __future__ import annotations
 import argparse
 import dataclasses
 
+import numpy as np
+
+from mjsnap.analysis.insertion import RELEASE_FRACTION
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -44,6 +47,15 @@ def variants(psi, phi, mu_e, kinetic) -> dict[str, RunParams]:
             "2N": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, segments=2 * shipped.segments))}
 
 
+def path_below_release(theory_path: dict) -> float | None:
+    """The first ε past the path's peak where its F is below RELEASE_FRACTION of the peak: the simulated
+    ``release_eps``'s criterion on the path (where the path goes on to the plate, or loses the indenter later)."""
+    eps, force = np.asarray(theory_path["eps"]), np.asarray(theory_path["force"])
+    peak = int(np.argmax(force))
+    below = np.nonzero(force[peak:] < RELEASE_FRACTION * force[peak])[0]
+    return float(eps[peak + below[0]]) if len(below) else None
+
+
 def report(psi, phi, mu_e, kinetic, names) -> None:
     label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
     base = None
@@ -60,10 +72,12 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         base = smooth if name == "shipped" else base
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
         lost_text = f"{lost:.3f}" if lost is not None else "never"
+        below = path_below_release(result.theory.quasistatic)
         print(f"  {label:<32} {name:<8} peak {peak / theory['peak_force']:.3f}, smoothed {smooth:.4f} / path "
               f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  "
               f"{'F drops' if snapped else 'indenter lost'} at {lost_text} / path {theory['end']} "
-              f"{theory['end_eps']:.3f}  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
+              f"{theory['end_eps']:.3f} (F < 2 % of its peak from {below or float('nan'):.3f})"
+              f"  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
               f"(friction {100 * energy['friction_dissipated'] / energy['work']:.1f} %, contacts' softness "
               f"{100 * energy['contact_dissipated'] / energy['work']:.1f} %)"
               f"  {result.status.value}", flush=True)

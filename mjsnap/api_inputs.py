@@ -9,6 +9,7 @@ from pathlib import Path
 from .errors import InputError, require_real
 from .scenario import DisplacementRamp, Friction, Material, Opening
 from .scenario.angles import parse_angle_over_pi
+from .scenario.loading import default_speed
 
 Angle = float | str
 
@@ -72,8 +73,9 @@ def _numerics(segments, timestep) -> dict:
     return {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
 
 
-def _loading(eps_max, speed) -> DisplacementRamp:
-    return DisplacementRamp(**({} if eps_max is None else {"eps_max": eps_max}), **({} if speed is None else {"speed": speed}))
+def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
+    return DisplacementRamp(**({} if eps_max is None else {"eps_max": eps_max}),
+                            speed=default_speed(until) if speed is None else speed)
 
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
@@ -88,7 +90,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     _material(material)
     params = RunParams.of(opening, material=material or Material(),
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
-                          loading=_loading(eps_max, speed), numerics=Numerics(**_numerics(segments, timestep)),
+                          loading=_loading(eps_max, speed, until), numerics=Numerics(**_numerics(segments, timestep)),
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
         params = params.to_plate()

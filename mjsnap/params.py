@@ -125,5 +125,7 @@ class RunParams:
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
                             corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max")),
-                   # a record from before the corner link was shortened had equal links
-                   Numerics(**{"corner_link_ratio": 1.0, **record["numerics"]}), record.get("engine", "mujoco"))
+                   # a record from before the corner link was shortened had equal links, and one from before the
+                   # strip's damping every hinge at the joints' damping
+                   Numerics(**{"corner_link_ratio": 1.0, "bending_damping": None, **record["numerics"]}),
+                   record.get("engine", "mujoco"))

@@ -53,7 +53,10 @@ def test_a_slip_within_the_settle_window_is_censored_not_measured():
 
 def test_stick_slip_swings_by_the_static_kinetic_gap_of_the_quasistatic_path():
     """Kinetic < static: the contacts stick and slip, and F swings about the kinetic path by about ± the gap
-    between the quasi-static paths with kinetic and with static friction (a spring-block stick-slip)."""
+    between the quasi-static paths with kinetic and with static friction (a spring-block stick-slip).  Peak to peak,
+    a damped spring-block swings by 1 + exp(−πζ/√(1 − ζ²)) times the gap: twice undamped, once overdamped; the
+    records' ringing adds to that.  Measured 1.70 (kinetic 0.9) and 1.34 (0.8) with the strip's damping; 1.67 at 0.8
+    with the old per-hinge damping (tests/test_strip_damping.py)."""
     from mjsnap.theory.quasistatic import follow_quasistatic
 
     opening = Opening.from_over_pi(0.6, 0.15)
@@ -69,7 +72,7 @@ def test_stick_slip_swings_by_the_static_kinetic_gap_of_the_quasistatic_path():
         low, high = np.percentile(result.curve.force[late] / f_k - 1, [5, 95])
         assert low < -0.5 * gap and high > 0.5 * gap   # it swings both ways about the kinetic path
         swings[ratio] = (high - low) / gap
-    assert 1.5 < swings[0.9] < 3.5 and 1.5 < swings[0.8] < 3.5   # peak to peak: about twice the gap
+    assert 1.0 < swings[0.9] < 3.5 and 1.0 < swings[0.8] < 3.5   # peak to peak: between once and twice the gap
 
 
 def test_where_the_corner_slides_inward_the_force_follows_the_facets_it_crosses():

@@ -182,8 +182,10 @@ def test_penetration_beyond_the_bound_is_divergence():
 
 
 def test_a_sweep_records_a_diverged_point_and_goes_on(tmp_path):
-    """No armature at the largest allowed time step diverges (tests/test_simulate.py); the sweep keeps going."""
-    bad = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=60, timestep=5e-3, armature=0.0),
+    """No armature and no strip damping at the largest allowed time step diverges (tests/test_simulate.py); the sweep
+    keeps going."""
+    diverging = Numerics(segments=60, timestep=5e-3, armature=0.0, bending_damping=0.0)
+    bad = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=diverging,
                        loading=DisplacementRamp(eps_max=0.1))
     db = tmp_path / "diverged.db"
     sweep, outcome, modes = execute_sweep(SweepGrid((0.7, 0.75), (0.15,), (0.2,), (0.2,), bad), db, jobs=1)

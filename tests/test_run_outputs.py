@@ -155,7 +155,8 @@ def test_a_diverged_run_still_writes_a_valid_mcap_with_the_failure_as_an_event(t
     """No armature at the largest allowed time step diverges (see test_simulate)."""
     from mjsnap.engines.mujoco.numerics import Numerics
     from mjsnap.io.mcap_reader import read_run
-    params = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=60, timestep=5e-3, armature=0.0))
+    diverging = Numerics(segments=60, timestep=5e-3, armature=0.0, bending_damping=0.0)   # tests/test_simulate.py
+    params = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=diverging)
     summary = simulate(params, sinks=[RunFolder(tmp_path), McapSink(tmp_path / "run.mcap")]).to_dict()
     assert summary["status"] == "diverged" and summary["mode"] is None
     back = read_run(tmp_path / "run.mcap")

@@ -113,12 +113,13 @@ def test_corners_slide_out_of_the_hole_where_the_theory_says_they_must():
 
 
 def test_a_diverging_run_is_a_status_with_a_message_and_no_mode(capfd):
-    """No armature at the largest allowed time step: the chain's explicit springs blow up."""
+    """No armature and no strip damping at the largest allowed time step: the chain's explicit springs blow up."""
     from mjsnap.engines.mujoco.numerics import Numerics
 
-    # the short links of N = 60 (N = 48's do not diverge here)
+    # the short links of N = 60; the strip's damping, which the Euler integrator takes implicitly, holds the springs
+    # at the shipped 0.004 (and N = 48's did not diverge here with the old per-hinge damping either)
     run = simulate(RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=Numerics(segments=60, timestep=5e-3,
-                                                                                     armature=0.0)))
+                                                                                     armature=0.0, bending_damping=0.0)))
     assert run.status is RunStatus.DIVERGED and "diverged" in run.message
     # MuJoCo's own warnings are in the message (the bad acceleration that ended the run, and what MuJoCo said
     # first: "Nan, Inf or huge value", or the arena the flailing shell's contacts filled), not on the output
@@ -154,7 +155,7 @@ def test_constraints_dropped_for_want_of_memory_fail_the_run(monkeypatch):
 
     def gives_up(model, data):   # as MuJoCo does when a step overflows its arena's stack
         calls.append(1)
-        if len(calls) > 3000:
+        if len(calls) > 9000:   # past ε = 0.1 at the snap-fit speed
             raise mujoco.FatalError("mj_stackAlloc: out of memory, stack overflow at mj_narrowphase")
         step(model, data)
 

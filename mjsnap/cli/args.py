@@ -128,6 +128,7 @@ def kinetic(args: argparse.Namespace) -> float | None:
 def add_numerics(parser: argparse.ArgumentParser) -> None:
     from ..engines.mujoco.numerics import Numerics
     from ..scenario import DisplacementRamp
+    from ..scenario.loading import default_speed
 
     numerics = parser.add_argument_group("numerics (defaults are converged: benchmarks/convergence.py)")
     engine, loading = Numerics(), DisplacementRamp()
@@ -138,8 +139,9 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
                                "indenter goes no deeper: by default to one strip thickness above the plate)")
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
-    numerics.add_argument("--speed", type=number, default=loading.speed, metavar="V",
-                          help=f"indenter speed in R per time unit (default {loading.speed:g})")
+    numerics.add_argument("--speed", type=number, metavar="V",
+                          help=f"indenter speed in R per time unit (default {default_speed():g}; "
+                               f"{default_speed('snap'):g} with --until snap, where the insertion's peak converges)")
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -283,8 +285,10 @@ def eps_max(args: argparse.Namespace) -> float:
 
 def loading(args: argparse.Namespace):
     from ..scenario import DisplacementRamp
+    from ..scenario.loading import default_speed
 
-    return DisplacementRamp(speed=args.speed, **({} if args.eps_max is None else {"eps_max": args.eps_max}))
+    speed = default_speed(getattr(args, "until", "eps_max")) if args.speed is None else args.speed
+    return DisplacementRamp(speed=speed, **({} if args.eps_max is None else {"eps_max": args.eps_max}))
 
 
 def arch_params(args: argparse.Namespace):

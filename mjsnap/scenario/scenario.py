@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 
 from ..errors import InputError, require_real
 from .friction import Friction
-from .loading import DisplacementRamp
+from .loading import DisplacementRamp, default_speed
 from .obstacles import FlatIndenter, HoleCavity, HoleCorners, Obstacle, PointIndenter
 from .roles import ContactRole
 from .shell import Material, Opening, validate_eps_max
@@ -87,7 +87,8 @@ class Scenario:
     opening: Opening
     material: Material = field(default_factory=Material)
     friction: Friction = field(default_factory=Friction)
-    loading: DisplacementRamp = field(default_factory=DisplacementRamp)
+    #: None: the ramp at the speed for ``until`` (``default_speed``: half the paper's until the snap)
+    loading: DisplacementRamp | None = None
     corner_radius: float = 0.005
     #: ``hole`` (the paper's set-up) or ``arch`` (the shell on a flat frictional substrate, pushed at its middle:
     #: ``arch_scenario``).
@@ -123,6 +124,8 @@ class Scenario:
                              f"psi = {self.opening.psi_over_pi:.4g}: both corners under the shell")
         if self.until not in UNTIL:
             raise InputError("until", self.until, f"one of {', '.join(UNTIL)}")
+        if self.loading is None:
+            object.__setattr__(self, "loading", DisplacementRamp(speed=default_speed(self.until)))
         if self.until != "eps_max" and self.cavity_radius is None:
             object.__setattr__(self, "cavity_radius", 1.0)   # the snap needs the cavity to catch the shell
         if self.cavity_radius is not None:

@@ -105,11 +105,15 @@ def _crown_bead(layout: ModelLayout, indent: str) -> str:
     return f'{indent}<geom name="{CROWN_GEOM}" class="shell" type="sphere" size="{_f(layout.capsule_radius)}" pos="0 0 0"/>\n'
 
 
-def _hinge(layout: ModelLayout, side: str, k: int, indent: str) -> str:
-    return f'{indent}<joint name="hinge_{side}{k}" class="bend" stiffness="{_f(layout.hinge_stiffness(k))}"/>\n'
+def _hinge(layout: ModelLayout, side: str, k: int, indent: str, bending_damping: float | None) -> str:
+    """The hinge at link k's inner vertex; with ``bending_damping`` β its damping is β times its stiffness (a
+    Kelvin–Voigt strip, M = B(κ − κ₀ + β κ̇): the same strip at every N and Φ), else the class's per-joint one."""
+    stiffness = layout.hinge_stiffness(k)
+    damping = "" if bending_damping is None else f' damping="{_f(bending_damping * stiffness)}"'
+    return f'{indent}<joint name="hinge_{side}{k}" class="bend" stiffness="{_f(stiffness)}"{damping}/>\n'
 
 
-def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) -> str:
+def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int, bending_damping: float | None) -> str:
     """Links start .. N/2−1 of one side, each a child of the last, turned by the mean of the two arcs."""
     if start >= layout.segments // 2:
         return ""
@@ -119,9 +123,9 @@ def _chain(layout: ModelLayout, side: str, start: int, sign: float, depth: int) 
     turn = sign * 0.5 * (a[start - 1] + a[start])
     return (
         f'{indent}<body name="{name}" pos="{_v(layout.chords[start - 1], 0, 0)}" euler="{_v(0, 0, turn)}">\n'
-        + _hinge(layout, side, start, indent + "  ")
+        + _hinge(layout, side, start, indent + "  ", bending_damping)
         + _link_geom(layout, side, start, indent + "  ")
-        + _chain(layout, side, start + 1, sign, depth + 1)
+        + _chain(layout, side, start + 1, sign, depth + 1, bending_damping)
         + f"{indent}</body>\n"
     )
 
@@ -214,11 +218,12 @@ def build_mjcf(params: RunParams) -> str:
     middle = lay.link_angles[0]
     contype, conaffinity = _collision_bits(params)
     hook_body, hook_equality = _hook(lay, params, bottom_y)
+    right_chain = _chain(lay, "r", 1, 1.0, 3, num.bending_damping)
     left_start = (
         f'      <body name="{lay.link_name("l", 0)}" pos="0 0 0" euler="{_v(0, 0, math.pi - middle)}">\n'
-        + _hinge(lay, "l", 0, "        ")
+        + _hinge(lay, "l", 0, "        ", num.bending_damping)
         + _link_geom(lay, "l", 0, "        ")
-        + _chain(lay, "l", 1, -1.0, 5)
+        + _chain(lay, "l", 1, -1.0, 5, num.bending_damping)
         + "      </body>\n"
     )
     return f"""<mujoco model="mjsnap phi={_f(op.phi_over_pi)} psi={_f(op.psi_over_pi)} N={lay.segments}">
@@ -256,7 +261,7 @@ euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
       <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
       <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
-{_link_geom(lay, "r", 0, "      ")}{_crown_bead(lay, "      ")}{_chain(lay, "r", 1, 1.0, 3)}{left_start}    </body>
+{_link_geom(lay, "r", 0, "      ")}{_crown_bead(lay, "      ")}{right_chain}{left_start}    </body>
   </worldbody>
 {_pairs(lay, params)}{hook_equality}{_indenter_sensor(params)}</mujoco>
 """

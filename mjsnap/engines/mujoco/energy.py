@@ -54,10 +54,8 @@ class EnergyAccount:
         self.indenter = indenter                  # the indenter's mocap id; any other mocap body is the hook
         sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, INDENTER_FORCE)
         self._indenter_force_y = int(model.sensor_adr[sensor]) + 1
-        # every joint has the same damping (build.py): its power is c v_n+1·v_mid, one dot product
-        if not np.all(model.dof_damping == model.dof_damping[0]):
-            raise ValueError("the energy account needs one damping coefficient for every joint")
-        self.damping_coefficient = float(model.dof_damping[0])
+        # each joint's damping power is c v_n+1·v_mid (the hinges' c follow their stiffness, build.py)
+        self.damping_coefficients = model.dof_damping.copy()
         self.dt = float(model.opt.timestep)
         self._before = np.zeros(model.nv)
         self._hook_rows = 0
@@ -87,7 +85,7 @@ class EnergyAccount:
         mujoco.mj_step(model, data)
         half_dt = 0.5 * self.dt
         twice_middle += data.qvel
-        self.damping += half_dt * self.damping_coefficient * float(np.dot(data.qvel, twice_middle))
+        self.damping += half_dt * float(np.dot(self.damping_coefficients * data.qvel, twice_middle))
         rows = data.nefc
         if rows == 0:
             return

@@ -26,8 +26,17 @@ class Numerics:
     """Discretisation and integration (the loading is the scenario's, not the engine's).
 
     ``segments`` capsules in the chain (even); ``timestep`` in the time unit
-    √(ρA R⁴/B); rotational ``armature`` and joint ``damping`` in units of R = B = 1;
-    ``record_spacing`` is the ε interval between recorded samples.
+    √(ρA R⁴/B); rotational ``armature`` and the root joints' ``damping`` (the shell's rigid motion) in units of
+    R = B = 1; ``record_spacing`` is the ε interval between recorded samples.
+
+    ``bending_damping`` β (time units) is the strip's: M = B(κ − κ₀ + β κ̇), so each hinge's damping is β times
+    its stiffness and the chain is the same strip at every N (None: every hinge at ``damping``, as records from
+    before it; doubling N then halved the strip's damping).  Above a threshold it stops a friction-driven
+    vibration of the tips on the indenter while the corners slide in (at (0.35, 0.6), μ_e 0.1: period 0.38, the
+    tips' force swinging 50-fold, F's band within a record 1.4-2.3 × F, the smoothed insertion peak 0.933 of the
+    path at 2N with the old per-hinge 0.02).  β = 0.004 (0.05 at a hinge of N = 48, Φ̃ = 0.6) is above it at N = 48
+    and 96; it moves the pinned F by ≤ 0.06 points and the post-slip figures by ≤ 0.05 (benchmarks/convergence.py,
+    tests/test_strip_damping.py).
     ``contact_impedance`` is the obstacles' constant solimp d (dmin = dmax): at 0.99 the
     steady penetration of a loaded contact is ~0, and a contact whose surfaces slide
     crosses dist = 0 every ~15 steps, drops out for a step and comes back with a double
@@ -89,6 +98,7 @@ class Numerics:
     facets: int = 3
     control_interval: int = CONTROL_INTERVAL
     corner_link_ratio: float = 0.9
+    bending_damping: float | None = 0.004
 
     def __post_init__(self) -> None:
         for name in ("segments", "noslip_iterations", "facets", "control_interval"):   # numpy integers; not a bool
@@ -105,6 +115,9 @@ class Numerics:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise InputError(name, value, f"{name} >= 0")
+        if self.bending_damping is not None and not (isinstance(self.bending_damping, numbers.Real) and
+                                                     math.isfinite(self.bending_damping) and self.bending_damping >= 0):
+            raise InputError("bending_damping", self.bending_damping, "bending_damping >= 0 (time units), or None")
         if not (math.isfinite(self.contact_impedance) and 0.0 < self.contact_impedance < 1.0):
             raise InputError("contact_impedance", self.contact_impedance, "0 < contact_impedance < 1 (MuJoCo's solimp d)")
         if self.timestep > MAX_TIMESTEP:
