@@ -173,7 +173,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                segments: int | None = None, timestep: float | None = None, material: Material | None = None,
                scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
                cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
-               mouth_mm: float | None = None, offset_mm: float | None = None):
+               mouth_mm: float | None = None, offset_mm: float | None = None, facets: int | None = None):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
@@ -208,12 +208,12 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                 raise InputError(name, value, f"{allowed}, with scenario='arch'")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed), ends=sides or {})
-        return RunParams(built, Numerics(**_numerics(segments, timestep)))
+        return RunParams(built, Numerics(**_numerics(segments, timestep, facets)))
     if psi is None:
         raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
-                   offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
+                   offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets)
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -236,7 +236,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         out: str | Path | None = None, mcap: str | Path | bool | None = None, frame_interval: float = 0.1,
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
         cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
-        mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False) -> RunResult:
+        mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False,
+        facets: int | None = None) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -249,6 +250,9 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         Largest indentation Δ_y/R (below the tips' height; default 0.3, or the plate's depth with ``until``).
     speed, segments, timestep : optional
         Numerics; the defaults are converged (benchmarks/convergence.py).
+    facets : int, optional
+        Collision capsules along each link's arc, odd (default 3; 11 keeps a corner sliding in over the links within
+        5 % of the quasi-static path at a slow push, benchmarks/contacts.py --folding).
     material : Material, optional
         The strip in SI (default: the paper's PETG strip).
     out : path, optional
@@ -281,7 +285,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
     params = run_params(phi=phi, psi=psi, mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
-                        corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm)
+                        corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm,
+                        facets=facets)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval, movie), theory_beside=True)
 
 
@@ -290,7 +295,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
           eps_max: float | None = None, speed: float | None = None, segments: int | None = None,
           timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
           offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-          frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco"):
+          frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco", facets: int | None = None):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
     ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
@@ -324,7 +329,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
-                       cavity_radius=cavity_radius, corner_radius=corner_radius).with_changes(engine=engine)
+                       cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets).with_changes(engine=engine)
     asymmetry = _friction_axes(axes, sides)
     if offset is not None:
         asymmetry += (("offset", _axis(offset, "offset")),)

@@ -69,8 +69,8 @@ def _material(material) -> None:
         raise InputError("material", repr(material), "a mjsnap.Material(thickness=..., radius=..., ...) or None")
 
 
-def _numerics(segments, timestep) -> dict:
-    return {k: v for k, v in (("segments", segments), ("timestep", timestep)) if v is not None}
+def _numerics(segments, timestep, facets=None) -> dict:
+    return {k: v for k, v in (("segments", segments), ("timestep", timestep), ("facets", facets)) if v is not None}
 
 
 def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
@@ -79,7 +79,8 @@ def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
 
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
-            offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005):
+            offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
+            facets: int | None = None):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -90,7 +91,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     _material(material)
     params = RunParams.of(opening, material=material or Material(),
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
-                          loading=_loading(eps_max, speed, until), numerics=Numerics(**_numerics(segments, timestep)),
+                          loading=_loading(eps_max, speed, until), numerics=Numerics(**_numerics(segments, timestep, facets)),
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
         params = params.to_plate()

@@ -16,6 +16,8 @@ CASES = [
     ("eps_max='a'", lambda: mjsnap.run_params(phi=0.75, psi=0.15, eps_max="a"), "eps_max"),
     ("speed='fast'", lambda: mjsnap.run_params(phi=0.75, psi=0.15, speed="fast"), "speed"),
     ("timestep=1e-12", lambda: mjsnap.run_params(phi=0.75, psi=0.15, timestep=1e-12), "timestep"),
+    ("facets=2", lambda: mjsnap.run_params(phi=0.75, psi=0.15, facets=2), "facets"),
+    ("facets=True", lambda: mjsnap.run_params(phi=0.75, psi=0.15, facets=True), "facets"),
     ("mu_i='0.2'", lambda: mjsnap.run_params(phi=0.75, psi=0.15, mu_i="0.2"), "mu_i"),
     ("mu_i=True", lambda: mjsnap.run_params(phi=0.75, psi=0.15, mu_i=True), "mu_i"),
     ("phi=[0.75]", lambda: mjsnap.run_params(phi=[0.75], psi=0.15), "phi"),

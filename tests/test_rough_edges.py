@@ -218,3 +218,23 @@ def test_the_command_line_loads_numpy_only_when_a_command_runs():
     """Its BLAS thread count is set on import, which works only while nothing imported there loads numpy."""
     code = "import sys, mjsnap.cli; print('numpy' in sys.modules)"
     assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip() == "False"
+
+
+def test_facets_reach_the_model_from_the_command_line_and_the_api(tmp_path):
+    """``--facets`` / ``facets=`` (issue 24, part 4: 11 keeps a slow folding run within its targets): MuJoCo's compiled
+    model has that many collision capsules on each link, and a sweep's points are run with it."""
+    import mujoco
+
+    from mjsnap.cli import main
+    from mjsnap.engines.mujoco.build import build_mjcf
+
+    for facets in (3, 11):
+        model = mujoco.MjModel.from_xml_string(build_mjcf(mjsnap.run_params(phi=0.9, psi=0.35, facets=facets)))
+        names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or "" for g in range(model.ngeom)]
+        assert sum(name.startswith("link_l0_f") for name in names) == facets
+    assert main(["run", "--phi", "0.75", "--psi", "0.15", "--eps-max", "0.01", "--facets", "5", "--no-mcap",
+                 "--quiet", "--out", str(tmp_path / "run")]) == 0
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["params"]["numerics"]["facets"] == 5
+    mjsnap.sweep(phi=0.75, psi=0.15, db=tmp_path / "f.db", eps_max=0.01, facets=7, progress=False)
+    assert {p.params.numerics.facets for p in mjsnap.load_sweep(tmp_path / "f.db")} == {7}

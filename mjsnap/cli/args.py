@@ -137,6 +137,10 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
     numerics.add_argument("--eps-max", type=number, metavar="EPS",
                           help=f"stop at this indentation Δy/R (default {loading.eps_max:g}; with --until, the "
                                "indenter goes no deeper: by default to one strip thickness above the plate)")
+    numerics.add_argument("--facets", type=integer, default=engine.facets, metavar="K",
+                          help=f"collision capsules along each link's arc, odd (default {engine.facets}; 11 keeps a "
+                               "corner sliding in over the links within 5 %% of the quasi-static path at a slow push, "
+                               "benchmarks/contacts.py --folding; more costs collision work every step)")
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, metavar="V",
@@ -273,7 +277,8 @@ def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | 
 def numerics(args: argparse.Namespace):
     from ..engines.mujoco.numerics import Numerics
 
-    return Numerics(segments=args.segments, timestep=args.timestep)
+    facets = getattr(args, "facets", None)
+    return Numerics(segments=args.segments, timestep=args.timestep, **({} if facets is None else {"facets": facets}))
 
 
 def eps_max(args: argparse.Namespace) -> float:

@@ -105,6 +105,8 @@ class Numerics:
             value = getattr(self, name)
             if isinstance(value, numbers.Integral) and not isinstance(value, bool):
                 object.__setattr__(self, name, int(value))
+            elif isinstance(value, bool):   # True is an int to isinstance, and facets=True would pass as 1
+                raise InputError(name, value, "an integer, not a bool")
         if not (isinstance(self.segments, int) and 8 <= self.segments <= MAX_SEGMENTS and self.segments % 2 == 0):
             raise InputError("segments", self.segments, f"an even integer from 8 to {MAX_SEGMENTS}")
         for name in ("timestep", "record_spacing"):
