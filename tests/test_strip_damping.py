@@ -80,3 +80,15 @@ def test_with_one_damping_per_hinge_the_fine_chain_chatters():
     result = insertion(fine)
     assert tips_unloaded(result) > 0.05
     assert result.to_dict()["insertion"]["smoothed_peak_force"] < 0.97 * result.theory.insertion["peak_force"]
+
+
+@pytest.mark.parametrize("value", [-0.001, float("nan"), float("inf"), "0.004", True])
+def test_a_bad_strip_damping_is_refused_naming_it(value):
+    """Validated at the boundary: one InputError naming ``bending_damping`` and its allowed range (None is the
+    records' old per-hinge damping, and allowed)."""
+    from mjsnap.errors import InputError
+
+    with pytest.raises(InputError, match="^bending_damping") as caught:
+        Numerics(bending_damping=value)
+    assert ">= 0" in str(caught.value)
+    assert Numerics(bending_damping=None).bending_damping is None

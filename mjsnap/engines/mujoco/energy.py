@@ -56,6 +56,7 @@ class EnergyAccount:
         self._indenter_force_y = int(model.sensor_adr[sensor]) + 1
         # each joint's damping power is c v_n+1·v_mid (the hinges' c follow their stiffness, build.py)
         self.damping_coefficients = model.dof_damping.copy()
+        self._damping_force = np.zeros(model.nv)   # c v_n+1, written in place every step
         self.dt = float(model.opt.timestep)
         self._before = np.zeros(model.nv)
         self._hook_rows = 0
@@ -85,7 +86,8 @@ class EnergyAccount:
         mujoco.mj_step(model, data)
         half_dt = 0.5 * self.dt
         twice_middle += data.qvel
-        self.damping += half_dt * float(np.dot(self.damping_coefficients * data.qvel, twice_middle))
+        np.multiply(self.damping_coefficients, data.qvel, out=self._damping_force)
+        self.damping += half_dt * float(np.dot(self._damping_force, twice_middle))
         rows = data.nefc
         if rows == 0:
             return

@@ -117,8 +117,9 @@ class Numerics:
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise InputError(name, value, f"{name} >= 0")
-        if self.bending_damping is not None and not (isinstance(self.bending_damping, numbers.Real) and
-                                                     math.isfinite(self.bending_damping) and self.bending_damping >= 0):
+        beta = self.bending_damping
+        if beta is not None and not (isinstance(beta, numbers.Real) and not isinstance(beta, bool)
+                                     and math.isfinite(beta) and beta >= 0):
             raise InputError("bending_damping", self.bending_damping, "bending_damping >= 0 (time units), or None")
         if not (math.isfinite(self.contact_impedance) and 0.0 < self.contact_impedance < 1.0):
             raise InputError("contact_impedance", self.contact_impedance, "0 < contact_impedance < 1 (MuJoCo's solimp d)")

@@ -321,7 +321,7 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
     tip, edge = before.tip, before.edge
     tried: list[tuple[int, int]] = []
     changed: list[set[str]] = []
-    slipped_in: dict[int, tuple] = {}   # the contacts (0 tip, 1 edge) that slipped at this ε, and their others then
+    slipped_in: dict[int, tuple] = {}   # the contacts (``CONTACTS`` index) that slipped at this ε, and their others then
     for _ in range(6):
         if (tip.sign, edge.sign) in tried:   # back to a contact state already tried at this ε: a cycle
             return _names(set().union(*changed[tried.index((tip.sign, edge.sign)):]))
@@ -331,9 +331,9 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
             return None
         slips, sticks = follower.slips(after), follower.sticks(before, after)
         signs = (tip.sign, edge.sign)
-        cycled = cycling([CONTACT_INDEX[c] for c in sticks], slipped_in, signs)
+        cycled = cycling([CONTACTS.index(c) for c in sticks], slipped_in, signs)
         if cycled:
-            return _names({("tip", "edge")[k] for k in cycled})
+            return _names({CONTACTS[k] for k in cycled})
         if not slips and not sticks:
             return after
         changed.append(set(sticks) | {contact for contact, _, _ in slips})
@@ -346,11 +346,12 @@ def _consistent(follower: _Follower, states: list, eps: float, events: list) -> 
             events.append(QuasiStaticEvent(_slip_eps(follower, states, eps, contact, tip, edge), contact,
                                            EventKind.SLIP, direction(sign)))
             tip, edge = _with(tip, edge, contact, ContactState(sign, 0.0))
-            slipped_in[CONTACT_INDEX[contact]] = others(signs, CONTACT_INDEX[contact])
+            slipped_in[CONTACTS.index(contact)] = others(signs, CONTACTS.index(contact))
     return None
 
 
-CONTACT_INDEX = {"tip": 0, "edge": 1}
+#: The half shell's contacts, in the order of a trial's signs (tip, edge).
+CONTACTS = ("tip", "edge")
 
 
 def _names(contacts) -> str:

@@ -257,14 +257,13 @@ def _consistent(follower: _Follower, before: ArchState, eps: float, events: list
     tried: list[tuple] = []
     slipped_in: dict[int, tuple] = {}   # the ends that slipped at this ε, and the other's state then (``cycling``)
     for _ in range(8):
-        signs = (tuple(s.sign for s in current), on_side)
-        if signs in tried:
+        trial = tuple(zip((s.sign for s in current), on_side))   # each end's slide sign and whether on its side
+        if trial in tried:
             return "ends"
-        tried.append(signs)
+        tried.append(trial)
         after = follower.solve(eps, before.z, current, on_side)
         if after is None:
             return None
-        trial = tuple(zip((s.sign for s in current), on_side))
         reversed_ends = [k for k in range(len(ENDS)) if current[k].sliding
                          and current[k].sign * -SIDES[k] * (after.held[k] - before.held[k]) < 0]
         if cycling(reversed_ends, slipped_in, trial):
