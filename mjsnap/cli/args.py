@@ -145,7 +145,8 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, metavar="V",
                           help=f"indenter speed in R per time unit (default {default_speed():g}; "
-                               f"{default_speed('snap'):g} with --until snap, where the insertion's peak converges)")
+                               f"{default_speed('snap'):g} with --until snap or extract, where the insertion's peak "
+                               "converges)")
 
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:

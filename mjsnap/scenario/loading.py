@@ -30,18 +30,18 @@ class Loading(Protocol):
 
 
 #: The indenter's speed where a run asks for none (R per time unit): the paper's protocol at 0.015, and a run until
-#: the snap at half of it.  Pushed through the mouth, the insertion's peak overshoots by up to 7 % at 0.015 (μ_e 0.4,
-#: in the loading's ramp) and moves by up to 5.4 % when the speed is halved; at 0.0075 by at most 1.4 % under
-#: speed/2 (benchmarks/insertion.py --speeds).  A run until the pull-out stays at 0.015, for its hook: pulled at
-#: 0.00375 the shell jams (the smoothed pull-out peak 2.5 times the path's at (0.35, 0.6), μ_e 0.2, thin strip), so
-#: at 0.0075 its speed/2 check would fail; at 0.015 halving moves it by 0.2 % (benchmarks/extraction.py).
+#: the snap or the pull-out at half of it.  Pushed through the mouth, the insertion's peak overshoots by up to 7 % at
+#: 0.015 (μ_e 0.4, in the loading's ramp) and moves by up to 5.4 % when the speed is halved; at 0.0075 by at most
+#: 1.4 % under speed/2 (benchmarks/insertion.py --speeds).  The hook pulls at the same speed: at 0.0075 halving it
+#: moves the pull-out's smoothed peak by less than at 0.015, where it moved by 2.7 % at (0.35, 0.55) and dt/2 by 7 %
+#: (benchmarks/extraction.py --variants).
 DEFAULT_SPEED = 0.015
 SNAP_SPEED = 0.0075
 
 
 def default_speed(until: str = "eps_max") -> float:
-    """The speed of a run that asks for none: ``SNAP_SPEED`` for a run until the snap."""
-    return SNAP_SPEED if until == "snap" else DEFAULT_SPEED
+    """The speed of a run that asks for none: ``SNAP_SPEED`` for a run until the snap or the pull-out."""
+    return SNAP_SPEED if until in ("snap", "extract") else DEFAULT_SPEED
 
 
 @dataclass(frozen=True)

@@ -278,11 +278,14 @@ class HoleCavity(HoleCorners):
 
     The rods' centreline circle (radius cavity_radius + pin radius) passes through both pin centres, so
     the wall's surface continues the pins'; its centre is on the hole's axis, below the mouth.  The wall
-    begins ``3 r`` along that circle from each pin centre (r the pin radius): a rod ending at the pin
-    centre would share the pin's surface and take part of the corner's contact.  That leaves a slit of
-    one pin radius between pin and wall, narrower than the strip.  A rod is the chord of its arc: its inner surface
-    sags (cavity_radius + r)(1 − cos(a/2)) at its middle (a = the rod's arc); ``wall_rods`` is chosen
-    for a sag of at most ``MAX_SAG``.
+    begins ``pin_gap`` along that circle from each pin centre: the pin's surface and the first rod's end overlap,
+    and the notch between them is ``MAX_SAG`` deep, as the wall's own sag between rods.  A rod ending at the
+    pin centre would share the pin's whole surface and take part of the corner's contact; this one shares it only
+    within a few degrees of the wall's normal, where the shell lies along the wall.  (It used to begin 3 r along,
+    which left a slit of one pin radius, 0.005 R: a thin strip's tip (t/R = 0.0026) sank into it and held there
+    while the hook pulled the shell out.)  A rod is the chord of its arc: its inner surface sags
+    (cavity_radius + r)(1 − cos(a/2)) at its middle (a = the rod's arc); ``wall_rods`` is chosen for a sag of
+    at most ``MAX_SAG``.
 
     Snapped in: both tips below the corners and inside the cavity.  Squashed: a point of the shell
     below the corners outside the cavity, that is, in the plate, which the model leaves out.
@@ -297,6 +300,14 @@ class HoleCavity(HoleCorners):
     def roles(self) -> tuple[ContactRole, ...]:
         return EDGE_LEFT, EDGE_RIGHT, WALL_LEFT, WALL_RIGHT
 
+    @property
+    def pin_gap(self) -> float:
+        """How far (R, along the rods' circle) the wall begins from a pin's centre: two circles of radius r that
+        far apart leave a notch r − √(r² − (gap/2)²) deep between them, here ``MAX_SAG`` (or they touch, for a pin
+        thinner than that)."""
+        r, sag = self.radius, min(self.MAX_SAG, self.radius)
+        return 2.0 * math.sqrt(r**2 - (r - sag) ** 2)
+
     def circle(self, surface: ShellSurface) -> tuple[tuple[float, float], float]:
         """The rods' centreline circle: its centre and radius."""
         (left, y), (right, _) = self.centres(surface)
@@ -310,7 +321,7 @@ class HoleCavity(HoleCorners):
         """The rods' end angles about the circle's centre, from the right corner around the bottom to the left one."""
         (cx, cy), radius = self.circle(surface)
         right = self.centres(surface)[1]
-        start = math.atan2(right[1] - cy, right[0] - cx) - 3.0 * self.radius / radius
+        start = math.atan2(right[1] - cy, right[0] - cx) - 2.0 * math.asin(0.5 * self.pin_gap / radius)
         span = math.pi + 2.0 * start
         rods = max(8, math.ceil(span / (2.0 * math.acos(1.0 - self.MAX_SAG / radius))))
         return start - np.linspace(0.0, span, rods + 1)

@@ -87,7 +87,7 @@ class Scenario:
     opening: Opening
     material: Material = field(default_factory=Material)
     friction: Friction = field(default_factory=Friction)
-    #: None: the ramp at the speed for ``until`` (``default_speed``: half the paper's until the snap)
+    #: None: the ramp at the speed for ``until`` (``default_speed``: half the paper's until the snap or the pull-out)
     loading: DisplacementRamp | None = None
     corner_radius: float = 0.005
     #: ``hole`` (the paper's set-up) or ``arch`` (the shell on a flat frictional substrate, pushed at its middle:

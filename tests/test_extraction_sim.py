@@ -1,0 +1,92 @@
+"""The simulated pull-out against its quasi-static path, at a point where halving the hook's old speed (0.015) used to
+jam the shell (issue 24, part 3).
+
+References: the pull-out's quasi-static path (``theory.extraction``, its force under the same filter as the run's
+``smoothed_peak_force``); the run at the default speed against the run at half of it (the speed/2 check); and
+the closed form of the notch between two circles, for the wall's junction with the corner's pin.
+
+The explanation is tested too: with the slit the wall used to leave between the pin and its first rod (one pin
+radius wide, wider than a thin strip), the tip sinks into it at 0.0075 and the shell jams.
+"""
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, HoleCavity, Material, Opening
+
+THIN = Material(thickness=5e-5)       # t/R = 0.0026: the path's limit, and a tip thinner than the old slit
+JAMMED = Opening.from_over_pi(0.6, 0.35)
+
+
+def _pull_out(speed: float | None = None) -> RunParams:
+    params = RunParams.of(JAMMED, material=THIN, friction=Friction(0.2, 0.1, 0.8), until="extract",
+                          cavity_radius=1.0).to_plate()
+    return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
+
+
+def _cavity(params: RunParams) -> HoleCavity:
+    return next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity))
+
+
+def test_the_wall_meets_each_pin_without_a_slit():
+    """The first rod overlaps the pin; the notch between the two circles, r − √(r² − (d/2)²) for centres d apart,
+    is no deeper than the wall's own sag between rods, and no wider than a thin strip's tip could sink into."""
+    params = _pull_out()
+    layout = ModelLayout.of(params)
+    cavity = _cavity(params)
+    r = cavity.radius
+    pins = [p for p in layout.primitives if p.role.kind == "edge"]
+    rods = [p for p in layout.primitives if p.role.kind == "wall"]
+    for pin in pins:
+        d = min(math.dist(pin.centre, end) for rod in rods for end in (rod.start, rod.end))
+        assert d < 2 * r                                                  # they overlap: no slit
+        assert r - math.sqrt(r**2 - (d / 2) ** 2) == pytest.approx(HoleCavity.MAX_SAG, rel=1e-6)
+        assert layout.capsule_radius > HoleCavity.MAX_SAG                # the tip cannot sit in the notch
+
+
+def _sunk(result) -> bool:
+    """Whether a tip's centre came closer to the wall's centreline than the pin radius and half its own, below the
+    corners: a tip on the wall is the pin radius and its own from it, so only a slit lets it in that far."""
+    layout, cavity = ModelLayout.of(result.params), _cavity(result.params)
+    (cx, cy), radius = cavity.circle(layout)
+    tips = result.insertion.extraction.vertices[:, [0, -1]]                   # (records, the two tips, xy)
+    below_corners = tips[..., 1] < cavity.centres(layout)[0][1]
+    inside = radius - np.hypot(tips[..., 0] - cx, tips[..., 1] - cy)
+    return bool(np.any(below_corners & (inside < cavity.radius + 0.5 * layout.capsule_radius)))
+
+
+@pytest.fixture(scope="module")
+def pulled():
+    return {speed: run(_pull_out(speed)) for speed in (None, 0.00375)}
+
+
+def test_the_pull_out_follows_its_path_at_the_default_speed_and_at_half_of_it(pulled):
+    """Within 5 % of the path's filtered peak at the default speed (0.0075) and at half of it, and within 3 % of each
+    other (at 0.0075 it used to jam: 3.6 times the path); no tip sinks into the wall."""
+    smoothed = {}
+    for speed, result in pulled.items():
+        record = result.to_dict()
+        extraction, path = record["insertion"]["extraction"], record["theory"]["extraction"]
+        assert record["status"] == "snapped_in" and extraction["extracted"], speed
+        assert path["status"] == "released"
+        assert extraction["smoothed_peak_force"] == pytest.approx(path["smoothed_peak_force"], rel=0.05), speed
+        assert not _sunk(result)
+        smoothed[speed] = extraction["smoothed_peak_force"]
+    assert smoothed[0.00375] == pytest.approx(smoothed[None], rel=0.03)
+
+
+def test_the_old_slit_catches_the_thin_tip(monkeypatch):
+    """The explanation itself: the wall begun 3 pin radii along from the pin, as it was, at the default speed. A tip
+    sinks into the slit and holds there, and the pull goes to over twice the path's."""
+    monkeypatch.setattr(HoleCavity, "pin_gap", property(lambda self: 3.0 * self.radius))
+    result = run(_pull_out())
+    record = result.to_dict()
+    assert record["insertion"]["extraction"]["smoothed_peak_force"] > 2.0 * record["theory"]["extraction"][
+        "smoothed_peak_force"]
+    assert _sunk(result)
