@@ -2,8 +2,9 @@
 jam the shell (issue 24, part 3).
 
 References: the pull-out's quasi-static path (``theory.extraction``, its force under the same filter as the run's
-``smoothed_peak_force``); the run at the default speed against the run at half of it (the speed/2 check); and
-the closed form of the notch between two circles, for the wall's junction with the corner's pin.
+``smoothed_peak_force``); the run at the default speed against the run at half of it (the speed/2 check); the
+closed form of the notch between two circles, for the wall's junction with the corner's pin; and the path as the
+limit of a thinner strip and smaller corners, while the tips slide up the wall.
 
 The explanation is tested too: with the slit the wall used to leave between the pin and its first rod (one pin
 radius wide, wider than a thin strip), the tip sinks into it at 0.0075 and the shell jams.
@@ -19,6 +20,7 @@ from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, HoleCavity, Material, Opening
+from mjsnap.theory.quasistatic.extraction import follow_extraction
 
 THIN = Material(thickness=5e-5)       # t/R = 0.0026: the path's limit, and a tip thinner than the old slit
 JAMMED = Opening.from_over_pi(0.6, 0.35)
@@ -90,3 +92,27 @@ def test_the_old_slit_catches_the_thin_tip(monkeypatch):
     assert record["insertion"]["extraction"]["smoothed_peak_force"] > 2.0 * record["theory"]["extraction"][
         "smoothed_peak_force"]
     assert _sunk(result)
+
+
+def _wall_phase_over_path(thickness: float, corner_radius: float) -> float:
+    """The mean pull while the tips slide up a frictionless wall (from 0.3 to 0.9 of the path's travel to the
+    vertex), over the path's: (0.35, 0.55), where that phase is long."""
+    opening = Opening.from_over_pi(0.55, 0.35)
+    params = RunParams.of(opening, material=Material(thickness=thickness), friction=Friction(0.2, 0.0), until="extract",
+                          cavity_radius=1.0, corner_radius=corner_radius).to_plate()
+    result = run(params)
+    path = follow_extraction(opening, params.friction)
+    vertex = next(event.travel for event in path.events if event.kind == "vertex")
+    travel, force = result.insertion.extraction.travel, result.insertion.extraction.force
+    window = (travel > 0.3 * vertex) & (travel < 0.9 * vertex) & np.isfinite(force)
+    return float(force[window].mean() / np.interp(travel[window], path.travel, path.force).mean())
+
+
+def test_the_wall_phase_tends_to_the_thin_path_as_the_corner_and_the_strip_thin():
+    """The path's corners are points and its shell a line; the simulated pins have a radius r and the strip a half
+    thickness t/2, which move where the tip meets the corner by O(r + t/2) of travel.  Without friction (no
+    chatter) the pull while the tips slide up the wall is above the path by an amount that shrinks with them:
+    6 % at r = 0.005 R, t/R = 0.0026, 2 % at a fifth of both."""
+    coarse, fine = _wall_phase_over_path(5e-5, 0.005), _wall_phase_over_path(1e-5, 0.001)
+    assert 0.0 < fine - 1.0 < 0.5 * (coarse - 1.0)
+    assert fine - 1.0 < 0.03
