@@ -80,8 +80,8 @@ class Numerics:
     (where the pin sits) costs (b − a)(h_c²/8 − h²/12) of it, with a, b the integrand's slopes either side and
     h_c the corner link's arc: zero at h_c = 0.82 h for equal neighbours (with equal links, N = 40 is 1.7 % stiff
     at (0.75, 0.15), ε = 0.05; with h_c = 0.82 h, 0.5 %).  A second O(h²) term grows with ε; with both, a corner
-    link of 0.9 its neighbours' arc puts N = 48 within 0.37 % of the run's own quasi-static path at (0.75, 0.15),
-    (0.6, 0.15) and (0.7, 0.25), pinned, over ε in [0.05, 0.3], where equal links at N = 60 were within 0.77 %
+    link of 0.9 its neighbours' arc puts N = 48 within 0.43 % of the run's own quasi-static path at (0.75, 0.15),
+    (0.6, 0.15) and (0.7, 0.25), pinned, over ε in [0.05, 0.3], where equal links at N = 60 are within 0.83 %
     (benchmarks/partition.py), at 0.68 of a run's cost.  Doubling N moves F by ≤ 0.32 % and no onset by more
     than 0.002 (benchmarks/convergence.py).
     """
