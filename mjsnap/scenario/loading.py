@@ -33,8 +33,8 @@ class Loading(Protocol):
 #: the snap or the pull-out at half of it.  Pushed through the mouth, the insertion's peak overshoots by up to 7 % at
 #: 0.015 (μ_e 0.4, in the loading's ramp) and moves by up to 5.4 % when the speed is halved; at 0.0075 by at most
 #: 1.4 % under speed/2 (benchmarks/insertion.py --speeds).  The hook pulls at the same speed: at 0.0075 halving it
-#: moves the pull-out's smoothed peak by less than at 0.015, where it moved by 2.7 % at (0.35, 0.55) and dt/2 by 7 %
-#: (benchmarks/extraction.py --variants).
+#: moves the pull-out's smoothed peak by ≤ 1.4 % (at 0.015 by up to 2.7 %, and dt/2 by up to 7 %, at (0.35, 0.55);
+#: benchmarks/extraction.py --variants).
 DEFAULT_SPEED = 0.015
 SNAP_SPEED = 0.0075
 
