@@ -12,6 +12,9 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
 - how far dt/2, speed/2 and 2N move the smoothed peak (``--variants``; target: ≤ 3 %);
 - the path's release travel (where the corners let go) and how the simulated run ended.
 ``--thin`` runs the thin strip (t/R = 0.0026), the theory's limit; the default is the paper's strip (t/R = 0.026).
+``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
+the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
+friction, and with the pins and the strip a fifth as thick.
 """
 
 from __future__ import annotations
@@ -19,10 +22,13 @@ from __future__ import annotations
 import argparse
 import dataclasses
 
+from mjsnap.analysis.insertion import wall_phase_over_path
+from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
-from mjsnap.scenario import Friction, Material, Opening
+from mjsnap.scenario import Friction, HoleCavity, Material, Opening
+from mjsnap.theory.quasistatic.extraction import follow_extraction
 
 POINTS = ((0.35, 0.6, 0.2), (0.35, 0.6, 0.1), (0.35, 0.6, 0.4), (0.3, 0.6, 0.2), (0.35, 0.55, 0.2))
 THIN = Material(thickness=5e-5)
@@ -71,12 +77,37 @@ def report(psi, phi, mu_e, kinetic, material, names) -> None:
               flush=True)
 
 
+def wall_phase(psi: float, phi: float, mu_e: float, thickness: float = 5e-5, corner_radius: float = 0.005) -> None:
+    """The mean pull while the tips slide up the wall, over the path's (``wall_phase_over_path``): at equal travel,
+    and at equal height of the middle, the run's rest taken against the natural one the path starts from."""
+    opening, friction = Opening.from_over_pi(phi, psi), Friction(0.2, mu_e, None)
+    params = RunParams.of(opening, material=Material(thickness=thickness), friction=friction, until="extract",
+                          cavity_radius=1.0, corner_radius=corner_radius).to_plate()
+    pulled, path = run(params).insertion.extraction, follow_extraction(opening, friction)
+    layout = ModelLayout.of(params)
+    cavity = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity))
+    raised = pulled.vertices[0][layout.segments // 2][1] - cavity.rest_height(layout)
+    vertex = next(event.travel for event in path.events if event.kind == "vertex")
+    by_travel, by_height = (wall_phase_over_path(pulled, path.travel, path.force, vertex, shift) for shift in (0.0, raised))
+    print(f"  ({psi:g}, {phi:g}) mu_e {mu_e:g}, t/R {thickness / 0.019:.4f}, pins {corner_radius:g} R: rest {raised:+.4f} R "
+          f"above the natural one; over the path at equal travel {by_travel:.3f}, at equal height {by_height:.3f}",
+          flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
     parser.add_argument("--thin", action="store_true", help="the thin strip (t/R = 0.0026) instead of the paper's")
     parser.add_argument("--variants", action="store_true", help="dt/2, speed/2 and 2N too")
+    parser.add_argument("--wall-phase", action="store_true", help="the pull while the tips slide up the wall, instead")
     args = parser.parse_args()
+    if args.wall_phase:
+        print("the wall phase (thin strip, kinetic 1, the default speed): the mean pull over the path's")
+        for psi, phi in ((0.35, 0.55), (0.35, 0.6)):
+            for mu_e in (0.0, 0.2):
+                wall_phase(psi, phi, mu_e)
+                wall_phase(psi, phi, mu_e, thickness=1e-5, corner_radius=0.001)
+        return
     points = POINTS[:1] if args.quick else POINTS
     names = ("shipped", "dt/2", "speed/2", "2N") if args.variants else ("shipped",)
     material = THIN if args.thin else Material()

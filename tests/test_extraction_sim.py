@@ -16,6 +16,7 @@ import math
 import numpy as np
 import pytest
 
+from mjsnap.analysis.insertion import wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -94,25 +95,29 @@ def test_the_old_slit_catches_the_thin_tip(monkeypatch):
     assert _sunk(result)
 
 
-def _wall_phase_over_path(thickness: float, corner_radius: float) -> float:
-    """The mean pull while the tips slide up a frictionless wall (from 0.3 to 0.9 of the path's travel to the
-    vertex), over the path's: (0.35, 0.55), where that phase is long."""
-    opening = Opening.from_over_pi(0.55, 0.35)
-    params = RunParams.of(opening, material=Material(thickness=thickness), friction=Friction(0.2, 0.0), until="extract",
+def _wall_phase_over_path(thickness: float, corner_radius: float, mu_e: float) -> tuple[float, float]:
+    """(0.35, 0.55), where the tips slide up the wall for long: the pull then over the path's at equal height, and
+    how far the run's rest is above the natural one (the cavity's ``rest_height``)."""
+    opening, friction = Opening.from_over_pi(0.55, 0.35), Friction(0.2, mu_e, None)
+    params = RunParams.of(opening, material=Material(thickness=thickness), friction=friction, until="extract",
                           cavity_radius=1.0, corner_radius=corner_radius).to_plate()
-    result = run(params)
-    path = follow_extraction(opening, params.friction)
+    result, path = run(params), follow_extraction(opening, friction)
+    layout = ModelLayout.of(params)
+    pulled = result.insertion.extraction
+    raised = pulled.vertices[0][layout.segments // 2][1] - _cavity(params).rest_height(layout)
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    travel, force = result.insertion.extraction.travel, result.insertion.extraction.force
-    window = (travel > 0.3 * vertex) & (travel < 0.9 * vertex) & np.isfinite(force)
-    return float(force[window].mean() / np.interp(travel[window], path.travel, path.force).mean())
+    return wall_phase_over_path(pulled, path.travel, path.force, vertex, raised), raised
 
 
-def test_the_wall_phase_tends_to_the_thin_path_as_the_corner_and_the_strip_thin():
+@pytest.mark.parametrize("mu_e", [0.0, 0.2])
+def test_the_wall_phase_tends_to_the_thin_path_as_the_corner_and_the_strip_thin(mu_e):
     """The path's corners are points and its shell a line; the simulated pins have a radius r and the strip a half
-    thickness t/2, which move where the tip meets the corner by O(r + t/2) of travel.  Without friction (no
-    chatter) the pull while the tips slide up the wall is above the path by an amount that shrinks with them:
-    6 % at r = 0.005 R, t/R = 0.0026, 2 % at a fifth of both."""
-    coarse, fine = _wall_phase_over_path(5e-5, 0.005), _wall_phase_over_path(1e-5, 0.001)
+    thickness t/2, which move where the tip meets the corner by O(r + t/2) of travel.  Compared at equal height (with
+    μ_e 0.2 friction leaves the shell at rest about 0.01 R above the natural rest), the pull while the tips slide up
+    the wall is above the path by an amount that shrinks with them: 6 % at r = 0.005 R, t/R = 0.0026, 2 % at a
+    fifth of both (benchmarks/extraction.py --wall-phase)."""
+    (coarse, raised), (fine, _) = _wall_phase_over_path(5e-5, 0.005, mu_e), _wall_phase_over_path(1e-5, 0.001, mu_e)
     assert 0.0 < fine - 1.0 < 0.5 * (coarse - 1.0)
     assert fine - 1.0 < 0.03
+    if mu_e == 0.0:
+        assert abs(raised) < 1e-3      # without friction the shell rests as the unloaded shell would, on the bottom

@@ -182,3 +182,13 @@ def insertion_columns(record: dict) -> dict:
             "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
             "theory_extraction_peak_force": theory_out,
             "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None}
+
+
+def wall_phase_over_path(extraction: Extraction, path_travel: np.ndarray, path_force: np.ndarray, vertex: float,
+                         raised: float = 0.0) -> float:
+    """The mean pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel ``vertex`` to the
+    corner), over the quasi-static path's.  ``raised``: how far the run's rest is above the natural one the path
+    starts from (friction may wedge the shell there); with it the two compare at equal height of the middle."""
+    travel, force = extraction.travel, extraction.force
+    window = (travel > 0.3 * vertex) & (travel < 0.9 * vertex) & np.isfinite(force)
+    return float(force[window].mean() / np.interp(travel[window] + raised, path_travel, path_force).mean())

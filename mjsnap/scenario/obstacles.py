@@ -278,14 +278,11 @@ class HoleCavity(HoleCorners):
 
     The rods' centreline circle (radius cavity_radius + pin radius) passes through both pin centres, so
     the wall's surface continues the pins'; its centre is on the hole's axis, below the mouth.  The wall
-    begins ``pin_gap`` along that circle from each pin centre: the pin's surface and the first rod's end overlap,
-    and the notch between them is ``MAX_SAG`` deep, as the wall's own sag between rods.  A rod ending at the
-    pin centre would share the pin's whole surface and take part of the corner's contact; this one shares it only
-    within a few degrees of the wall's normal, where the shell lies along the wall.  (It used to begin 3 r along,
-    which left a slit of one pin radius, 0.005 R: a thin strip's tip (t/R = 0.0026) sank into it and held there
-    while the hook pulled the shell out.)  A rod is the chord of its arc: its inner surface sags
-    (cavity_radius + r)(1 − cos(a/2)) at its middle (a = the rod's arc); ``wall_rods`` is chosen for a sag of
-    at most ``MAX_SAG``.
+    begins ``pin_gap`` along that circle from each pin centre: the pin and the first rod overlap, with a notch
+    ``MAX_SAG`` deep between them (a rod ending at the pin centre would take part of the corner's contact; one 3 r
+    along left a slit 0.005 R wide, and a thin strip's tip sank into it while the hook pulled).  A rod is the chord
+    of its arc: its inner surface sags (cavity_radius + r)(1 − cos(a/2)) at its middle (a = the rod's arc);
+    ``wall_rods`` is chosen for a sag of at most ``MAX_SAG``.
 
     Snapped in: both tips below the corners and inside the cavity.  Squashed: a point of the shell
     below the corners outside the cavity, that is, in the plate, which the model leaves out.
@@ -307,6 +304,10 @@ class HoleCavity(HoleCorners):
         thinner than that)."""
         r, sag = self.radius, min(self.MAX_SAG, self.radius)
         return 2.0 * math.sqrt(r**2 - (r - sag) ** 2)
+
+    def rest_height(self, surface: ShellSurface) -> float:
+        """y of the unloaded shell's middle lying on the wall's bottom: its natural rest in the cavity."""
+        return self.circle(surface)[0][1] - self.cavity_radius + surface.capsule_radius
 
     def circle(self, surface: ShellSurface) -> tuple[tuple[float, float], float]:
         """The rods' centreline circle: its centre and radius."""
