@@ -22,7 +22,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 
-from mjsnap.analysis.insertion import wall_phase_over_path
+from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
@@ -86,7 +86,7 @@ def wall_phase(psi: float, phi: float, mu_e: float, thickness: float = 5e-5, cor
     pulled, path = run(params).insertion.extraction, follow_extraction(opening, friction)
     layout = ModelLayout.of(params)
     cavity = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity))
-    raised = pulled.vertices[0][layout.segments // 2][1] - cavity.rest_height(layout)
+    raised = hook_rest_height(pulled) - cavity.rest_height(layout)
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
     by_travel, by_height = (wall_phase_over_path(pulled, path.travel, path.force, vertex, shift) for shift in (0.0, raised))
     print(f"  ({psi:g}, {phi:g}) mu_e {mu_e:g}, t/R {thickness / 0.019:.4f}, pins {corner_radius:g} R: rest {raised:+.4f} R "

@@ -16,7 +16,7 @@ import math
 import numpy as np
 import pytest
 
-from mjsnap.analysis.insertion import wall_phase_over_path
+from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -104,7 +104,7 @@ def _wall_phase_over_path(thickness: float, corner_radius: float, mu_e: float) -
     result, path = run(params), follow_extraction(opening, friction)
     layout = ModelLayout.of(params)
     pulled = result.insertion.extraction
-    raised = pulled.vertices[0][layout.segments // 2][1] - _cavity(params).rest_height(layout)
+    raised = hook_rest_height(pulled) - _cavity(params).rest_height(layout)
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
     return wall_phase_over_path(pulled, path.travel, path.force, vertex, raised), raised
 

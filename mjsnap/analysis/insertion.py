@@ -122,6 +122,12 @@ def hann_smoothed(x: np.ndarray, force: np.ndarray, window: float) -> np.ndarray
     return np.divide(total, weight, out=np.full(force.shape, np.nan), where=weight > 0)
 
 
+def hook_rest_height(extraction: Extraction) -> float | None:
+    """Where the hook took hold, the travel's origin: the middle vertex's height (R; None without records)."""
+    vertices = extraction.vertices
+    return _number(vertices[0][len(vertices[0]) // 2][1]) if len(vertices) else None
+
+
 def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
     """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force."""
     peak, where = _peak(extraction.travel, extraction.force)
@@ -131,9 +137,7 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
     force, travel = extraction.force[finite], extraction.travel[finite]
     work = float(np.sum(0.5 * (force[1:] + force[:-1]) * np.diff(travel)))   # trapezoid (numpy >= 1.26 has no trapezoid)
     ratio = smooth_peak / insertion_peak if smooth_peak is not None and insertion_peak else None
-    vertices = extraction.vertices
-    # where the hook took hold: the middle vertex's height below the corners, the travel's origin
-    rest = _number(vertices[0][len(vertices[0]) // 2][1]) if len(vertices) else None
+    rest = hook_rest_height(extraction)
     return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
             "smoothed_peak_travel": smooth_where, "rest_height": rest, "work": work, "extracted": extraction.extracted,
             "message": extraction.message, "ratio": ratio,
