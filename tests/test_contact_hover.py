@@ -114,7 +114,14 @@ def test_a_symmetric_folding_run_stays_symmetric(folding_run):
 
 
 def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
-    """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before."""
+    """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before.
+
+    The load cell's band within a record there is still above part 1's 5 % of F (19–32 % at its largest), and this
+    is why: the corners slide inward over the shell's facets, each flat, and at every kink between two the contact's
+    normal turns by the kink's angle within a few 1e-4 R of sliding.  The records in which a corner passes a kink
+    have over twice the band of the others (measured 16.6 % against 4.8 %, a mean over the loaded records)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
     params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
                           cavity_radius=1.0).to_plate()
     curve = run(params).curve
@@ -123,6 +130,20 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     pushed = (curve.eps > 0.02) & (curve.normal_force[:, tips].min(axis=1) > 0)   # the indenter presses the shell
     assert pushed.sum() > 100
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
+
+    layout, facets = ModelLayout.of(params), params.numerics.facets
+    loaded = pushed & (curve.eps >= 0.05) & (curve.force >= 0.25 * np.nanmax(curve.force[pushed]))
+    crossing = np.zeros(len(curve.eps), dtype=bool)
+    for corner in corners:
+        s = np.abs(curve.arclength[:, corner])
+        link = np.clip(np.searchsorted(layout.link_starts, s, side="right") - 1, 0, len(layout.link_angles) - 1)
+        along = (s - layout.link_starts[link]) / np.asarray(layout.link_angles)[link]
+        facet = np.where(np.isfinite(s), link * facets + np.floor(along * facets), -1)
+        crossing |= np.r_[False, np.diff(facet) != 0]
+    band = np.divide(curve.force_max - curve.force_min, curve.force, out=np.full(len(curve.eps), np.nan),
+                     where=curve.force > 0)
+    assert (loaded & crossing).sum() >= 5 and (loaded & ~crossing).sum() > 50
+    assert np.mean(band[loaded & crossing]) > 2.0 * np.mean(band[loaded & ~crossing])
 
 
 def _across_links(facets: int):

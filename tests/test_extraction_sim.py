@@ -6,16 +6,21 @@ References: the pull-out's quasi-static path (``theory.extraction``, its force u
 closed form of the notch between two circles, for the wall's junction with the corner's pin; and the path as the
 limit of a thinner strip and smaller corners, while the tips slide up the wall.
 
+The tips hold the wall while they slide up it (part 1's criterion), against the automatic contacts that lifted them off.
 The explanation is tested too: with the slit the wall used to leave between the pin and its first rod (one pin
 radius wide, wider than a thin strip), the tip sinks into it at 0.0075 and the shell jams.
 """
 
 import dataclasses
+import functools
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
+import mjsnap.engines.mujoco.build as build
+import mjsnap.engines.mujoco.insertion as pull
 from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
@@ -84,39 +89,96 @@ def test_the_pull_out_follows_its_path_at_the_default_speed_and_at_half_of_it(pu
     assert smoothed[0.00375] == pytest.approx(smoothed[None], rel=0.03)
 
 
-def test_the_old_slit_catches_the_thin_tip(monkeypatch):
-    """The explanation itself: the wall begun 3 pin radii along from the pin, as it was, at the default speed. A tip
-    sinks into the slit and holds there, and the pull goes to over twice the path's."""
+def test_the_old_slit_catches_the_thin_tip_and_the_automatic_contacts_hold_it(monkeypatch):
+    """The explanation itself: the wall begun 3 pin radii along from the pin, as it was, at the default speed.  A tip
+    sinks into the slit.  With the tips' automatic contacts with the wall, as they were, it holds there and the pull
+    goes to over twice the path's (measured 3.6 times); with the tips' pairs it slides out again and the pull stays
+    within 5 % of the path's (measured 1.3 %)."""
     monkeypatch.setattr(HoleCavity, "pin_gap", property(lambda self: 3.0 * self.radius))
-    result = run(_pull_out())
-    record = result.to_dict()
-    assert record["insertion"]["extraction"]["smoothed_peak_force"] > 2.0 * record["theory"]["extraction"][
-        "smoothed_peak_force"]
-    assert _sunk(result)
+    paired = run(_pull_out())
+    monkeypatch.setattr(build, "_wall_rods", lambda layout: [])        # no pairs: the tips' automatic contacts
+    automatic = run(_pull_out())
+    path = paired.to_dict()["theory"]["extraction"]["smoothed_peak_force"]
+    pulls = [result.to_dict()["insertion"]["extraction"]["smoothed_peak_force"] for result in (paired, automatic)]
+    assert _sunk(paired) and _sunk(automatic)
+    assert pulls[0] == pytest.approx(path, rel=0.05)
+    assert pulls[1] > 2.0 * path
 
 
-def _wall_phase_over_path(thickness: float, corner_radius: float, mu_e: float) -> tuple[float, float]:
-    """(0.35, 0.55), where the tips slide up the wall for long: the pull then over the path's at equal height, and
-    how far the run's rest is above the natural one (the cavity's ``rest_height``)."""
+def _sliding_up_the_wall(thickness: float = 5e-5, corner_radius: float = 0.005, mu_e: float = 0.2):
+    """(0.35, 0.55), where the tips slide up the wall for long: the run, its path, and at each of the pull's control
+    steps the hook's height and whether each tip's link touches the wall or its pin (tip_touches)."""
     opening, friction = Opening.from_over_pi(0.55, 0.35), Friction(0.2, mu_e, None)
     params = RunParams.of(opening, material=Material(thickness=thickness), friction=friction, until="extract",
                           cavity_radius=1.0, corner_radius=corner_radius).to_plate()
-    result, path = run(params), follow_extraction(opening, friction)
-    layout = ModelLayout.of(params)
+    steps = []
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(pull, "hook_force", _logging_tip_touches(pull.hook_force, params, steps))
+        result = run(params)
+    return result, follow_extraction(opening, friction), np.array(steps)
+
+
+@functools.lru_cache(maxsize=None)
+def _slide(thickness: float, corner_radius: float, mu_e: float):
+    return _sliding_up_the_wall(thickness, corner_radius, mu_e)
+
+
+def _logging_tip_touches(hook_force, params: RunParams, steps: list):
+    tips = tuple(f"link_{side}{params.numerics.segments // 2 - 1}_" for side in "rl")
+
+    def logged(model, data, equality):
+        touching = [False, False]
+        for contact in data.contact[: data.ncon]:
+            names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or "" for g in (contact.geom1, contact.geom2)]
+            if any(n.startswith(("wall_", "pin_")) for n in names):
+                for side, tip in enumerate(tips):
+                    touching[side] |= any(n.startswith(tip) for n in names) and contact.dist <= 0.0
+        steps.append((float(data.mocap_pos[int(model.body("hook").mocapid[0])][1]), *touching))
+        return hook_force(model, data, equality)
+
+    return logged
+
+
+def _wall_phase_over_path(result, path) -> tuple[float, float]:
+    """The pull while the tips slide up the wall over the path's at equal height, and how far the run's rest is
+    above the natural one (the cavity's ``rest_height``)."""
+    layout = ModelLayout.of(result.params)
     pulled = result.insertion.extraction
-    raised = hook_rest_height(pulled) - _cavity(params).rest_height(layout)
+    raised = hook_rest_height(pulled) - _cavity(result.params).rest_height(layout)
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
     return wall_phase_over_path(pulled, path.travel, path.force, vertex, raised), raised
+
+
+def _tips_on_the_wall(path, steps: np.ndarray) -> float:
+    """The share of the control steps from 0.3 to 0.9 of the path's travel to the vertex in which both tips touch."""
+    vertex = next(event.travel for event in path.events if event.kind == "vertex")
+    travel = steps[:, 0] - steps[0, 0]
+    sliding = (travel > 0.3 * vertex) & (travel < 0.9 * vertex)
+    return float(np.mean(steps[sliding, 1].astype(bool) & steps[sliding, 2].astype(bool)))
+
+
+def test_the_tips_hold_the_wall_while_they_slide_up_it():
+    """Part 1's criterion on the wall: where the path's tip carries the load, the simulated tips touch the wall in
+    every control step but a few (measured 100 % at μ_e 0.2).  The explanation is tested too: with the wall's
+    automatic contacts for the tips, whose friction rows share the normal rows' time constant (t_f = t_c), a sliding
+    tip is lifted off by about 2 μ v t_c (tests/test_contact_hover.py) and touched in 36–40 % of the steps."""
+    _, path, steps = _slide(5e-5, 0.005, 0.2)
+    assert _tips_on_the_wall(path, steps) > 0.99
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(build, "_wall_rods", lambda layout: [])        # no pairs: the tips' automatic contacts
+        _, path, steps = _sliding_up_the_wall()
+    assert _tips_on_the_wall(path, steps) < 0.6
 
 
 @pytest.mark.parametrize("mu_e", [0.0, 0.2])
 def test_the_wall_phase_tends_to_the_thin_path_as_the_corner_and_the_strip_thin(mu_e):
     """The path's corners are points and its shell a line; the simulated pins have a radius r and the strip a half
     thickness t/2, which move where the tip meets the corner by O(r + t/2) of travel.  Compared at equal height (with
-    μ_e 0.2 friction leaves the shell at rest about 0.01 R above the natural rest), the pull while the tips slide up
+    μ_e 0.2 friction leaves the shell at rest wedged about 0.02 R above the natural rest), the pull while the tips slide up
     the wall is above the path by an amount that shrinks with them: 6 % at r = 0.005 R, t/R = 0.0026, 2 % at a
     fifth of both (benchmarks/extraction.py --wall-phase)."""
-    (coarse, raised), (fine, _) = _wall_phase_over_path(5e-5, 0.005, mu_e), _wall_phase_over_path(1e-5, 0.001, mu_e)
+    coarse_run, fine_run = _slide(5e-5, 0.005, mu_e), _slide(1e-5, 0.001, mu_e)
+    (coarse, raised), (fine, _) = _wall_phase_over_path(*coarse_run[:2]), _wall_phase_over_path(*fine_run[:2])
     assert 0.0 < fine - 1.0 < 0.5 * (coarse - 1.0)
     assert fine - 1.0 < 0.03
     if mu_e == 0.0:

@@ -81,6 +81,47 @@ def test_a_tip_that_can_neither_hold_nor_slide_ends_the_insertion_where_it_reach
     assert insertion.peak_force == pytest.approx(last.force)
 
 
+def test_the_shipped_insertion_ends_at_the_snap_and_leaves_out_the_blow_after_it():
+    """At the shipped speed, kinetic 0.8, (0.3, 0.6), μ_e 0.2: the way in peaks within 5 % of the path's peak
+    (measured 1.028) and F drops within 0.02 of the path's snap (0.062 against 0.0559).  Past the snap the indenter
+    has lost the shell (F = 0 from ε 0.064 to 0.074), and when it catches up it strikes it: that record reads 1.116 of
+    the path's peak, and was the run's "peak" before the way in ended where the indenter lost the shell
+    (``insertion_end``)."""
+    from mjsnap.pipeline import run
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.3), friction=Friction(0.2, 0.2, 0.8), until="snap",
+                          cavity_radius=1.0).to_plate()
+    result = run(params)
+    theory, record, curve = result.theory.insertion, result.to_dict()["insertion"], result.curve
+    assert theory["end"] == "snap"
+    assert record["peak_force"] == pytest.approx(theory["peak_force"], rel=0.05)
+    assert record["drop_eps"] == pytest.approx(theory["end_eps"], abs=0.02)
+    whole = int(np.nanargmax(curve.force))
+    if curve.force[whole] > record["peak_force"]:   # what the way in leaves out follows a stretch without contact
+        between = (curve.eps > record["drop_eps"]) & (np.arange(len(curve.eps)) < whole)
+        assert (curve.force[between] == 0.0).any()
+
+
+def test_the_way_in_ends_where_the_indenter_first_loses_the_shell():
+    from mjsnap.analysis.insertion import drop_eps, insertion_end, release_eps
+
+    eps = np.arange(0.0, 0.3, 0.002)
+    rise = np.where(eps < 0.1, 20.0 * eps, 0.0)                 # a snap at 0.1: F from 2 to 0
+    blow = np.where(np.abs(eps - 0.16) < 1e-3, 5.0, 0.0)        # then the indenter strikes the shell
+    force = rise * (1.0 + 0.15 * np.sin(eps / 0.004)) + blow    # ringing of ±15 %
+    end = insertion_end(force)
+    assert eps[end] == pytest.approx(0.1, abs=0.003) and np.all(force[end:end + 10] == 0.0)
+    assert force[:end].max() < 2.4
+    assert drop_eps(eps, force) == pytest.approx(0.1, abs=0.003)
+    assert release_eps(eps, force) == pytest.approx(0.1, abs=0.003)   # 2 % of the way in's peak, not of the blow
+    # a stick-slip's drop is no end: F falls to a fifth at the first slip and then rises past it, always pressed
+    stick_slip = np.where(eps < 0.01, 27.0 * eps, 0.05 + 3.0 * (eps - 0.01))
+    assert insertion_end(stick_slip) == len(eps)
+    assert drop_eps(eps, stick_slip) is None
+    late = np.r_[np.zeros(5), stick_slip[:-5]]                  # a gap before the first touch is no end either
+    assert insertion_end(late) == len(eps)
+
+
 @pytest.mark.parametrize("kinetic", [0.8, None])
 def test_the_slow_simulated_insertion_snaps_where_its_path_does(kinetic):
     """The simulation as the independent reference of a snap (issue 24, part 2): at a quarter of the paper's speed the

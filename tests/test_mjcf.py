@@ -126,6 +126,41 @@ def test_no_self_contact_and_per_pair_friction():
     assert model.opt.noslip_iterations > 0 and np.all(model.opt.gravity == 0)
 
 
+def test_the_tips_meet_the_cavity_wall_through_pairs_with_the_friction_reference_and_the_rest_automatically():
+    """A tip's link meets the wall's rods on its side through pairs, which carry the friction rows' own time
+    constant (the pins'), with the wall's μ; MuJoCo's automatic collision filter (contype & conaffinity) keeps it off
+    the rods, so no contact is counted twice; every other facet meets the rods automatically, and the shell still
+    touches itself."""
+    p = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(mu_i=0.3, mu_e=0.15), until="snap",
+                     cavity_radius=1.0)
+    model, _ = compiled(p)
+    names = [model.geom(g).name for g in range(model.ngeom)]
+    tip = p.numerics.segments // 2 - 1
+    rods = [g for g, n in enumerate(names) if n.startswith("wall_")]
+    facets = [g for g, n in enumerate(names) if n.startswith("link_") and "_f" in n]
+
+    def automatic(a, b):   # MuJoCo's filter for a geom pair without <pair>
+        return bool(model.geom_contype[a] & model.geom_conaffinity[b] or model.geom_contype[b] & model.geom_conaffinity[a])
+
+    wall_pairs = [i for i in range(model.npair) if names[model.pair_geom1[i]].startswith("wall_")]
+    for g in facets:
+        at_tip = names[g].startswith((f"link_r{tip}_", f"link_l{tip}_"))
+        assert all(automatic(g, r) != at_tip for r in rods), names[g]
+        assert all(automatic(g, h) for h in facets if h != g)     # the shell touches itself
+    paired = {(names[model.pair_geom1[i]], names[model.pair_geom2[i]]) for i in wall_pairs}
+    assert len(paired) == len(wall_pairs) == len(rods) * p.numerics.facets
+    for i in wall_pairs:   # each rod with the tip on its own side of the axis (the one across it, either)
+        x = model.geom_pos[model.pair_geom1[i]][0]
+        if abs(x) > 1e-9:
+            assert names[model.pair_geom2[i]].startswith(f"link_{'r' if x > 0 else 'l'}{tip}_")
+    assert np.all(model.pair_friction[wall_pairs, :2] == pytest.approx(0.15))
+    pin_pair = next(i for i in range(model.npair) if names[model.pair_geom1[i]] == "pin_left")
+    for i in wall_pairs:
+        assert np.all(model.pair_solreffriction[i] == model.pair_solreffriction[pin_pair])
+        assert np.all(model.pair_solref[i] == model.pair_solref[pin_pair])
+        assert model.pair_solreffriction[i][0] > model.pair_solref[i][0]
+
+
 @pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.35)])
 def test_the_indenter_faces_touch_the_tips_and_only_their_own_side(phi, psi):
     """Each face is a plane facing down onto its side's tip: MuJoCo's own distance from it to the end facet's

@@ -1,7 +1,10 @@
 """The insertion record of a run until the snap (issue 16, part 3): what a snap-fit designer reads.
 
 Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R.
-- ``peak_force``, ``peak_eps``: the largest indenter force on the way in, and where;
+- ``peak_force``, ``peak_eps``: the largest indenter force on the way in, and where.  The way in ends at the first
+  record in which the indenter does not touch the shell (``insertion_end``): past a snap the indenter has lost the
+  shell, and when it catches up it strikes it (at (0.3, 0.6), μ_e 0.2, kinetic 0.8: F is 0 from ε 0.064 to 0.074,
+  then one record's band runs to 9 × the path's peak).  That blow is the rig's, not the fit's;
 - ``smoothed_peak_force``, ``smoothed_peak_eps``: the same of F averaged over ``SMOOTHING_EPS`` of travel.  The
   shell rings while it slides in (about ±15 % of F at the default speed), and the largest record rides on
   that ringing; the average over 0.02 in ε is what the quasi-static path's peak compares with
@@ -9,7 +12,7 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
 - ``release_eps``: where the indenter lets the shell go, the first record past the peak from which F stays below
   ``RELEASE_FRACTION`` of the peak for ``SMOOTHING_EPS``: the simulated counterpart of the quasi-static path's
   ``indenter_lost`` (None if F never falls so far);
-- ``drop_eps``: where the load cell sees the shell snap, the first record past the peak with F below
+- ``drop_eps``: where the load cell sees the shell snap, the first record past the way in's peak with F below
   ``DROP_FRACTION`` of it: the simulated counterpart of a quasi-static path that ends in a ``snap`` (a limit point,
   or a contact that can neither hold nor slide), where F falls at once but the indenter keeps pushing;
 - ``work``: what the indenter did on the shell over the whole run (in, and back out of the way);
@@ -64,12 +67,12 @@ RELEASE_FRACTION = 0.02
 
 
 def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
-    """The first ε past the peak from which F stays below RELEASE_FRACTION of the peak for SMOOTHING_EPS."""
+    """The first ε past the way in's peak from which F stays below RELEASE_FRACTION of it for SMOOTHING_EPS."""
     force = np.asarray(force, float)
     finite = np.isfinite(force)
     if finite.sum() < 2:
         return None
-    peak = int(np.argmax(np.where(finite, force, -np.inf)))
+    peak = _peak_index(force[:insertion_end(force)])
     low = np.where(finite, force, np.inf) < RELEASE_FRACTION * force[peak]
     hold = _samples(eps, SMOOTHING_EPS)
     for k in range(peak, len(eps) - hold + 1):
@@ -83,21 +86,34 @@ def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
 DROP_FRACTION = 0.5
 
 
+def insertion_end(force: np.ndarray) -> int:
+    """How many records the way in has: up to the first in which the indenter touches the shell not at all (F = 0)
+    after it has pressed it, or all of them.  A stick-slip's drop is no end: F falls there (at (0.35, 0.6), μ_e 0.4,
+    kinetic 0.8, from 0.274 to 0.047 at the first slip), but the indenter keeps pressing."""
+    force = np.asarray(force, float)
+    pressed = np.logical_or.accumulate(force > 0.0)
+    lost = np.nonzero((force <= 0.0) & np.r_[False, pressed[:-1]])[0]
+    return int(lost[0]) if len(lost) else len(force)
+
+
 def drop_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
-    """The first ε past the largest F where F is below DROP_FRACTION of it (None if it never falls so far)."""
-    force = np.where(np.isfinite(force), force, np.nan)
-    if np.isnan(force).all():
+    """The first ε past the way in's peak where F is below DROP_FRACTION of it (None if it never falls so far)."""
+    force = np.asarray(force, float)
+    if not np.isfinite(force).any():
         return None
-    peak = int(np.nanargmax(force))
+    peak = _peak_index(force[:insertion_end(force)])
     below = np.nonzero(force[peak:] < DROP_FRACTION * force[peak])[0]
     return float(eps[peak + below[0]]) if len(below) else None
 
 
+def _peak_index(force: np.ndarray) -> int:
+    return int(np.argmax(np.where(np.isfinite(force), force, -np.inf)))
+
+
 def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]:
-    finite = np.isfinite(force)
-    if not finite.any():
+    if not np.isfinite(force).any():
         return None, None
-    k = int(np.argmax(np.where(finite, force, -np.inf)))
+    k = _peak_index(force)
     return _number(force[k]), _number(x[k])
 
 
@@ -146,8 +162,9 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
 
 def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
     """The record's ``insertion`` section."""
-    peak, where = _peak(curve.eps, curve.force)
-    smooth_peak, smooth_where = _peak(curve.eps, smoothed(curve.eps, curve.force))
+    end = insertion_end(curve.force)   # the peaks are the way in's, not a blow after the snap
+    peak, where = _peak(curve.eps[:end], curve.force[:end])
+    smooth_peak, smooth_where = _peak(curve.eps[:end], smoothed(curve.eps, curve.force)[:end])
     energy = {k: float(v) for k, v in insertion.energy.items()}
     record = {"peak_force": peak, "peak_eps": where, "smoothed_peak_force": smooth_peak,
               "smoothed_peak_eps": smooth_where, "release_eps": release_eps(curve.eps, curve.force),

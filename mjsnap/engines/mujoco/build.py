@@ -87,13 +87,16 @@ def _v(*xs: float) -> str:
 
 
 def _link_geom(layout: ModelLayout, side: str, k: int, indent: str) -> str:
-    """Link k's chord capsule, which carries its mass and touches nothing, and its collision facets."""
+    """Link k's chord capsule, which carries its mass and touches nothing, and its collision facets.  A tip link's
+    facets meet the cavity's wall through pairs (``_wall_pairs``), so they keep only the bit the shell touches
+    itself with."""
     chord = float(layout.chords[k])
     name = layout.link_name(side, k)
     text = f'{indent}<geom name="{name}" class="mass" fromto="{_v(0, 0, 0, chord, 0, 0)}" mass="{_f(chord)}"/>\n'
     points = layout.facet_points(side, k)
+    bits = ' contype="2"' if k == layout.segments // 2 - 1 and _wall_rods(layout) else ""
     for facet, (a, b) in zip(layout.facet_names(side, k), zip(points[:-1], points[1:])):
-        text += f'{indent}<geom name="{facet}" class="shell" fromto="{_v(a[0], a[1], 0, b[0], b[1], 0)}"/>\n'
+        text += f'{indent}<geom name="{facet}" class="shell" fromto="{_v(a[0], a[1], 0, b[0], b[1], 0)}"{bits}/>\n'
     return text
 
 
@@ -134,7 +137,7 @@ def paired(primitive: Primitive) -> bool:
     """Whether the primitive meets the shell through explicit ``<pair>`` elements (the pins and the indenter's
     faces: four geoms), which carry the friction rows' own reference (``Numerics.friction_timeconst``).  The
     cavity's wall is a couple of hundred rods; a pair for each rod and link would be 10^4 pairs tested every
-    step, so the wall keeps MuJoCo's automatic contacts (contype/conaffinity)."""
+    step, so the wall keeps MuJoCo's automatic contacts (contype/conaffinity), but for the tips (``_wall_pairs``)."""
     return not isinstance(primitive, Rod)
 
 
@@ -195,15 +198,30 @@ def _obstacles(layout: ModelLayout, params: RunParams) -> str:
     return text
 
 
+def _wall_rods(layout: ModelLayout) -> list[Rod]:
+    return [p for p in layout.primitives if isinstance(p, Rod)]
+
+
+def _wall_pairs(layout: ModelLayout) -> list[tuple[Primitive, str]]:
+    """The tips and the cavity's wall: each rod and the tip link's facets on its side.  A tip slides along the wall
+    while the hook pulls, and an automatic contact's friction rows share the normal rows' time constant, which
+    lifts a sliding contact off by about 2 μ v t_c (``Numerics.friction_timeconst``): the tips touched the wall in
+    only 36–40 % of the control steps at μ_e 0.2.  A pair carries the pins' friction reference.  The rest of the
+    shell keeps automatic contacts with the wall (a pair for every facet and rod cost 4.3 times a step)."""
+    tip = layout.segments // 2 - 1
+    return [(rod, facet) for rod in _wall_rods(layout)
+            for facet in layout.facet_names("r" if rod.role.side is Side.RIGHT else "l", tip)]
+
+
 def _pairs(layout: ModelLayout, params: RunParams) -> str:
     """A ``<pair>`` for every paired primitive and each shell geom it meets (``_partners``), primitive by
-    primitive, the right links then the left."""
+    primitive, the right links then the left; then the tips' with the wall (``_wall_pairs``)."""
     static = params.friction.static
+    meetings = [(p, link) for p in layout.primitives if paired(p) for link in _partners(layout, p)]
     rows = []
-    for primitive in (p for p in layout.primitives if paired(p)):
+    for primitive, link in meetings + _wall_pairs(layout):
         mu = _f(static(primitive.role))
-        rows += [f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n'
-                 for link in _partners(layout, primitive)]
+        rows.append(f'    <pair geom1="{primitive.name}" geom2="{link}" friction="{mu} {mu} 0 0 0"/>\n')
     return "  <contact>\n" + "".join(rows) + "  </contact>\n" if rows else ""
 
 
