@@ -10,6 +10,8 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
   within 5 %).  Where the tip leaves the wall for the corner the path's force has a cusp; where that cusp is
   the path's peak ((0.3, 0.6), (0.35, 0.55)) only the filtered path is a like-for-like comparison;
 - how far dt/2, speed/2 and 2N move the smoothed peak (``--variants``; target: ≤ 3 %);
+- the largest record over the path's peak: where the peak is the cusp and a snap follows ((0.35, 0.55)), the filter
+  averages the ringing after the snap in, and the largest record before it is the measure, as at the insertion's snap;
 - the path's release travel (where the corners let go) and how the simulated run ended.
 ``--thin`` runs the thin strip (t/R = 0.0026), the theory's limit; the default is the paper's strip (t/R = 0.026).
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
@@ -72,7 +74,9 @@ def report(psi, phi, mu_e, kinetic, material, names) -> None:
         print(f"  {label:<32} {name:<8} smoothed {smooth:.4f} at {pulled['smoothed_peak_travel']:.3f} R / path "
               f"{theory['peak_force']:.4f} at {theory['peak_travel']:.3f} R = {smooth / theory['peak_force']:.3f}, "
               f"/ filtered path {theory['smoothed_peak_force']:.4f} at {theory['smoothed_peak_travel']:.3f} R = "
-              f"{smooth / theory['smoothed_peak_force']:.3f}  moved {moved}  path {theory['status']} at "
+              f"{smooth / theory['smoothed_peak_force']:.3f}  moved {moved}  largest record {pulled['peak_force']:.4f} "
+              f"at {pulled['peak_travel']:.3f} R / path = {pulled['peak_force'] / theory['peak_force']:.3f}  "
+              f"path {theory['status']} at "
               f"{theory['release_travel'] or float('nan'):.3f} R; run: {'pulled out' if pulled['extracted'] else 'held'}",
               flush=True)
 

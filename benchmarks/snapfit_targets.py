@@ -1,0 +1,184 @@
+"""Issue 24's targets, parts 1–4, in one place: every figure beside its target, met or missed.
+
+    python benchmarks/snapfit_targets.py [--quick] [--jobs N]
+
+- Part 1, contacts that hold while they slide (kinetic off; the folding points, thin, and the insertion, PETG): the
+  share of records in which a corner that should carry load has zero normal force (< 1 %), and the largest min–max
+  band of F within a record over F (< 5 %), at the shipped numerics and under dt/2, speed/2, 2N
+  (``contacts.contact_figures``).
+- Part 2, the insertion (PETG, ``insertion.POINTS``, kinetic 1 and 0.8): the peak over the path's (< 5 %: the
+  smoothed peak, or where the path ends in a snap the largest record, as benchmarks/README.md explains), how far
+  dt/2, speed/2, 2N move it (≤ 3 %), the end against the path's (≤ 0.02 in ε: ``drop_eps`` at a snap,
+  ``release_eps`` where the path loses the indenter) and the energy account's remainder (≤ 1 % of the work).
+- Part 3, the pull-out (thin, ``extraction.POINTS``, kinetic 1 and 0.8): the smoothed peak over the filtered path's
+  (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %).
+- Part 4, post-slip accuracy where the corners slide inward (kinetic off, the shipped numerics): max / median
+  |F/F_qs − 1| over ε ∈ [0.05, 0.3] against the run's own path (thin 5 / 2 %, PETG 6 / 3 %).
+
+Each line ends in ``met`` or ``MISSED``; a count per part closes the run.  ``--quick`` takes the first case of each part
+at the shipped numerics only (about 2 minutes on one core); the whole run is about 100 runs (30–40 minutes on two).
+The same figures, with more columns, come from benchmarks/contacts.py, insertion.py and extraction.py.
+"""
+
+from __future__ import annotations
+
+import argparse
+from concurrent.futures import ProcessPoolExecutor
+
+import contacts
+import extraction
+import insertion
+import numpy as np
+
+from mjsnap.engines.mujoco.loop import simulate
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Material, Opening
+from mjsnap.theory.quasistatic import follow_quasistatic
+from mjsnap.theory.quasistatic.system import ContactOffsets
+
+VARIANTS = ("shipped", "dt/2", "speed/2", "2N")
+PEAK, MOVED, END, REMAINDER, ZERO, BAND = 0.05, 0.03, 0.02, 0.01, 0.01, 0.05
+FOLDING = ((0.85, 0.25, 0.3), (0.85, 0.25, 0.2), (0.9, 0.35, 0.3), (0.9, 0.35, 0.2))
+
+
+def _verdict(ok: bool) -> str:
+    return "met" if ok else "MISSED"
+
+
+def _contacts(case: str, name: str) -> tuple[float, float]:
+    make = contacts.insertion if case == "insertion" else (lambda **kw: contacts.folding(*CONTACT_CASES[case], **kw))
+    return contacts.contact_figures(contacts.variants(make)[name])[:2]
+
+
+CONTACT_CASES = {"(0.25, 0.85) mu 0.3, thin": (0.85, 0.25, 0.3), "(0.35, 0.9) mu 0.2, thin": (0.9, 0.35, 0.2),
+                 "insertion": None}
+
+
+def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
+    result = run(insertion.variants(*point, kinetic)[name])
+    theory, record = result.theory.insertion, result.to_dict()["insertion"]
+    snapped = theory["end"] == "snap"
+    energy = record["energy"]
+    return {"peak": record["peak_force" if snapped else "smoothed_peak_force"] / theory["peak_force"],
+            "end": record["drop_eps" if snapped else "release_eps"], "path_end": theory["end_eps"],
+            "path_below": None if snapped else insertion.path_below_release(result.theory.quasistatic),
+            "remainder": abs(energy["unaccounted"]) / energy["work"], "snapped": snapped}
+
+
+def _extraction(point: tuple, kinetic: float | None, name: str) -> dict:
+    record = run(extraction.variants(*point, kinetic, extraction.THIN)[name]).to_dict()
+    pulled, path = record["insertion"].get("extraction") or {}, record["theory"]["extraction"]
+    smooth = pulled.get("smoothed_peak_force")
+    return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"]}
+
+
+def _folding(phi: float, psi: float, mu: float, thin: bool) -> tuple[float, float]:
+    material = contacts.THIN if thin else Material()
+    path = follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(mu, mu, None), 0.32, points=161,
+                              offsets=ContactOffsets.of(material, 0.005))
+    curve = simulate(contacts.folding(phi, psi, mu, material=material)).curve
+    inside = (curve.eps >= 0.05) & (curve.eps <= 0.3)
+    error = np.abs(curve.force[inside] / np.interp(curve.eps[inside], path.eps, path.force) - 1)
+    return float(error.max()), float(np.median(error))
+
+
+def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
+    base = figures["shipped"][key]
+    return {name: f[key] / base - 1 for name, f in figures.items() if name != "shipped" and base and f[key]}
+
+
+def part1(pool, names, cases) -> list[bool]:
+    print("part 1: contacts that hold while they slide (kinetic off): zero-force corner records (< 1 %), band (< 5 %)")
+    verdicts = []
+    jobs = {(case, name): pool.submit(_contacts, case, name) for case in cases for name in names}
+    for (case, name), job in jobs.items():
+        zero, band = job.result()
+        ok = (zero < ZERO, band < BAND)
+        verdicts += ok
+        print(f"  {case:<28} {name:<8} zero {100 * zero:5.1f} % {_verdict(ok[0]):<7} band {100 * band:5.1f} % "
+              f"{_verdict(ok[1])}", flush=True)
+    return verdicts
+
+
+def _paired(pool, worker, points, kinetics, names):
+    jobs = {(p, k, n): pool.submit(worker, p, k, n) for p in points for k in kinetics for n in names}
+    for p in points:
+        for k in kinetics:
+            yield p, k, {n: jobs[(p, k, n)].result() for n in names}
+
+
+def part2(pool, names, points, kinetics) -> list[bool]:
+    print("part 2: the insertion (PETG): peak / path (< 5 %), moved by dt/2, speed/2, 2N (<= 3 %), end (<= 0.02), "
+          "remainder (<= 1 %)")
+    verdicts = []
+    for point, kinetic, figures in _paired(pool, _insertion, points, kinetics, names):
+        shipped = figures["shipped"]
+        label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}"
+        measure = "largest record" if shipped["snapped"] else "smoothed peak"
+        ends = [f["end"] for f in figures.values()]
+        ok_end = all(e is not None and abs(e - shipped["path_end"]) <= END for e in ends)
+        ok_remainder = max(f["remainder"] for f in figures.values()) <= REMAINDER
+        ok_peak = abs(shipped["peak"] - 1) < PEAK
+        moved = _moved(figures)
+        ok_moved = all(abs(m) <= MOVED for m in moved.values())
+        verdicts += [ok_peak, ok_end, ok_remainder] + ([ok_moved] if moved else [])
+        moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
+        below = "" if shipped["path_below"] is None else f" (the path's F < 2 % of its peak from {shipped['path_below']:.3f})"
+        print(f"  {label:<32} {measure} {shipped['peak']:.3f} {_verdict(ok_peak):<7} moved [{moves}] "
+              f"{_verdict(ok_moved) if moved else '-':<7} end {', '.join('never' if e is None else f'{e:.3f}' for e in ends)}"
+              f" / path {shipped['path_end']:.3f} {_verdict(ok_end):<7}{below} remainder "
+              f"{100 * max(f['remainder'] for f in figures.values()):.3f} % {_verdict(ok_remainder)}", flush=True)
+    return verdicts
+
+
+def part3(pool, names, points, kinetics) -> list[bool]:
+    print("part 3: the pull-out (thin): smoothed peak / filtered path (< 5 %), moved by dt/2, speed/2, 2N (<= 3 %)")
+    verdicts = []
+    for point, kinetic, figures in _paired(pool, _extraction, points, kinetics, names):
+        label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}"
+        peak = figures["shipped"]["peak"]
+        ok_peak = peak is not None and abs(peak - 1) < PEAK
+        moved = _moved(figures) if peak is not None else {}
+        ok_moved = len(moved) == len(names) - 1 and all(abs(m) <= MOVED for m in moved.values())
+        verdicts += [ok_peak] + ([ok_moved] if len(names) > 1 else [])
+        moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
+        print(f"  {label:<32} {'none' if peak is None else f'{peak:.3f}'} {_verdict(ok_peak):<7} moved [{moves}] "
+              f"{_verdict(ok_moved) if len(names) > 1 else '-'}", flush=True)
+    return verdicts
+
+
+def part4(pool, points, strips) -> list[bool]:
+    print("part 4: folding points, kinetic off, shipped numerics: max / median |F/F_qs - 1| over eps 0.05-0.3 "
+          "(thin 5 / 2 %, PETG 6 / 3 %)")
+    verdicts = []
+    jobs = {(p, thin): pool.submit(_folding, *p, thin) for p in points for thin in strips}
+    for (p, thin), job in jobs.items():
+        worst, median = job.result()
+        bound = (0.05, 0.02) if thin else (0.06, 0.03)
+        ok = worst <= bound[0] and median <= bound[1]
+        verdicts.append(ok)
+        print(f"  ({p[1]:g}, {p[0]:g}) mu {p[2]:g} {'thin' if thin else 'PETG':<5} max {100 * worst:5.1f} %  "
+              f"median {100 * median:4.1f} %  {_verdict(ok)}", flush=True)
+    return verdicts
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the first case of each part, shipped numerics only")
+    parser.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    args = parser.parse_args()
+    names = ("shipped",) if args.quick else VARIANTS
+    kinetics = (None,) if args.quick else (None, 0.8)
+    with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        counts = {
+            "part 1": part1(pool, names, list(CONTACT_CASES)[:1] if args.quick else list(CONTACT_CASES)),
+            "part 2": part2(pool, names, insertion.POINTS[:1] if args.quick else insertion.POINTS, kinetics),
+            "part 3": part3(pool, names, extraction.POINTS[:1] if args.quick else extraction.POINTS, kinetics),
+            "part 4": part4(pool, FOLDING[:1] if args.quick else FOLDING, (True,) if args.quick else (True, False)),
+        }
+    for part, verdicts in counts.items():
+        print(f"{part}: {sum(verdicts)} of {len(verdicts)} targets met")
+
+
+if __name__ == "__main__":
+    main()
