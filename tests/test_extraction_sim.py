@@ -15,12 +15,10 @@ import dataclasses
 import functools
 import math
 
-import mujoco
 import numpy as np
 import pytest
 
 import mjsnap.engines.mujoco.build as build
-import mjsnap.engines.mujoco.insertion as pull
 from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
@@ -106,37 +104,16 @@ def test_the_old_slit_catches_the_thin_tip_and_the_automatic_contacts_hold_it(mo
 
 
 def _sliding_up_the_wall(thickness: float = 5e-5, corner_radius: float = 0.005, mu_e: float = 0.2):
-    """(0.35, 0.55), where the tips slide up the wall for long: the run, its path, and at each of the pull's control
-    steps the hook's height and whether each tip's link touches the wall or its pin (tip_touches)."""
+    """(0.35, 0.55), where the tips slide up the wall for long: the run and its path."""
     opening, friction = Opening.from_over_pi(0.55, 0.35), Friction(0.2, mu_e, None)
     params = RunParams.of(opening, material=Material(thickness=thickness), friction=friction, until="extract",
                           cavity_radius=1.0, corner_radius=corner_radius).to_plate()
-    steps = []
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(pull, "hook_force", _logging_tip_touches(pull.hook_force, params, steps))
-        result = run(params)
-    return result, follow_extraction(opening, friction), np.array(steps)
+    return run(params), follow_extraction(opening, friction)
 
 
 @functools.lru_cache(maxsize=None)
 def _slide(thickness: float, corner_radius: float, mu_e: float):
     return _sliding_up_the_wall(thickness, corner_radius, mu_e)
-
-
-def _logging_tip_touches(hook_force, params: RunParams, steps: list):
-    tips = tuple(f"link_{side}{params.numerics.segments // 2 - 1}_" for side in "rl")
-
-    def logged(model, data, equality):
-        touching = [False, False]
-        for contact in data.contact[: data.ncon]:
-            names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or "" for g in (contact.geom1, contact.geom2)]
-            if any(n.startswith(("wall_", "pin_")) for n in names):
-                for side, tip in enumerate(tips):
-                    touching[side] |= any(n.startswith(tip) for n in names) and contact.dist <= 0.0
-        steps.append((float(data.mocap_pos[int(model.body("hook").mocapid[0])][1]), *touching))
-        return hook_force(model, data, equality)
-
-    return logged
 
 
 def _wall_phase_over_path(result, path) -> tuple[float, float]:
@@ -149,25 +126,28 @@ def _wall_phase_over_path(result, path) -> tuple[float, float]:
     return wall_phase_over_path(pulled, path.travel, path.force, vertex, raised), raised
 
 
-def _tips_on_the_wall(path, steps: np.ndarray) -> float:
-    """The share of the control steps from 0.3 to 0.9 of the path's travel to the vertex in which both tips touch."""
+def _tips_on_the_wall(result, path) -> float:
+    """The share of the pull-out's records from 0.3 to 0.9 of the path's travel to the vertex in which the wall
+    carries load on both sides (``Extraction.normal_force``, each record's control step)."""
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    travel = steps[:, 0] - steps[0, 0]
-    sliding = (travel > 0.3 * vertex) & (travel < 0.9 * vertex)
-    return float(np.mean(steps[sliding, 1].astype(bool) & steps[sliding, 2].astype(bool)))
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    sliding = (pulled.travel > 0.3 * vertex) & (pulled.travel < 0.9 * vertex)
+    walls = pulled.normal_force[sliding][:, [roles.index("wall-left"), roles.index("wall-right")]]
+    return float(np.mean(walls.min(axis=1) > 0.0))
 
 
 def test_the_tips_hold_the_wall_while_they_slide_up_it():
-    """Part 1's criterion on the wall: where the path's tip carries the load, the simulated tips touch the wall in
-    every control step but a few (measured 100 % at μ_e 0.2).  The explanation is tested too: with the wall's
-    automatic contacts for the tips, whose friction rows share the normal rows' time constant (t_f = t_c), a sliding
-    tip is lifted off by about 2 μ v t_c (tests/test_contact_hover.py) and touched in 36–40 % of the steps."""
-    _, path, steps = _slide(5e-5, 0.005, 0.2)
-    assert _tips_on_the_wall(path, steps) > 0.99
+    """Part 1's criterion on the wall: where the path's tip carries the load, the simulated wall carries it in every
+    record but a few (measured: all of them at μ_e 0.2).  The explanation is tested too: with the wall's automatic
+    contacts for the tips, whose friction rows share the normal rows' time constant (t_f = t_c), a sliding tip is
+    lifted off by about 2 μ v t_c (tests/test_contact_hover.py): both sides then carry load in 9 % of the records
+    (each tip alone touched the wall in 36–40 % of the control steps)."""
+    result, path = _slide(5e-5, 0.005, 0.2)
+    assert _tips_on_the_wall(result, path) > 0.99
     with pytest.MonkeyPatch.context() as patch:
         patch.setattr(build, "_wall_rods", lambda layout: [])        # no pairs: the tips' automatic contacts
-        _, path, steps = _sliding_up_the_wall()
-    assert _tips_on_the_wall(path, steps) < 0.6
+        result, path = _sliding_up_the_wall()
+    assert _tips_on_the_wall(result, path) < 0.6
 
 
 @pytest.mark.parametrize("mu_e", [0.0, 0.2])
@@ -177,8 +157,8 @@ def test_the_wall_phase_tends_to_the_thin_path_as_the_corner_and_the_strip_thin(
     μ_e 0.2 friction leaves the shell at rest wedged about 0.02 R above the natural rest), the pull while the tips slide up
     the wall is above the path by an amount that shrinks with them: 6 % at r = 0.005 R, t/R = 0.0026, 2 % at a
     fifth of both (benchmarks/extraction.py --wall-phase)."""
-    coarse_run, fine_run = _slide(5e-5, 0.005, mu_e), _slide(1e-5, 0.001, mu_e)
-    (coarse, raised), (fine, _) = _wall_phase_over_path(*coarse_run[:2]), _wall_phase_over_path(*fine_run[:2])
+    (coarse, raised), (fine, _) = (_wall_phase_over_path(*_slide(5e-5, 0.005, mu_e)),
+                                   _wall_phase_over_path(*_slide(1e-5, 0.001, mu_e)))
     assert 0.0 < fine - 1.0 < 0.5 * (coarse - 1.0)
     assert fine - 1.0 < 0.03
     if mu_e == 0.0:

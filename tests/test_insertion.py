@@ -168,6 +168,15 @@ def test_the_snapped_shell_is_pulled_out_by_its_middle(tmp_path):
         assert float(next(csv.DictReader(handle))["extraction_ratio"]) == pytest.approx(pulled["ratio"])
     for name in ("insertion.png", "extraction.csv", "extraction.columns.json"):
         assert (tmp_path / "run" / name).stat().st_size > 0
+    # each contact's normal force during the pull-out, read back by the csv module: while the hook pulls hardest the
+    # corners hold the shell back from below, and once it is out nothing touches it
+    with open(tmp_path / "run" / "extraction.csv", newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    hardest = min(rows, key=lambda r: abs(float(r["hook_travel"]) - pulled["smoothed_peak_travel"]))
+    assert float(hardest["normal_edge_left"]) > 0 and float(hardest["normal_edge_right"]) > 0
+    assert all(float(rows[-1][f"normal_{side}"]) == 0 for side in ("edge_left", "edge_right", "wall_left", "wall_right"))
+    described = json.loads((tmp_path / "run" / "extraction.columns.json").read_text())["columns"]
+    assert {c["name"]: c["unit"] for c in described}["normal_wall_left"] == "B/R²"
     assert (tmp_path / "out" / "extraction_ratio.png").stat().st_size > 10_000
     assert (tmp_path / "out" / "insertion_psi0.35_mue0.2.png").stat().st_size > 10_000
     report = (tmp_path / "out" / "report.md").read_text()

@@ -120,7 +120,9 @@ class Extraction:
     """The pull-out by the hook at the shell's middle: ``travel`` up (R) and the ``force`` it pulls with
     (B/R², up on the shell), one sample per record spacing of travel, with the shell's ``vertices``
     (n, N+1, 2) then; ``extracted``: the whole shell came out; ``energy``: the pull-out's own account
-    (``engines.mujoco.energy``: the hook's work, the change of the energy held, what was dissipated, B/R)."""
+    (``engines.mujoco.energy``: the hook's work, the change of the energy held, what was dissipated, B/R);
+    ``normal_force`` (n, roles): each contact role's normal force (B/R², the run's ``Curve.roles``) at the record's
+    control step: which of the corners and the wall hold the shell back."""
 
     travel: np.ndarray
     force: np.ndarray
@@ -128,6 +130,7 @@ class Extraction:
     extracted: bool
     message: str
     energy: dict[str, float] | None = None
+    normal_force: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

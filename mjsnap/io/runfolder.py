@@ -5,7 +5,8 @@ Files written (each atomically):
 - ``curve.csv``: the force curve and the per-contact records, with its column dictionary
   ``curve.columns.json`` (name, unit, meaning);
 - ``force.png`` and ``shapes.png``; for a run until the snap ``insertion.png``, and ``extraction.csv``
-  (with its dictionary) if the shell was pulled out; ``run.gif`` (the run animated) if asked for.
+  (the hook's travel and pull, each contact's normal force; with its dictionary) if the shell was pulled out;
+  ``run.gif`` (the run animated) if asked for.
 ``run.mcap`` is its own sink (``mcap_writer.McapSink``).
 
 ``StagedFolder`` is where the command line points both sinks: the files of one run are
@@ -78,6 +79,8 @@ class RunFolder:
             extraction = result.insertion.extraction
             if extraction is not None:
                 columns = {"hook_travel": extraction.travel, "hook_force": extraction.force}
+                if extraction.normal_force is not None and len(extraction.normal_force):
+                    columns |= {f"normal_{role.key}": extraction.normal_force[:, k] for k, role in enumerate(result.curve.roles)}
                 self.written += [write_text(self.folder / "extraction.csv", csv_text(columns, format_value)),
                                  *write_dictionary(self.folder / "extraction.csv", columns,
                                                    title="the hook's pull-out of the shell")]

@@ -171,6 +171,7 @@ def _pull(session) -> Extraction:
     cell = LoadCell(0.5 * num.record_spacing)
     travels: list[float] = []
     shapes: list[np.ndarray] = []
+    normals: list[np.ndarray] = []
     forces: dict[int, float] = {}
     began, next_record = data.time, 0.0
     while True:
@@ -180,35 +181,37 @@ def _pull(session) -> Extraction:
             if stretch > session.penetration_limit:
                 # the shell no longer follows the hook: it is held (the pull then only stretches the hook's constraint)
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
-                return _extraction(travels, shapes, forces, False, f"held: still in the hole after {rise:.3g} R of the "
+                return _extraction(travels, shapes, normals, forces, False, f"held: still in the hole after {rise:.3g} R of the "
                                    f"hook's travel, where the shell stopped following the hook")
             reason = session.contacts(rise, 0.0)
             if reason is not None and reason.startswith("a contact penetrates"):
                 # the shell jams: the pull presses it through a corner before it comes out
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
-                return _extraction(travels, shapes, forces, False, f"held: still in the hole after {rise:.3g} R of the "
+                return _extraction(travels, shapes, normals, forces, False, f"held: still in the hole after {rise:.3g} R of the "
                                    f"hook's travel, where {reason} (as far as the model goes)")
             if reason is not None:
-                return _extraction(travels, shapes, forces, False, f"diverged while pulling out, at {rise:.3g} R: {reason}")
+                return _extraction(travels, shapes, normals, forces, False,
+                                   f"diverged while pulling out, at {rise:.3g} R: {reason}")
             force = hook_force(model, data, equality)
             if rise >= next_record - 1e-12:
                 cell.expect(len(travels), rise)
                 travels.append(rise)
                 shapes.append(session.vertices)
+                normals.append(session.snapshot.normal_force.copy())
                 next_record += num.record_spacing
             forces.update((i, mean) for i, mean, _, _ in cell.sample(rise, force))
             if float(np.min(session.vertices[:, 1])) > clear:
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
-                return _extraction(travels, shapes, forces, True, f"pulled out after {rise:.3g} R of the hook's travel")
+                return _extraction(travels, shapes, normals, forces, True, f"pulled out after {rise:.3g} R of the hook's travel")
             if rise > EXTRACT_LIMIT:
                 forces.update((i, mean) for i, mean, _, _ in cell.flush())
-                return _extraction(travels, shapes, forces, False,
+                return _extraction(travels, shapes, normals, forces, False,
                                    f"still in the hole after {EXTRACT_LIMIT:g} R of the hook's travel")
         session.energy.step_to(model, data, hook_mocap, start_y + load.travel(data.time + num.timestep - began))
         session.step += 1
 
 
-def _extraction(travels: list[float], shapes: list[np.ndarray], forces: dict[int, float], extracted: bool,
-                message: str) -> Extraction:
+def _extraction(travels: list[float], shapes: list[np.ndarray], normals: list[np.ndarray], forces: dict[int, float],
+                extracted: bool, message: str) -> Extraction:
     force = np.array([forces.get(i, math.nan) for i in range(len(travels))])
-    return Extraction(np.array(travels), force, np.array(shapes), extracted, message)
+    return Extraction(np.array(travels), force, np.array(shapes), extracted, message, normal_force=np.array(normals))
