@@ -5,7 +5,8 @@
 - Part 1, contacts that hold while they slide (kinetic off; the folding points, thin, and the insertion, PETG): the
   share of records in which a corner that should carry load has zero normal force (< 1 %), and the largest min–max
   band of F within a record over F (< 5 %), at the shipped numerics and under dt/2, speed/2, 2N
-  (``contacts.contact_figures``).
+  (``contacts.contact_figures``); and in the pull-out, the share of records in which a tip is held by neither the
+  wall nor its corner while the path's tips slide up the wall (< 1 %, ``analysis.insertion.wall_held_share``).
 - Part 2, the insertion (PETG, ``insertion.POINTS``, kinetic 1 and 0.8): the peak over the path's (< 5 %: the
   smoothed peak, or where the path ends in a snap the largest record, as benchmarks/README.md explains), how far
   dt/2, speed/2, 2N move it (≤ 3 %), the end against the path's (≤ 0.02 in ε: ``drop_eps`` at a snap,
@@ -30,10 +31,11 @@ import extraction
 import insertion
 import numpy as np
 
+from mjsnap.analysis.insertion import wall_held_share
 from mjsnap.engines.mujoco.loop import simulate
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
-from mjsnap.theory.quasistatic import follow_quasistatic
+from mjsnap.theory.quasistatic import follow_extraction, follow_quasistatic
 from mjsnap.theory.quasistatic.system import ContactOffsets
 
 VARIANTS = ("shipped", "dt/2", "speed/2", "2N")
@@ -52,6 +54,16 @@ def _contacts(case: str, name: str) -> tuple[float, float]:
 
 CONTACT_CASES = {"(0.25, 0.85) mu 0.3, thin": (0.85, 0.25, 0.3), "(0.35, 0.9) mu 0.2, thin": (0.9, 0.35, 0.2),
                  "insertion": None}
+
+
+def _wall(name: str) -> float:
+    """The pull-out at (0.35, 0.55), μ_e 0.2, kinetic 1, thin, where the tips slide up the wall for long: the share of
+    the wall phase's records in which both tips are held (``wall_held_share``)."""
+    params = extraction.variants(0.35, 0.55, 0.2, None, extraction.THIN)[name]
+    result = run(params)
+    path = follow_extraction(params.opening, params.friction)
+    vertex = next(event.travel for event in path.events if event.kind == "vertex")
+    return wall_held_share(result.insertion.extraction, result.curve.roles, vertex)
 
 
 def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
@@ -91,12 +103,18 @@ def part1(pool, names, cases) -> list[bool]:
     print("part 1: contacts that hold while they slide (kinetic off): zero-force corner records (< 1 %), band (< 5 %)")
     verdicts = []
     jobs = {(case, name): pool.submit(_contacts, case, name) for case in cases for name in names}
+    walls = {name: pool.submit(_wall, name) for name in names}
     for (case, name), job in jobs.items():
         zero, band = job.result()
         ok = (zero < ZERO, band < BAND)
         verdicts += ok
         print(f"  {case:<28} {name:<8} zero {100 * zero:5.1f} % {_verdict(ok[0]):<7} band {100 * band:5.1f} % "
               f"{_verdict(ok[1])}", flush=True)
+    for name, job in walls.items():
+        unloaded = 1.0 - job.result()
+        verdicts.append(unloaded < ZERO)
+        print(f"  {'pull-out, the tips on the wall':<28} {name:<8} zero {100 * unloaded:5.1f} % {_verdict(unloaded < ZERO)}"
+              f"  ((0.35, 0.55), mu_e 0.2, thin: a tip held by neither wall nor corner)", flush=True)
     return verdicts
 
 

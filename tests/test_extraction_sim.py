@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import mjsnap.engines.mujoco.build as build
-from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
+from mjsnap.analysis.insertion import hook_rest_height, wall_held_share, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -127,21 +127,16 @@ def _wall_phase_over_path(result, path) -> tuple[float, float]:
 
 
 def _tips_on_the_wall(result, path) -> float:
-    """The share of the pull-out's records from 0.3 to 0.9 of the path's travel to the vertex in which the wall
-    carries load on both sides (``Extraction.normal_force``, each record's control step)."""
     vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
-    sliding = (pulled.travel > 0.3 * vertex) & (pulled.travel < 0.9 * vertex)
-    walls = pulled.normal_force[sliding][:, [roles.index("wall-left"), roles.index("wall-right")]]
-    return float(np.mean(walls.min(axis=1) > 0.0))
+    return wall_held_share(result.insertion.extraction, result.curve.roles, vertex)
 
 
 def test_the_tips_hold_the_wall_while_they_slide_up_it():
-    """Part 1's criterion on the wall: where the path's tip carries the load, the simulated wall carries it in every
-    record but a few (measured: all of them at μ_e 0.2).  The explanation is tested too: with the wall's automatic
-    contacts for the tips, whose friction rows share the normal rows' time constant (t_f = t_c), a sliding tip is
-    lifted off by about 2 μ v t_c (tests/test_contact_hover.py): both sides then carry load in 9 % of the records
-    (each tip alone touched the wall in 36–40 % of the control steps)."""
+    """Part 1's criterion on the wall: where the path's tip carries the load, the simulated wall (or, for a tip that
+    arrives early, its corner) carries it in every record but a few (measured: all of them at μ_e 0.2).  The
+    explanation is tested too: with the wall's automatic contacts for the tips, whose friction rows share the normal
+    rows' time constant (t_f = t_c), a sliding tip is lifted off by about 2 μ v t_c (tests/test_contact_hover.py):
+    both tips are then held in 9 % of the records (each tip alone touched the wall in 36–40 % of the control steps)."""
     result, path = _slide(5e-5, 0.005, 0.2)
     assert _tips_on_the_wall(result, path) > 0.99
     with pytest.MonkeyPatch.context() as patch:

@@ -213,3 +213,17 @@ def wall_phase_over_path(extraction: Extraction, path_travel: np.ndarray, path_f
     travel, force = extraction.travel, extraction.force
     window = (travel > 0.3 * vertex) & (travel < 0.9 * vertex) & np.isfinite(force)
     return float(force[window].mean() / np.interp(travel[window] + raised, path_travel, path_force).mean())
+
+
+def wall_held_share(extraction: Extraction, roles, vertex: float) -> float:
+    """The share of the pull-out's records over the same stretch as ``wall_phase_over_path`` in which each tip is held,
+    by the wall or by its corner (``Extraction.normal_force``, ``roles`` the run's contact roles): the path's tips
+    carry the load there, and part 1's criterion asks the simulated contacts to carry it in every record.  The
+    corner counts because a tilted rest brings one tip to its corner before the path's (at (0.35, 0.55), dt/2:
+    0.226 R, where the window ends at 0.233)."""
+    names = [role.name for role in roles]
+    window = (extraction.travel > 0.3 * vertex) & (extraction.travel < 0.9 * vertex)
+    force = extraction.normal_force[window]
+    held = [(force[:, names.index(f"wall-{side}")] > 0.0) | (force[:, names.index(f"edge-{side}")] > 0.0)
+            for side in ("left", "right")]
+    return float(np.mean(held[0] & held[1]))
