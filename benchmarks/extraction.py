@@ -91,8 +91,8 @@ def wall_phase(psi: float, phi: float, mu_e: float, thickness: float = 5e-5, cor
     layout = ModelLayout.of(params)
     cavity = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity))
     raised = hook_rest_height(pulled) - cavity.rest_height(layout)
-    vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    by_travel, by_height = (wall_phase_over_path(pulled, path.travel, path.force, vertex, shift) for shift in (0.0, raised))
+    by_travel, by_height = (wall_phase_over_path(pulled, path.travel, path.force, path.vertex_travel, shift)
+                            for shift in (0.0, raised))
     print(f"  ({psi:g}, {phi:g}) mu_e {mu_e:g}, t/R {thickness / 0.019:.4f}, pins {corner_radius:g} R: rest {raised:+.4f} R "
           f"above the natural one; over the path at equal travel {by_travel:.3f}, at equal height {by_height:.3f}",
           flush=True)

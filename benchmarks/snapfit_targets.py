@@ -62,8 +62,7 @@ def _wall(name: str) -> float:
     params = extraction.variants(0.35, 0.55, 0.2, None, extraction.THIN)[name]
     result = run(params)
     path = follow_extraction(params.opening, params.friction)
-    vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    return wall_held_share(result.insertion.extraction, result.curve.roles, vertex)
+    return wall_held_share(result.insertion.extraction, result.curve.roles, path.vertex_travel)
 
 
 def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:

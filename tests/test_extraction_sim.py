@@ -122,13 +122,11 @@ def _wall_phase_over_path(result, path) -> tuple[float, float]:
     layout = ModelLayout.of(result.params)
     pulled = result.insertion.extraction
     raised = hook_rest_height(pulled) - _cavity(result.params).rest_height(layout)
-    vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    return wall_phase_over_path(pulled, path.travel, path.force, vertex, raised), raised
+    return wall_phase_over_path(pulled, path.travel, path.force, path.vertex_travel, raised), raised
 
 
 def _tips_on_the_wall(result, path) -> float:
-    vertex = next(event.travel for event in path.events if event.kind == "vertex")
-    return wall_held_share(result.insertion.extraction, result.curve.roles, vertex)
+    return wall_held_share(result.insertion.extraction, result.curve.roles, path.vertex_travel)
 
 
 def test_the_tips_hold_the_wall_while_they_slide_up_it():

@@ -72,7 +72,7 @@ def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
     finite = np.isfinite(force)
     if finite.sum() < 2:
         return None
-    peak = _peak_index(force[:insertion_end(force)])
+    peak = _way_in_peak(force)
     low = np.where(finite, force, np.inf) < RELEASE_FRACTION * force[peak]
     hold = _samples(eps, SMOOTHING_EPS)
     for k in range(peak, len(eps) - hold + 1):
@@ -101,13 +101,18 @@ def drop_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
     force = np.asarray(force, float)
     if not np.isfinite(force).any():
         return None
-    peak = _peak_index(force[:insertion_end(force)])
+    peak = _way_in_peak(force)
     below = np.nonzero(force[peak:] < DROP_FRACTION * force[peak])[0]
     return float(eps[peak + below[0]]) if len(below) else None
 
 
 def _peak_index(force: np.ndarray) -> int:
     return int(np.argmax(np.where(np.isfinite(force), force, -np.inf)))
+
+
+def _way_in_peak(force: np.ndarray) -> int:
+    """The record of the way in's largest F (``insertion_end``)."""
+    return _peak_index(force[:insertion_end(force)])
 
 
 def _peak(x: np.ndarray, force: np.ndarray) -> tuple[float | None, float | None]:
@@ -205,13 +210,23 @@ def insertion_columns(record: dict) -> dict:
             "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None}
 
 
+#: Where the tips slide up the wall, as fractions of the path's travel to the vertex: past the start of the pull,
+#: before a tip reaches its corner.
+WALL_PHASE = (0.3, 0.9)
+
+
+def _wall_phase(extraction: Extraction, vertex: float) -> np.ndarray:
+    low, high = WALL_PHASE
+    return (extraction.travel > low * vertex) & (extraction.travel < high * vertex)
+
+
 def wall_phase_over_path(extraction: Extraction, path_travel: np.ndarray, path_force: np.ndarray, vertex: float,
                          raised: float = 0.0) -> float:
-    """The mean pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel ``vertex`` to the
+    """The mean pull while the tips slide up the wall (``WALL_PHASE`` of the path's travel ``vertex`` to the
     corner), over the quasi-static path's.  ``raised``: how far the run's rest is above the natural one the path
     starts from (friction may wedge the shell there); with it the two compare at equal height of the middle."""
     travel, force = extraction.travel, extraction.force
-    window = (travel > 0.3 * vertex) & (travel < 0.9 * vertex) & np.isfinite(force)
+    window = _wall_phase(extraction, vertex) & np.isfinite(force)
     return float(force[window].mean() / np.interp(travel[window] + raised, path_travel, path_force).mean())
 
 
@@ -222,8 +237,7 @@ def wall_held_share(extraction: Extraction, roles, vertex: float) -> float:
     corner counts because a tilted rest brings one tip to its corner before the path's (at (0.35, 0.55), dt/2:
     0.226 R, where the window ends at 0.233)."""
     names = [role.name for role in roles]
-    window = (extraction.travel > 0.3 * vertex) & (extraction.travel < 0.9 * vertex)
-    force = extraction.normal_force[window]
+    force = extraction.normal_force[_wall_phase(extraction, vertex)]
     held = [(force[:, names.index(f"wall-{side}")] > 0.0) | (force[:, names.index(f"edge-{side}")] > 0.0)
             for side in ("left", "right")]
     return float(np.mean(held[0] & held[1]))

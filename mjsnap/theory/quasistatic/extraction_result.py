@@ -95,6 +95,11 @@ class ExtractionPath(Tabular):
         return float(self.force[k]), float(self.travel[k])
 
     @property
+    def vertex_travel(self) -> float | None:
+        """The hook's travel where a tip first reaches its corner (the ``vertex`` event; None if none does)."""
+        return next((event.travel for event in self.events if event.kind == "vertex"), None)
+
+    @property
     def work(self) -> float:
         """∫ H dy₀ along the path (B/R)."""
         force, travel = self.force, self.travel
