@@ -6,10 +6,13 @@ For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 
 into the cavity and prints, beside the quasi-static path followed to the plate (``theory.insertion``):
 - the insertion peak over the path's: the largest record (the load cell's mean over a record), and the peak of F
   averaged over 0.02 in ε (``smoothed_peak_force``: the ringing averaged out), with its value (target: within 5 %);
-- the end against the path's ``end_eps`` (target: within 0.02): where the path loses the indenter (the shell goes in
-  by itself), where the indenter lets the shell go (``release_eps``: the first record past the peak from which F
-  stays below 2 % of the peak for 0.02 in ε); where the path ends in a snap (a limit point, or a contact that can
-  neither hold nor slide), where F first falls below half its peak (``drop_eps``);
+- the end against the path's (target: within 0.02): where the path goes on past its peak to lose the indenter (the
+  shell goes in by itself) or to the plate, where the indenter lets the shell go (``release_eps``: the first ε
+  past the peak from which F stays below 2 % of the peak for 0.02, read alike off the records and off the path);
+  where the path ends in a snap (a limit point, or a contact that can neither hold nor slide), where F first falls
+  below half its peak (``drop_eps``) against the snap's ``end_eps``.  The path's own end (``end_eps``, where its F
+  reaches zero) is printed too: it lies 0.01–0.05 past its release, in a tail where F is within the load cell's
+  ringing of zero;
 - the energy account's remainder over the work (target: ≤ 1 %), with what friction and the contacts' softness
   (the impacts: the snap into the cavity) took;
 each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the smoothed peak by ≤ 3 %).
@@ -22,9 +25,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 
-import numpy as np
-
-from mjsnap.analysis.insertion import RELEASE_FRACTION
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -47,13 +47,8 @@ def variants(psi, phi, mu_e, kinetic) -> dict[str, RunParams]:
             "2N": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, segments=2 * shipped.segments))}
 
 
-def path_below_release(theory_path: dict) -> float | None:
-    """The first ε past the path's peak where its F is below RELEASE_FRACTION of the peak: the simulated
-    ``release_eps``'s criterion on the path (where the path goes on to the plate, or loses the indenter later)."""
-    eps, force = np.asarray(theory_path["eps"]), np.asarray(theory_path["force"])
-    peak = int(np.argmax(force))
-    below = np.nonzero(force[peak:] < RELEASE_FRACTION * force[peak])[0]
-    return float(eps[peak + below[0]]) if len(below) else None
+def eps_text(value: float | None) -> str:
+    return "never" if value is None else f"{value:.3f}"
 
 
 def report(psi, phi, mu_e, kinetic, names) -> None:
@@ -68,15 +63,15 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         energy = record["energy"]
         snapped = theory["end"] == "snap"
         lost = record["drop_eps"] if snapped else record["release_eps"]
+        reference = theory["end_eps"] if snapped else theory["release_eps"]
         peak, smooth = record["peak_force"], record["smoothed_peak_force"]
         base = smooth if name == "shipped" else base
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
-        lost_text = f"{lost:.3f}" if lost is not None else "never"
-        below = path_below_release(result.theory.quasistatic)
+        lost_text = eps_text(lost)
         print(f"  {label:<32} {name:<8} peak {peak / theory['peak_force']:.3f}, smoothed {smooth:.4f} / path "
               f"{theory['peak_force']:.4f} = {smooth / theory['peak_force']:.3f}  moved {moved}  "
-              f"{'F drops' if snapped else 'indenter lost'} at {lost_text} / path {theory['end']} "
-              f"{theory['end_eps']:.3f} (F < 2 % of its peak from {below or float('nan'):.3f})"
+              f"{'F drops' if snapped else 'released'} at {lost_text} / path {eps_text(reference)} (the path's end: "
+              f"{theory['end']} at {theory['end_eps']:.3f})"
               f"  remainder {100 * energy['unaccounted'] / energy['work']:+6.3f} % "
               f"(friction {100 * energy['friction_dissipated'] / energy['work']:.1f} %, contacts' softness "
               f"{100 * energy['contact_dissipated'] / energy['work']:.1f} %)"
@@ -90,10 +85,12 @@ def speeds(psi, phi, mu_e, kinetic) -> None:
     for fraction in (1.0, 0.5, 0.25):
         result = run(params_at(psi, phi, mu_e, kinetic, speed=fraction * shipped))
         theory, record = result.theory.insertion, result.to_dict()["insertion"]
-        end = record["drop_eps"] if theory["end"] == "snap" else record["release_eps"]
+        snapped = theory["end"] == "snap"
+        end = record["drop_eps"] if snapped else record["release_eps"]
+        reference = theory["end_eps"] if snapped else theory["release_eps"]
         print(f"  {label:<32} speed {fraction * shipped:<8g} largest {record['peak_force'] / theory['peak_force']:.3f}"
               f"  smoothed {record['smoothed_peak_force'] / theory['peak_force']:.3f}  end "
-              f"{'never' if end is None else f'{end:.3f}'} / path {theory['end']} {theory['end_eps']:.3f}", flush=True)
+              f"{eps_text(end)} / path {eps_text(reference)} ({theory['end']} at {theory['end_eps']:.3f})", flush=True)
 
 
 def main() -> None:

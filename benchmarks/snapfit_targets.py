@@ -9,8 +9,9 @@
   wall nor its corner while the path's tips slide up the wall (< 1 %, ``analysis.insertion.wall_held_share``).
 - Part 2, the insertion (PETG, ``insertion.POINTS``, kinetic 1 and 0.8): the peak over the path's (< 5 %: the
   smoothed peak, or where the path ends in a snap the largest record, as benchmarks/README.md explains), how far
-  dt/2, speed/2, 2N move it (≤ 3 %), the end against the path's (≤ 0.02 in ε: ``drop_eps`` at a snap,
-  ``release_eps`` where the path loses the indenter) and the energy account's remainder (≤ 1 % of the work).
+  dt/2, speed/2, 2N move it (≤ 3 %), the end against the path's (≤ 0.02 in ε: ``drop_eps`` against the path's
+  snap, or ``release_eps`` against the path's own, read by the same criterion, where the path goes on past its
+  peak to lose the indenter or to the plate) and the energy account's remainder (≤ 1 % of the work).
 - Part 3, the pull-out (thin, ``extraction.POINTS``, kinetic 1 and 0.8): the smoothed peak over the filtered path's
   (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %).
 - Part 4, post-slip accuracy where the corners slide inward (kinetic off, the shipped numerics): max / median
@@ -71,8 +72,8 @@ def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
     snapped = theory["end"] == "snap"
     energy = record["energy"]
     return {"peak": record["peak_force" if snapped else "smoothed_peak_force"] / theory["peak_force"],
-            "end": record["drop_eps" if snapped else "release_eps"], "path_end": theory["end_eps"],
-            "path_below": None if snapped else insertion.path_below_release(result.theory.quasistatic),
+            "end": record["drop_eps" if snapped else "release_eps"],
+            "path_end": theory["end_eps" if snapped else "release_eps"], "path_lost": theory["end_eps"],
             "remainder": abs(energy["unaccounted"]) / energy["work"], "snapped": snapped}
 
 
@@ -133,17 +134,18 @@ def part2(pool, names, points, kinetics) -> list[bool]:
         label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}"
         measure = "largest record" if shipped["snapped"] else "smoothed peak"
         ends = [f["end"] for f in figures.values()]
-        ok_end = all(e is not None and abs(e - shipped["path_end"]) <= END for e in ends)
+        reference = shipped["path_end"]
+        ok_end = reference is not None and all(e is not None and abs(e - reference) <= END for e in ends)
         ok_remainder = max(f["remainder"] for f in figures.values()) <= REMAINDER
         ok_peak = abs(shipped["peak"] - 1) < PEAK
         moved = _moved(figures)
         ok_moved = all(abs(m) <= MOVED for m in moved.values())
         verdicts += [ok_peak, ok_end, ok_remainder] + ([ok_moved] if moved else [])
         moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
-        below = "" if shipped["path_below"] is None else f" (the path's F < 2 % of its peak from {shipped['path_below']:.3f})"
+        lost = "" if shipped["snapped"] else f" (its F reaches 0 at {shipped['path_lost']:.3f})"
         print(f"  {label:<32} {measure} {shipped['peak']:.3f} {_verdict(ok_peak):<7} moved [{moves}] "
               f"{_verdict(ok_moved) if moved else '-':<7} end {', '.join('never' if e is None else f'{e:.3f}' for e in ends)}"
-              f" / path {shipped['path_end']:.3f} {_verdict(ok_end):<7}{below} remainder "
+              f" / path {insertion.eps_text(reference)}{lost} {_verdict(ok_end):<7} remainder "
               f"{100 * max(f['remainder'] for f in figures.values()):.3f} % {_verdict(ok_remainder)}", flush=True)
     return verdicts
 

@@ -11,6 +11,8 @@ quasi-static path says the corners carry load, the simulated corners carry it in
 
 from __future__ import annotations
 
+import math
+
 import mujoco
 import numpy as np
 import pytest
@@ -118,8 +120,9 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
 
     The load cell's band within a record there is still above part 1's 5 % of F (19–32 % at its largest), and this
     is why: the corners slide inward over the shell's facets, each flat, and at every kink between two the contact's
-    normal turns by the kink's angle within a few 1e-4 R of sliding.  The records in which a corner passes a kink
-    have over twice the band of the others (measured 16.6 % against 4.8 %, a mean over the loaded records)."""
+    normal turns by the kink's angle within a few 1e-4 R of sliding, and the next facet's contact takes most of the
+    load in one step (the test below).  The records in which a corner passes a kink have over twice the band of the
+    others (measured 16.6 % against 4.8 %, a mean over the loaded records)."""
     from mjsnap.engines.mujoco.layout import ModelLayout
 
     params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
@@ -186,3 +189,69 @@ def test_a_chord_swings_the_corners_friction_by_half_its_arc_and_facets_remove_i
     assert outer - inner == pytest.approx(predicted[1] - predicted[0], rel=0.3)
     faceted, inner3, outer3, _, _ = _across_links(3)
     assert abs(faceted) < 0.4 and (outer3 - inner3) < (outer - inner) / 3
+
+
+def _hand_overs(params: RunParams) -> list[dict]:
+    """Every step of ``params``'s run: each time a corner's pin, touching one facet, touches a second, the new
+    contact's share of the pin's load in its first step, its normal's tilt from the old one's, the old one's depth
+    before; and once the old contact has gone, how far the normal has turned (signed angles, rad)."""
+    from mjsnap.engines.mujoco import loop
+
+    def angle(a, b):
+        return math.atan2(a[0] * b[1] - a[1] * b[0], float(a @ b))
+
+    done, pending, last, force = [], {}, {}, np.zeros(6)
+    step = mujoco.mj_step
+
+    def observed_step(model, data):
+        step(model, data)
+        for pin in ("pin_left", "pin_right"):
+            gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, pin)
+            now = {}
+            for i in range(data.ncon):
+                if data.contact[i].geom1 == gid:
+                    mujoco.mj_contactForce(model, data, i, force)
+                    now[int(data.contact[i].geom2)] = (force[0], data.contact[i].dist, np.array(data.contact[i].frame[:2]))
+            before, hand = last.get(pin, {}), pending.get(pin)
+            if len(now) == 2 and len(before) == 1:
+                (old, (load, dist, normal)), = before.items()
+                new = next(g for g in now if g != old)
+                pending[pin] = {"new": new, "depth": -dist, "load": load, "normal": normal,
+                                "share": now[new][0] / (now[new][0] + now[old][0]), "tilt": angle(normal, now[new][2])}
+            elif hand and list(now) == [hand["new"]]:
+                done.append({**pending.pop(pin), "turn": angle(hand["normal"], now[hand["new"]][2])})
+            last[pin] = now
+
+    mujoco.mj_step = observed_step
+    try:
+        loop.simulate(params)
+    finally:
+        mujoco.mj_step = step
+    return done
+
+
+def test_a_sliding_corner_hands_its_load_to_the_next_facet_in_one_step_with_a_normal_tilted_back():
+    """Why a corner's crossing of a kink shakes F (the band above).  Facets meet at a shared end, rounded by the
+    capsules' radius.  A pin pressed d into facet A comes within reach of B's end once its centre is within
+    sqrt(2 R' d) of the joint (R' = pin radius + t/2); there the direction from the joint to the pin's centre is
+    tilted from A's normal by up to sqrt(2 d / R'), back towards A: against the kink.  MuJoCo makes that a contact of
+    its own, which takes most of the pin's load in its first step (one dt), and the normal then turns by the
+    kink's angle (the link's arc over its facets) as the pin crosses.  Measured: shares 0.64-0.81, tilts 0.86-0.96
+    of the bound, turns 0.024-0.026 rad against the kink's 0.026."""
+    import dataclasses
+
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), cavity_radius=1.0)
+    params = params.with_changes(loading=dataclasses.replace(params.loading, eps_max=0.12))
+    layout = ModelLayout.of(params)
+    reach = layout.capsule_radius + params.scenario.corner_radius
+    kink = max(layout.link_angles) / params.numerics.facets
+    loaded = [h for h in _hand_overs(params) if h["load"] > 0.05]
+    assert len(loaded) >= 6                                    # three crossings, by each corner
+    for hand in loaded:
+        bound = math.sqrt(2.0 * hand["depth"] / reach)
+        assert hand["share"] > 0.5
+        assert 0.7 * bound < abs(hand["tilt"]) < 1.05 * bound
+        assert np.sign(hand["tilt"]) == -np.sign(hand["turn"])
+        assert 0.85 * kink < abs(hand["turn"]) < 1.05 * kink

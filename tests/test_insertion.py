@@ -246,13 +246,15 @@ def test_a_shell_that_cannot_lie_below_the_corners_is_lodged_and_says_where_its_
 def test_the_insertions_smoothed_peak_and_release_follow_the_quasistatic_path(snapped):
     """The quasi-static path to the plate is the insertion's reference (issue 24, part 2): F averaged over 0.02 in
     ε peaks within 5 % of the path's peak (the largest single record rides on the ringing of the sliding shell),
-    and the indenter lets the shell go within 0.02 in ε of where the path loses the indenter (kinetic 0.8)."""
+    and the indenter lets the shell go within 0.02 in ε of where the path does, by the same criterion (kinetic 0.8;
+    the path then loses the indenter a little further on)."""
     record = snapped.to_dict()["insertion"]
     theory = snapped.theory.insertion
     assert theory["end"] == "indenter_lost"
     assert record["smoothed_peak_force"] == pytest.approx(theory["peak_force"], rel=0.05)
     assert record["smoothed_peak_force"] <= record["peak_force"]
-    assert record["release_eps"] == pytest.approx(theory["end_eps"], abs=0.02)
+    assert record["release_eps"] == pytest.approx(theory["release_eps"], abs=0.02)
+    assert theory["release_eps"] < theory["end_eps"]
 
 
 def test_smoothing_removes_a_ringing_faster_than_its_window_and_keeps_a_slope():

@@ -56,6 +56,37 @@ def test_a_snapfit_run_carries_the_insertion_theory_to_the_plate():
     assert json.loads(json.dumps(theory.to_dict()))["insertion"]["peak_eps"] == insertion["peak_eps"]
 
 
+def test_the_paths_release_is_read_by_the_load_cells_criterion():
+    """``release_eps``: the first ε past the peak from which F stays below 2 % of it for 0.02, as the simulated
+    record is read (``analysis.insertion.release_eps``), here on made curves with a known crossing."""
+    from mjsnap.analysis.insertion import release_eps as record_release
+    from mjsnap.theory.quasistatic.insertion import RELEASE_FRACTION, release_eps
+
+    eps = np.linspace(0.0, 0.6, 301)
+    tail = np.clip(1.0 - ((eps - 0.1) / 0.4) ** 2, 0.0, None)         # peak 1 at 0.1, zero from 0.5
+    crossing = 0.1 + 0.4 * np.sqrt(1.0 - RELEASE_FRACTION)
+    assert release_eps(eps, tail, indenter_lost=False) == pytest.approx(crossing, abs=1e-4)
+    assert record_release(eps, tail) == pytest.approx(crossing, abs=0.002)     # the same criterion, on records
+    # a dip below 2 % that rises again within 0.02 is no release: the later crossing is
+    dipped = np.where(np.abs(eps - 0.3) < 0.005, 0.0, tail)
+    assert release_eps(eps, dipped, indenter_lost=False) == pytest.approx(crossing, abs=1e-4)
+    # a path that ends within 0.02 of the crossing releases only if it lost the indenter there (F = 0 beyond)
+    short = eps <= crossing + 0.01
+    assert release_eps(eps[short], tail[short], indenter_lost=True) == pytest.approx(crossing, abs=1e-4)
+    assert release_eps(eps[short], tail[short], indenter_lost=False) is None
+    assert release_eps(eps, 1.0 + tail, indenter_lost=False) is None           # never below 2 % of its peak
+
+
+@pytest.mark.parametrize("mu_e, kinetic", [(0.2, None), (0.4, 0.8)])
+def test_where_the_path_loses_the_indenter_it_has_released_the_shell_before(mu_e, kinetic):
+    """F approaches zero slowly where the path loses the indenter: it is below 2 % of its peak for 0.01-0.05 in
+    ε before ``end_eps`` at (0.35, 0.6) (0.022 here at μ_e 0.2, 0.046 at 0.4), which a load cell ringing by ±2 % of the
+    peak cannot resolve; the release is before it."""
+    insertion = insertion_theory(path_to_plate(0.6, 0.35, Friction(0.2, mu_e, kinetic)))
+    assert insertion.end is InsertionEnd.INDENTER_LOST
+    assert insertion.peak_eps < insertion.release_eps < insertion.end_eps
+
+
 def test_quasistatic_json_gives_the_insertion(capsys):
     assert main(["quasistatic", "--phi", "0.6", "--psi", "0.35", "--eps-max", "0.7", "--no-kinetic", "--json"]) == 0
     record = json.loads(capsys.readouterr().out)

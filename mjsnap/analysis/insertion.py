@@ -10,8 +10,9 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
   that ringing; the average over 0.02 in ε is what the quasi-static path's peak compares with
   (benchmarks/insertion.py);
 - ``release_eps``: where the indenter lets the shell go, the first record past the peak from which F stays below
-  ``RELEASE_FRACTION`` of the peak for ``SMOOTHING_EPS``: the simulated counterpart of the quasi-static path's
-  ``indenter_lost`` (None if F never falls so far);
+  ``RELEASE_FRACTION`` of the peak for ``RELEASE_HOLD``: the simulated counterpart of the quasi-static path's
+  ``release_eps``, read by the same criterion (None if F never falls so far).  The path's ``end_eps``, where its F
+  reaches zero, lies up to 0.05 further on, in a tail where F is within the load cell's ringing of zero;
 - ``drop_eps``: where the load cell sees the shell snap, the first record past the way in's peak with F below
   ``DROP_FRACTION`` of it: the simulated counterpart of a quasi-static path that ends in a ``snap`` (a limit point,
   or a contact that can neither hold nor slide), where F falls at once but the indenter keeps pushing;
@@ -32,6 +33,7 @@ import math
 import numpy as np
 
 from ..engines.recording import Curve, Extraction, Insertion
+from ..theory.quasistatic.insertion import RELEASE_FRACTION, RELEASE_HOLD
 
 
 def _number(value) -> float | None:
@@ -62,19 +64,16 @@ def smoothed(x: np.ndarray, force: np.ndarray, window: float = SMOOTHING_EPS) ->
     return np.divide(total, weight, out=np.full(force.shape, np.nan), where=weight > 0)
 
 
-#: F below this fraction of its peak is the indenter no longer pushing the shell in (``release_eps``).
-RELEASE_FRACTION = 0.02
-
-
 def release_eps(eps: np.ndarray, force: np.ndarray) -> float | None:
-    """The first ε past the way in's peak from which F stays below RELEASE_FRACTION of it for SMOOTHING_EPS."""
+    """The first ε past the way in's peak from which F stays below RELEASE_FRACTION of it for RELEASE_HOLD: the
+    criterion the quasi-static path's ``release_eps`` is read by (``theory.quasistatic.insertion``)."""
     force = np.asarray(force, float)
     finite = np.isfinite(force)
     if finite.sum() < 2:
         return None
     peak = _way_in_peak(force)
     low = np.where(finite, force, np.inf) < RELEASE_FRACTION * force[peak]
-    hold = _samples(eps, SMOOTHING_EPS)
+    hold = _samples(eps, RELEASE_HOLD)
     for k in range(peak, len(eps) - hold + 1):
         if low[k:k + hold].all():
             return float(eps[k])

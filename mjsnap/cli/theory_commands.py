@@ -124,6 +124,7 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     if sides or args.offset:
         return _whole(path, args, out)
     from ..theory.quasistatic import insertion_theory
+    from ..theory.quasistatic.insertion import RELEASE_FRACTION
 
     op = path.opening
     insertion = insertion_theory(path)
@@ -142,7 +143,10 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
     for e in path.events:
         out.write(f"  {e.kind.value} at eps = {e.eps:.4f}: {e.contact or 'the shell'} {e.direction or ''}\n")
     out.write(f"  insertion: peak F = {insertion.peak_force:.4f} at eps = {insertion.peak_eps:.4f}; ends "
-              f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}; work {insertion.work:.4g} B/R "
+              f"({insertion.end.value}) at eps = {insertion.end_eps:.4f}"
+              + ("" if insertion.release_eps is None else
+                 f", F below {100 * RELEASE_FRACTION:g} % of its peak from eps = {insertion.release_eps:.4f}")
+              + f"; work {insertion.work:.4g} B/R "
               f"= bending {insertion.elastic:.4g} + friction {insertion.dissipated:.4g} "
               f"(unaccounted {insertion.unaccounted:+.2g})\n")
     return 0

@@ -17,6 +17,12 @@ import numpy as np
 
 from .path import QuasiStaticPath, QuasiStaticStatus
 
+#: F below this fraction of its peak is the indenter no longer pushing the shell in: the path's ``release_eps``
+#: and the simulation's (``analysis.insertion.release_eps``) are read by this one criterion.
+RELEASE_FRACTION = 0.02
+#: How far in ε F must stay below RELEASE_FRACTION of its peak for the shell to count as let go.
+RELEASE_HOLD = 0.02
+
 
 class InsertionEnd(enum.StrEnum):
     REACHED = "reached"
@@ -34,7 +40,15 @@ class InsertionTheory:
     ``dissipated`` what friction took: μ f_n times the slide, summed over the sliding contacts (the kinetic
     coefficient while they slide).  The path is an equilibrium path, so work = elastic + dissipated up to
     its discretisation (``unaccounted``).  ``end_eps`` is where the lost contact's force crosses zero (linear
-    between the path's last two states), else the path's last ε."""
+    between the path's last two states), else the path's last ε.
+
+    ``release_eps`` is where the indenter lets the shell go by the criterion the simulation's load cell is read
+    with: the first ε past the peak from which F stays below ``RELEASE_FRACTION`` of the peak for
+    ``RELEASE_HOLD`` (or to the path's end), linear between states; None where F never falls so far (a snap
+    above it, or the plate reached while pushing).  Where the indenter is lost, F approaches zero slowly: at
+    (0.35, 0.6), μ_e 0.4, kinetic 0.8 it is below 2 % of its peak for the last 0.04–0.05 in ε before
+    ``end_eps``, where a simulated F that rings by ±2 % of the peak cannot mark the zero crossing; the release
+    is where the two are compared (benchmarks/insertion.py)."""
 
     peak_force: float
     peak_eps: float
@@ -43,6 +57,7 @@ class InsertionTheory:
     work: float
     elastic: float
     dissipated: float
+    release_eps: float | None = None
 
     @property
     def unaccounted(self) -> float:
@@ -50,7 +65,8 @@ class InsertionTheory:
 
     def to_dict(self) -> dict:
         return {"peak_force": self.peak_force, "peak_eps": self.peak_eps, "end": self.end.value,
-                "end_eps": self.end_eps, "work": self.work, "elastic": self.elastic, "dissipated": self.dissipated,
+                "end_eps": self.end_eps, "release_eps": self.release_eps, "work": self.work, "elastic": self.elastic,
+                "dissipated": self.dissipated,
                 "unaccounted": self.unaccounted,
                 "units": {"force": "F_y R^2/B", "eps": "indenter displacement / R", "work": "B/R"}}
 
@@ -75,6 +91,24 @@ def _end_eps(path: QuasiStaticPath, end: InsertionEnd) -> float:
     return float(before.eps + (after.eps - before.eps) * a / (a - b)) if a > 0 >= b else float(after.eps)
 
 
+def release_eps(eps: np.ndarray, force: np.ndarray, indenter_lost: bool) -> float | None:
+    """The first ε past F's peak from which F stays below RELEASE_FRACTION of it for RELEASE_HOLD, linear between
+    samples; ``indenter_lost``: F is zero past the last sample (the path lost the indenter there)."""
+    eps, force = np.asarray(eps, float), np.asarray(force, float)
+    peak = int(np.argmax(force))
+    threshold = RELEASE_FRACTION * force[peak]
+    low = force < threshold
+    for k in range(peak + 1, len(force)):
+        if low[k] and not low[k - 1]:
+            reach = eps[k] + RELEASE_HOLD
+            # past a lost indenter F is zero: a path that ends there holds the release to any depth
+            held_to_end = eps[-1] >= reach or indenter_lost
+            if held_to_end and low[k:][eps[k:] <= reach].all():
+                a, b = force[k - 1] - threshold, force[k] - threshold
+                return float(eps[k - 1] + (eps[k] - eps[k - 1]) * a / (a - b))
+    return None
+
+
 def _dissipated(path: QuasiStaticPath) -> float:
     """Friction's work along the path, both halves: μ f_n |slide| at each contact that slides in a step."""
     friction = path.friction
@@ -95,4 +129,5 @@ def insertion_theory(path: QuasiStaticPath) -> InsertionTheory:
     work = float(np.sum(0.5 * (force[1:] + force[:-1]) * np.diff(eps)))
     end = _end(path)
     return InsertionTheory(float(force[k]), float(eps[k]), end, _end_eps(path, end), work,
-                           2.0 * float(path.states[-1].energy), _dissipated(path))
+                           2.0 * float(path.states[-1].energy), _dissipated(path),
+                           release_eps(eps, force, end is InsertionEnd.INDENTER_LOST))
