@@ -47,6 +47,13 @@ def variants(psi, phi, mu_e, kinetic) -> dict[str, RunParams]:
             "2N": params_at(psi, phi, mu_e, kinetic, dataclasses.replace(shipped, segments=2 * shipped.segments))}
 
 
+def snaps_while_pushing(theory: dict) -> bool:
+    """Whether the path ends in a snap with the indenter still pushing (F above the release's 2 % of its peak):
+    then the load cell's ``drop_eps`` is its counterpart, else the release (a path that snaps only after its F
+    has fallen so far has let the shell go before)."""
+    return theory["end"] == "snap" and theory["release_eps"] is None
+
+
 def eps_text(value: float | None) -> str:
     return "never" if value is None else f"{value:.3f}"
 
@@ -61,7 +68,7 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         theory = result.theory.insertion
         record = result.to_dict()["insertion"]
         energy = record["energy"]
-        snapped = theory["end"] == "snap"
+        snapped = snaps_while_pushing(theory)
         lost = record["drop_eps"] if snapped else record["release_eps"]
         reference = theory["end_eps"] if snapped else theory["release_eps"]
         peak, smooth = record["peak_force"], record["smoothed_peak_force"]
@@ -85,7 +92,7 @@ def speeds(psi, phi, mu_e, kinetic) -> None:
     for fraction in (1.0, 0.5, 0.25):
         result = run(params_at(psi, phi, mu_e, kinetic, speed=fraction * shipped))
         theory, record = result.theory.insertion, result.to_dict()["insertion"]
-        snapped = theory["end"] == "snap"
+        snapped = snaps_while_pushing(theory)
         end = record["drop_eps"] if snapped else record["release_eps"]
         reference = theory["end_eps"] if snapped else theory["release_eps"]
         print(f"  {label:<32} speed {fraction * shipped:<8g} largest {record['peak_force'] / theory['peak_force']:.3f}"

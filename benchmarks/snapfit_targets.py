@@ -69,7 +69,7 @@ def _wall(name: str) -> float:
 def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
     result = run(insertion.variants(*point, kinetic)[name])
     theory, record = result.theory.insertion, result.to_dict()["insertion"]
-    snapped = theory["end"] == "snap"
+    snapped = insertion.snaps_while_pushing(theory)
     energy = record["energy"]
     return {"peak": record["peak_force" if snapped else "smoothed_peak_force"] / theory["peak_force"],
             "end": record["drop_eps" if snapped else "release_eps"],
