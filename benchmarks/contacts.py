@@ -1,6 +1,6 @@
 """Contacts that hold while they slide (issue 24, part 1): the corners' drop-outs, before and after.
 
-    python benchmarks/contacts.py [--folding]   # --folding: issue 24 part 4's targets alone
+    python benchmarks/contacts.py   # part 4's targets at the folding points: benchmarks/folding.py
 
 MuJoCo's convex contact lifts a sliding contact by about 2 μ v t_c²/t_f (tests/test_contact_hover.py measures
 the closed form); with the friction rows' time constant t_f equal to the normal rows' t_c = 2 dt (the model
@@ -31,7 +31,6 @@ from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import ContactKind, Friction, Material, Opening
 from mjsnap.theory.quasistatic import follow_quasistatic
-from mjsnap.theory.quasistatic.system import ContactOffsets
 
 THIN = Material(thickness=0.05e-3)
 BEFORE = Numerics(friction_timeconst=2 * Numerics().timestep, impratio=1.0, noslip_iterations=5, facets=1)
@@ -163,40 +162,12 @@ def post_slip_points() -> None:
               flush=True)
 
 
-def folding_targets() -> None:
-    """Issue 24, part 4's targets at the folding points, kinetic off: max / median |F/F_qs − 1| over ε ∈ [0.05, 0.3]
-    against the run's own path (its strip's offsets), at the shipped numerics and at a quarter of the speed with 3
-    (shipped) and 11 facets a link.  Targets: thin 5 % / 2 %, PETG 6 % / 3 %."""
-    print("issue 24 part 4: folding points against the run's own quasi-static path, eps in [0.05, 0.3], kinetic off: "
-          "max / median |F/F_qs - 1| (targets: thin 5 / 2 %, PETG 6 / 3 %)")
-    for phi, psi, mu in ((0.85, 0.25, 0.3), (0.85, 0.25, 0.2), (0.9, 0.35, 0.3), (0.9, 0.35, 0.2)):
-        for material, label, bound in ((THIN, "thin", (0.05, 0.02)), (Material(), "PETG", (0.06, 0.03))):
-            path = follow_quasistatic(Opening.from_over_pi(phi, psi), Friction(mu, mu, None), 0.32, points=161,
-                                      offsets=ContactOffsets.of(material, 0.005))
-            for speed, facets in ((None, SHIPPED.facets), (0.00375, SHIPPED.facets), (0.00375, 11)):
-                params = folding(phi, psi, mu, numerics=dataclasses.replace(SHIPPED, facets=facets), speed=speed,
-                                 material=material)
-                curve = simulate(params).curve
-                inside = (curve.eps >= 0.05) & (curve.eps <= 0.3)
-                error = np.abs(curve.force[inside] / np.interp(curve.eps[inside], path.eps, path.force) - 1)
-                met = error.max() <= bound[0] and np.median(error) <= bound[1]
-                print(f"  ({psi:g}, {phi:g}) mu {mu:g} {label:<5} speed {params.loading.speed:<8g} facets {facets:<3} "
-                      f"max {100 * error.max():5.1f} %  median {100 * np.median(error):4.1f} %  {'met' if met else 'MISSED'}",
-                      flush=True)
-
-
 def main() -> None:
-    import sys
-
-    if "--folding" in sys.argv[1:]:   # part 4's targets alone
-        folding_targets()
-        return
     facet_phase()
     drop_outs()
     creep()
     post_slip_points()
     ringing()
-    folding_targets()
     cost()
 
 

@@ -251,8 +251,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
     speed, segments, timestep : optional
         Numerics; the defaults are converged (benchmarks/convergence.py).
     facets : int, optional
-        Collision capsules along each link's arc, odd (default 3; 11 keeps a corner sliding in over the links within
-        5 % of the quasi-static path at a slow push, benchmarks/contacts.py --folding).
+        Collision capsules along each link's arc, odd (default 3; 15 with speed=0.00375 keeps a corner sliding in
+        over the links within 5 % of the quasi-static path, benchmarks/folding.py).
     material : Material, optional
         The strip in SI (default: the paper's PETG strip).
     out : path, optional

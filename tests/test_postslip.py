@@ -100,24 +100,3 @@ def test_where_the_corner_slides_inward_the_force_follows_the_facets_it_crosses(
     mid_facet = deviation[(phase > 0.35) & (phase < 0.65)]
     assert len(at_kinks) > 20 and len(mid_facet) > 20
     assert np.mean(at_kinks) - np.mean(mid_facet) > 0.04
-
-
-def test_at_a_slow_push_the_facets_are_what_keeps_the_folding_point_off_its_path():
-    """Issue 24, part 4, at (0.35, 0.9), μ 0.2, thin strip, kinetic off, a quarter of the speed (the inertial ringing
-    after the slip gone): with the shipped 3 facets a link F strays from the run's own path by over 10 % (measured
-    22.3 %, late, at ε 0.284, median 2.7 %); with 11 the part's targets are met, max 5 % and median 2 % (measured
-    4.7 % and 1.8 %).  The rest of the folding points' miss at the shipped numerics is the slide's start (14-18 %
-    at ε = 0.05 whatever the facets, benchmarks/contacts.py --folding)."""
-    from mjsnap.engines.mujoco.numerics import Numerics
-
-    errors = {}
-    for facets in (3, 11):
-        params = RunParams.of(Opening.from_over_pi(0.9, 0.35), friction=Friction(0.2, 0.2, None), material=THIN,
-                              numerics=Numerics(facets=facets))
-        result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=0.00375)))
-        path = result.theory.quasistatic
-        inside = (result.curve.eps >= 0.05) & (result.curve.eps <= 0.3)
-        errors[facets] = np.abs(result.curve.force[inside] / np.interp(result.curve.eps[inside], path["eps"],
-                                                                        path["force"]) - 1)
-    assert errors[3].max() > 0.10
-    assert errors[11].max() <= 0.05 and np.median(errors[11]) <= 0.02

@@ -138,9 +138,9 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
                           help=f"stop at this indentation Δy/R (default {loading.eps_max:g}; with --until, the "
                                "indenter goes no deeper: by default to one strip thickness above the plate)")
     numerics.add_argument("--facets", type=integer, default=engine.facets, metavar="K",
-                          help=f"collision capsules along each link's arc, odd (default {engine.facets}; 11 keeps a "
-                               "corner sliding in over the links within 5 %% of the quasi-static path at a slow push, "
-                               "benchmarks/contacts.py --folding; more costs collision work every step)")
+                          help=f"collision capsules along each link's arc, odd (default {engine.facets}; 15 with --speed "
+                               "0.00375 keeps a corner sliding in over the links within 5 %% of the quasi-static path, "
+                               "benchmarks/folding.py; more costs collision work every step)")
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, metavar="V",

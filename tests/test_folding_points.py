@@ -1,0 +1,90 @@
+"""Issue 24, part 4: where the corners slide inward (the folding points, kinetic off), what keeps the recorded F off
+the quasi-static path, each cause tested by its own signature, and the setting that meets the part's targets.
+
+The CI variant of benchmarks/folding.py (which prints all eight points, the setting's dt/2, speed/2 and 2N, and the
+tables these tests sample)."""
+
+import dataclasses
+
+import numpy as np
+
+from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.engines.mujoco.loop import simulate
+from mjsnap.engines.mujoco.numerics import Numerics
+from mjsnap.params import RunParams
+from mjsnap.scenario import Friction, Material, Opening
+from mjsnap.theory.quasistatic import follow_quasistatic
+from mjsnap.theory.quasistatic.system import ContactOffsets
+
+THIN = Material(thickness=0.05e-3)
+
+
+def _folding(phi, psi, mu, speed, facets=3):
+    params = RunParams.of(Opening.from_over_pi(phi, psi), friction=Friction(mu, mu, None), material=THIN,
+                          numerics=Numerics(facets=facets))
+    return params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
+
+
+def _path(params):
+    return follow_quasistatic(params.scenario.opening, params.scenario.friction, 0.32, points=161,
+                              offsets=ContactOffsets.of(params.scenario.material, 0.005))
+
+
+def _deviation(params, window=(0.05, 0.3)):
+    """ε and F/F_qs − 1 of one run over ``window``, against its own path."""
+    path, curve = _path(params), simulate(params).curve
+    inside = (curve.eps >= window[0]) & (curve.eps <= window[1])
+    return curve.eps[inside], curve.force[inside] / np.interp(curve.eps[inside], path.eps, path.force) - 1
+
+
+def test_after_the_slip_the_shell_rings_by_an_amplitude_proportional_to_the_speed():
+    """(0.25, 0.85), μ 0.3: the path slips at ε 0.107 (its slope turns), and the simulated shell, which was moving
+    with the indenter, overshoots and rings at its slowest swing.  The velocity the slip has to change is the
+    indenter's, so the overshoot is proportional to the speed: inertia, not a bias of the contact model.  Measured
+    max |F/F_qs − 1| 15.2, 7.9, 3.9 % at 0.015, 0.0075, 0.00375 (ratios 0.52, 0.49); the last meets the part's
+    thin-strip targets (5 / 2 %)."""
+    worst = {v: np.abs(_deviation(_folding(0.85, 0.25, 0.3, v))[1]) for v in (0.015, 0.0075, 0.00375)}
+    assert 0.35 < worst[0.0075].max() / worst[0.015].max() < 0.65
+    assert 0.35 < worst[0.00375].max() / worst[0.0075].max() < 0.65
+    assert worst[0.00375].max() <= 0.05 and np.median(worst[0.00375]) <= 0.02
+
+
+def _swing(params):
+    """(the facets' kink crossing period, the residual's dominant period, its rms about a quadratic) over
+    ε ∈ [0.1, 0.3], in time units.  A kink is crossed each time the corner slides one facet, (h/K)/(|ds_c/dε| v):
+    h the link's arc, K its facets, ds_c/dε the path's sliding rate of the corner along the shell, v the speed."""
+    path = _path(params)
+    sliding = (path.eps > 0.1) & (path.eps < 0.3)
+    rate = abs(np.median(np.gradient([s.s_c for s in path.states], path.eps)[sliding]))
+    speed = params.loading.speed
+    crossing = np.median(ModelLayout.of(params).link_angles) / params.numerics.facets / rate / speed
+    eps, error = _deviation(params, (0.1, 0.3))
+    grid = np.linspace(0.1, 0.3, 1024)
+    residual = np.interp(grid, eps, error)
+    residual -= np.polyval(np.polyfit(grid, residual, 2), grid)
+    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size)))[3:]
+    frequency = np.fft.rfftfreq(grid.size, grid[1] - grid[0])[3:]
+    return crossing, 1.0 / frequency[np.argmax(spectrum)] / speed, residual.std()
+
+
+def test_the_facets_kinks_drive_the_shells_slowest_swing_hardest_when_they_come_at_its_period():
+    """(0.35, 0.9), μ 0.2, 7 facets: the swing that slowing the run does not remove.  Its period is the same in
+    time at 0.0075 and 0.00375 (a mode of the shell, 6.7 time units both; not a period in ε), and it is driven by
+    the corner crossing the facets' kinks: at 0.00375 a kink comes every 6.4 time units, at the mode's period, and
+    the swing is 3.8 times what it is at 0.0075, where the kinks come twice as often (rms 4.39 % against 1.16 %).
+    So slowing a run alone can make it worse; more facets shorten the crossing period and shrink the kink."""
+    fast, slow = (_swing(_folding(0.9, 0.35, 0.2, v, facets=7)) for v in (0.0075, 0.00375))
+    assert abs(fast[1] / slow[1] - 1) < 0.2                       # one period in time: the shell's mode
+    assert abs(slow[0] / slow[1] - 1) < 0.25                      # the kinks come at that period when slowed
+    assert abs(fast[0] / fast[1] - 1) > 0.4                       # and at half of it at twice the speed
+    assert slow[2] > 2.0 * fast[2]                                # resonance: the swing grows as the run slows
+
+
+def test_at_a_slow_push_fifteen_facets_bring_the_folding_point_to_its_path():
+    """(0.35, 0.9), μ 0.3, thin strip, at 0.00375: with the shipped 3 facets a link F strays from the run's own path
+    by over 10 % (measured 34.6 %, late, median 3.1 %); with 15 (`--facets 15 --speed 0.00375`, the setting the
+    README gives for post-slip curves at folding points) it is within the part's targets, 5 % and 2 % (measured
+    2.4 / 0.4 %; 11 facets left this point at the bound, 5.0 / 2.0 %)."""
+    errors = {k: np.abs(_deviation(_folding(0.9, 0.35, 0.3, 0.00375, facets=k))[1]) for k in (3, 15)}
+    assert errors[3].max() > 0.10
+    assert errors[15].max() <= 0.05 and np.median(errors[15]) <= 0.02
