@@ -32,7 +32,8 @@ from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, HoleCavity, Material, Opening
 from mjsnap.theory.quasistatic.extraction import follow_extraction
 
-POINTS = ((0.35, 0.6, 0.2), (0.35, 0.6, 0.1), (0.35, 0.6, 0.4), (0.3, 0.6, 0.2), (0.35, 0.55, 0.2))
+#: Issue 24's grid, (Ψ̃, Φ̃, μ_e): (0.35, 0.6), (0.3, 0.6), (0.35, 0.55) at μ_e 0.2, 0.1, 0.4 (the first is --quick's)
+POINTS = tuple((psi, phi, mu_e) for psi, phi in ((0.35, 0.6), (0.3, 0.6), (0.35, 0.55)) for mu_e in (0.2, 0.1, 0.4))
 THIN = Material(thickness=5e-5)
 
 

@@ -73,6 +73,7 @@ def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
     return {"peak": record["peak_force" if snapped else "smoothed_peak_force"] / theory["peak_force"],
             "end": record["drop_eps" if snapped else "release_eps"],
             "path_end": theory["end_eps" if snapped else "release_eps"], "path_lost": theory["end_eps"],
+            "path_kind": theory["end"],
             "remainder": abs(energy["unaccounted"]) / energy["work"], "snapped": snapped}
 
 
@@ -80,7 +81,9 @@ def _extraction(point: tuple, kinetic: float | None, name: str) -> dict:
     record = run(extraction.variants(*point, kinetic, extraction.THIN)[name]).to_dict()
     pulled, path = record["insertion"].get("extraction") or {}, record["theory"]["extraction"]
     smooth = pulled.get("smoothed_peak_force")
-    return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"]}
+    # a shell the indenter pushed to the plate without snapping in, as its insertion path does, has no pull-out
+    never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
+    return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in}
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -124,14 +127,19 @@ def part2(pool, names, points, kinetics) -> list[bool]:
         measure = "largest record" if shipped["snapped"] else "smoothed peak"
         ends = [f["end"] for f in figures.values()]
         reference = shipped["path_end"]
-        ok_end = reference is not None and all(e is not None and abs(e - reference) <= END for e in ends)
+        if reference is None and shipped["path_kind"] == "reached":   # the path pushes to the plate: no release
+            ok_end = all(e is None for e in ends)
+        else:
+            ok_end = reference is not None and all(e is not None and abs(e - reference) <= END for e in ends)
         ok_remainder = max(f["remainder"] for f in figures.values()) <= REMAINDER
         ok_peak = abs(shipped["peak"] - 1) < PEAK
         moved = _moved(figures)
         ok_moved = all(abs(m) <= MOVED for m in moved.values())
         verdicts += [ok_peak, ok_end, ok_remainder] + ([ok_moved] if moved else [])
         moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
-        lost = "" if shipped["snapped"] else f" (its F reaches 0 at {shipped['path_lost']:.3f})"
+        lost = "" if shipped["snapped"] else (f" (pushed to the plate at {shipped['path_lost']:.3f})"
+                                              if shipped["path_kind"] == "reached" else
+                                              f" (its F reaches 0 at {shipped['path_lost']:.3f})")
         print(f"  {label:<32} {measure} {shipped['peak']:.3f} {_verdict(ok_peak):<7} moved [{moves}] "
               f"{_verdict(ok_moved) if moved else '-':<7} end {', '.join('never' if e is None else f'{e:.3f}' for e in ends)}"
               f" / path {insertion.eps_text(reference)}{lost} {_verdict(ok_end):<7} remainder "
@@ -145,6 +153,10 @@ def part3(pool, names, points, kinetics) -> list[bool]:
     for point, kinetic, figures in _paired(pool, _extraction, points, kinetics, names):
         label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}"
         peak = figures["shipped"]["peak"]
+        if peak is None and figures["shipped"]["never_in"]:   # not counted: no pull-out to compare, in either
+            print(f"  {label:<32} not in the cavity: pushed to the plate and lodged in the mouth, as its insertion path "
+                  "(not counted)", flush=True)
+            continue
         ok_peak = peak is not None and abs(peak - 1) < PEAK
         moved = _moved(figures) if peak is not None else {}
         ok_moved = len(moved) == len(names) - 1 and all(abs(m) <= MOVED for m in moved.values())

@@ -72,14 +72,19 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
     """The study's report (markdown): the table of simulated and quasi-static peaks and ratios, the ratio map
     and each point's curves."""
     lines = ["# Snap-fit: insertion and extraction, simulated and quasi-static", "",
-             f"Φ/π = {rows[0]['phi']:g}, μ_i = {rows[0]['mu_i']:g}. Forces in B/R² (smoothed: the insertion's over "
-             "0.02 in ε, the extraction's under a Hann window of 0.1 R of the hook's travel); the paths are the "
-             "quasi-static insertion to the plate and the pull-out from the cavity (`theory.insertion`, "
-             "`theory.extraction`).", "",
-             "| Ψ/π | μ_e | status | insertion sim / path | extraction sim / path | ratio sim / paths |",
+             f"Φ/π = {rows[0]['phi']:g}, μ_i = {rows[0]['mu_i']:g}. Forces in B/R²; the insertion's largest record "
+             "and its peak smoothed over 0.02 in ε, the extraction's under a Hann window of 0.1 R of the hook's "
+             "travel; the paths are the quasi-static insertion to the plate and the pull-out from the cavity "
+             "(`theory.insertion`, `theory.extraction`). Where the path snaps while the indenter pushes (a tip that "
+             "can neither hold nor slide), the smoothed peak averages the drop in and the largest record is the "
+             "measure, with an overshoot that falls with the speed and with N (README, the insertion); elsewhere the "
+             "smoothed peak is. The simulated ratio divides by the smoothed peak.", "",
+             "| Ψ/π | μ_e | status | insertion sim (largest, smoothed) / path | extraction sim / path | "
+             "ratio sim / paths |",
              "|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['psi']:g} | {r['mu_e']:g} | {r['status']} | {_cell(r['insertion_smoothed_peak_force'])} / "
+        lines.append(f"| {r['psi']:g} | {r['mu_e']:g} | {r['status']} | {_cell(r['insertion_peak_force'])}, "
+                     f"{_cell(r['insertion_smoothed_peak_force'])} / "
                      f"{_cell(r['theory_insertion_peak_force'])} | {_cell(r['extraction_smoothed_peak_force'])} / "
                      f"{_cell(r['theory_extraction_peak_force'])} | {_cell(r['extraction_ratio'])} / "
                      f"{_cell(r['theory_extraction_ratio'])} |")

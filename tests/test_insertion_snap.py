@@ -1,0 +1,76 @@
+"""Issue 24, part 2, where the insertion's path ends in a snap while the indenter pushes: at (Ψ̃, Φ̃) = (0.3, 0.6),
+μ_e 0.1, the quasi-static path stops at ε_s = 0.0385, where a tip reaches its static cone and can neither hold nor
+slide (its slide would reverse): it slips dynamically.  The simulated shell follows the path to ε_s, and past it the
+slip takes a time of its own (τ, a few time units: the shell's rearrangement) while the indenter goes on, so F goes
+on rising along the loaded branch by about (dF/dε) v τ before it drops: an overshoot that falls with the speed, the
+rate's part of the largest record (benchmarks/insertion.py --speeds prints it at three speeds).  It falls with 2N
+as well (1.117 → 1.029 at 0.0075), not tested here: the README says what is known of that."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Opening
+from mjsnap.scenario.loading import default_speed
+
+
+def _snapping(speed: float) -> RunParams:
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.3), friction=Friction(0.2, 0.1, None), until="snap",
+                          cavity_radius=1.0).to_plate()
+    # only the way in to a little past the snap: the peak and the drop (the path's snap is at 0.0385)
+    return params.with_changes(loading=dataclasses.replace(params.loading, speed=speed, eps_max=0.06))
+
+
+@pytest.fixture(scope="module")
+def runs():
+    shipped = default_speed("snap")
+    return {v: run(_snapping(v)) for v in (shipped, shipped / 2)}
+
+
+def test_up_to_the_paths_snap_the_insertion_follows_it(runs):
+    """Within part 2's 5 % in every record, and 2 % in the median: the records ring about the path by up to 3.2 %
+    (at 0.0075, ε 0.010, in the loading ramp) and by 1.4 % and 1.3 % in the median at 0.0075 and 0.00375 (measured)."""
+    for result in runs.values():
+        path = result.theory.quasistatic
+        snap = result.theory.insertion["end_eps"]
+        assert result.theory.insertion["end"] == "snap"
+        curve = result.curve
+        rising = (curve.eps > 0.01) & (curve.eps < snap - 0.004)
+        error = curve.force[rising] / np.interp(curve.eps[rising], path["eps"], path["force"]) - 1
+        assert np.max(np.abs(error)) < 0.05 and np.median(np.abs(error)) < 0.02
+
+
+def test_past_the_snap_the_force_overshoots_by_an_amount_proportional_to_the_speed(runs):
+    """Measured (PETG, N 48): the largest record 1.117 and 1.075 times the path's snap force at 0.0075 and 0.00375,
+    at 0.0095 and 0.0055 in ε past the snap (τ = 1.3 and 1.5 time units); 1.038 and 1.008 at 0.001875 and 0.0009375."""
+    excess, delay = {}, {}
+    for speed, result in runs.items():
+        theory = result.theory.insertion
+        curve = result.curve
+        k = int(np.nanargmax(curve.force))
+        excess[speed] = curve.force[k] / theory["peak_force"] - 1
+        delay[speed] = (curve.eps[k] - theory["end_eps"]) / speed          # time units past the snap
+    fast, slow = sorted(runs, reverse=True)
+    assert excess[fast] > 0.05 and excess[slow] > 0                         # the peak lies past the path's
+    assert 0.4 < excess[slow] / excess[fast] < 0.8                          # proportional to v, within the records' 0.002
+    assert all(0.5 < d < 3.0 for d in delay.values())                       # a time of its own, the same at both speeds
+
+
+def test_with_kinetic_friction_the_tip_reaches_its_cone_before_the_paths_snap():
+    """Kinetic 0.8, at half the speed: the tip's friction ratio in the records swings about its rise (0.82, 0.85,
+    0.75, 0.89 of its cone at ε 0.012-0.018) and reaches the cone before the path's snap, so the run peaks before the
+    path's snap and below its force: measured at ε 0.032 against 0.033, 0.962 of its force (0.937 at a quarter of
+    the speed).  The overshoot of the kinetic-off runs (above) is the other side: there the tip reaches its cone
+    late."""
+    from mjsnap.scenario import ContactKind
+
+    result = run(_snapping(default_speed("snap") / 2).with_changes(friction=Friction(0.2, 0.1, 0.8)))
+    theory, curve = result.theory.insertion, result.curve
+    tip = next(k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP)
+    k = int(np.nanargmax(curve.force))
+    rise = (curve.eps > 0.01) & (curve.eps < theory["end_eps"] - 0.002)
+    assert np.any(np.diff(curve.ratio[rise, tip]) < -0.05)              # the ratio swings, not only rises
+    assert curve.eps[k] < theory["end_eps"] and curve.force[k] < theory["peak_force"]
