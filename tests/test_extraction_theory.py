@@ -173,3 +173,28 @@ def test_quasistatic_until_extract_on_the_command_line():
     path = _path(0.2)
     assert record["peak_force"] == pytest.approx(path.peak[0], rel=1e-9)
     assert record["status"] == "released" and len(record["travel"]) == len(record["hook_force"])
+
+
+@pytest.mark.parametrize("phi, mu_e", [(0.6, 1.5), (0.6, 2.0), (0.55, 1.0)])
+def test_a_rough_wall_ends_the_path_with_a_status_and_a_closed_energy_account(phi, mu_e):
+    """μ_e 1-2 (allowed up to 1e3): the path used to raise (Brent's bracket with one sign; a step of zero length)
+    or, past the point where the wall's contact can neither hold nor slide, alternate held and sliding states at the
+    cone's edge with the energy account off by up to 47 % of the work.  Now it ends with a status, its events are
+    the accepted states' (in order of travel), and the energy balance closes as on the other paths."""
+    path = _path(mu_e, opening=Opening(phi * math.pi, OPENING.psi))
+    assert path.status in (ExtractionStatus.SNAPPED, ExtractionStatus.RELEASED, ExtractionStatus.HELD)
+    assert abs(path.unaccounted) <= 2e-3 * path.work
+    assert np.all(np.diff([e.travel for e in path.events]) >= -1e-12)
+    assert np.all(np.diff(path.travel) > 0)
+
+
+def test_a_wall_contact_that_can_neither_hold_nor_slide_ends_where_the_kinetic_path_slips():
+    """At μ_e 2 the tip, held on the wall, reaches its cone at a travel of 2.596 R, and the slide that would follow
+    reverses at once: it slips dynamically.  The path ends there in a snap; with kinetic friction 0.8 the same slip
+    leaves no equilibrium at all (a limit point) at the same travel, and a rougher wall (2.5) holds to its own limit
+    point just after it."""
+    static, kinetic, rougher = _path(2.0), _path(2.0, 0.8), _path(2.5)
+    assert static.status is ExtractionStatus.SNAPPED and "can neither hold" in static.message
+    assert [e.kind for e in static.events][-2:] == ["slip", "snap"]
+    assert static.travel[-1] == pytest.approx(kinetic.travel[-1], abs=1e-3)
+    assert 0.0 <= rougher.travel[-1] - static.travel[-1] < 0.01

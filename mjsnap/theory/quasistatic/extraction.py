@@ -127,6 +127,8 @@ def _guess(states: list, y0: float) -> np.ndarray:
     if len(states) < 2 or states[-2].end.reach != states[-1].end.reach:
         return states[-1].z.copy()
     s0, s1 = states[-2], states[-1]
+    if s1.y0 == s0.y0:   # two states at one height (a slip's threshold at the step's start): no slope to follow
+        return s1.z.copy()
     return s1.z + (y0 - s1.y0) / (s1.y0 - s0.y0) * (s1.z - s0.z)
 
 
@@ -185,6 +187,9 @@ class _Path:
                 return (ExtractionStatus.SNAPPED, f"no quasi-static equilibrium beyond a travel of {before.travel:.4g} R "
                                                   "(a limit point: the shell snaps; the path stops here)")
             self.states.append(after)
+            if self.neither_holds_nor_slides():
+                self.states.pop()
+                return self.stopped
             if after.end.reach is Reach.VERTEX:
                 self.leave_vertex(after)
                 after = self.states[-1]
@@ -199,6 +204,28 @@ class _Path:
                 return (ExtractionStatus.NOT_MODELLED, f"the tip leaves the {after.end.reach.value} at a travel of "
                                                        f"{self.release_travel:.4g} R, which the model does not follow")
         return None
+
+    def neither_holds_nor_slides(self) -> bool:
+        """A contact that stuck (its slide reversed) and, held at the same travel, is past its cone again can neither
+        hold nor slide: it slips dynamically and the path ends in a snap there, as the insertion's path does
+        (theory/quasistatic/path.py).  Followed on, it alternates held and sliding states at the cone's edge with
+        its slide against its friction, and the energy account loses what friction is booked to dissipate."""
+        if len(self.events) < 2 or len(self.states) < 2:
+            return False
+        first, second = self.events[-2:]
+        held_past_cone = first.kind == "stick" and second.kind == "slip" and abs(second.travel - first.travel) < 1e-12
+        # or it slipped and its slide reversed in the first step: the state before this one is the slip's threshold
+        reversed_at_once = (first.kind == "slip" and second.kind == "stick"
+                            and abs(self.states[-2].travel - first.travel) < 1e-12)
+        if not (held_past_cone or reversed_at_once):
+            return False
+        reach = self.states[-1].end.reach.value
+        del self.events[-1]
+        self.events.append(ExtractionEvent(first.travel, "snap", f"the {reach} contact can neither hold nor slide"))
+        self.stopped = (ExtractionStatus.SNAPPED, f"no consistent contact state beyond a travel of {first.travel:.4g} "
+                        f"R: the {reach} contact can neither hold (past its static cone) nor slide (its slide "
+                        "reverses): it slips dynamically, and the path stops here")
+        return True
 
     def leave_vertex(self, vertex: ExtractionState) -> None:
         """A tip that reaches the corner with its force already past the shell's cone leaves it at once: the
@@ -218,36 +245,46 @@ class _Path:
         self.states.append(onto)
 
     def consistent(self, y0: float) -> ExtractionState | None:
+        """The state at hook height ``y0`` whose end contact is consistent with its forces and motion, or None
+        (the step is halved).  Its events are kept only with the state: a rejected step leaves none."""
         before, end = self.states[-1], self.states[-1].end
+        pending: list[ExtractionEvent] = []
         for _ in range(6):
             after = self.solve(y0, end)
             if after is None:
                 return None
             crossing = self.reach_change(before, after)
             if crossing is not None:
-                return crossing
+                return self.keep(pending, crossing)
             new, kind, detail = self.follower.changes(before, after)
             if kind == "back down":
                 self.stopped = (ExtractionStatus.NOT_MODELLED, f"at a travel of {after.travel:.4g} R {detail} "
                                 "from the corner, which the model does not follow")
                 return None
             if new is None:
-                return after
+                return self.keep(pending, after)
             threshold = None if kind == "stick" or end != before.end else self.threshold(before, after)
+            if self.stopped is not None:
+                return None
             if threshold is None:
                 # a stick is where the slide's rate crosses zero: within this step; a held contact already at its
                 # cone at the last state (the rest, with no force yet, or the vertex just reached) slips from there
-                self.events.append(ExtractionEvent(after.travel if kind == "stick" else before.travel, kind, detail))
+                pending.append(ExtractionEvent(after.travel if kind == "stick" else before.travel, kind, detail))
                 end = new
                 continue
             # a slip within the step: the held state at the threshold, where held and sliding are one state
-            self.events.append(ExtractionEvent(threshold.travel, kind, detail))
-            return dataclasses.replace(threshold, end=new)
+            pending.append(ExtractionEvent(threshold.travel, kind, detail))
+            return self.keep(pending, dataclasses.replace(threshold, end=new))
         return None
+
+    def keep(self, pending: list[ExtractionEvent], state: ExtractionState) -> ExtractionState:
+        self.events.extend(pending)
+        return state
 
     def threshold(self, before: ExtractionState, after: ExtractionState) -> ExtractionState | None:
         """The state of ``after``'s (held) contact where its force reaches the cone it slips out of, by Brent's
-        method between ``before`` and ``after``; None if it is at the cone's edge already at ``before``."""
+        method between ``before`` and ``after``; None if it is at the cone's edge already at ``before``.  Where the
+        held branch solved across the step does not cross the cone, the path is lost: ``stopped`` says so."""
         from scipy.optimize import brentq
 
         follower, mu = self.follower, self.follower.mu_static
@@ -258,14 +295,21 @@ class _Path:
             return abs(state.ratio) - mu
 
         def at(y0: float) -> ExtractionState | None:
-            return follower.solve(y0, before.z.copy(), after.end)
+            # the guess between the step's two states: from ``before``'s alone Newton could land on another
+            # branch near ``after`` (at μ_e 1.5-2 it did, and the bracket had one sign)
+            share = (y0 - before.y0) / (after.y0 - before.y0) if after.y0 != before.y0 else 0.0
+            return follower.solve(y0, before.z + share * (after.z - before.z), after.end)
 
         def value(y0: float) -> float:
             state = at(y0)
             return math.nan if state is None else margin(state)
 
         low = margin(before) if before.normal != 0.0 else 0.0
-        if low >= 0.0 or not math.isfinite(value(before.y0)):
+        if low >= 0.0 or not value(before.y0) < 0.0:   # NaN: not solved there on the held branch
+            return None
+        if not value(after.y0) > 0.0:
+            self.stopped = (ExtractionStatus.FAILED, f"lost the path at a travel of {before.travel:.4g} R: the held "
+                            f"{after.end.reach.value} contact could not be followed to the edge of its cone")
             return None
         state = at(brentq(value, before.y0, after.y0, xtol=EVENT_TRAVEL_TOLERANCE))
         return after if state is None else state

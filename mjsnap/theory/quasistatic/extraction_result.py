@@ -20,6 +20,7 @@ class ExtractionStatus(enum.StrEnum):
     SNAPPED = "snapped"             # a limit point: the shell jumps
     HELD = "held"                   # still held at the travel limit
     NOT_MODELLED = "not_modelled"   # a state the model leaves out (see the message)
+    FAILED = "failed"               # the solver lost the path (see the message): no result past there
 
 
 @dataclass(frozen=True)
@@ -69,9 +70,9 @@ class ExtractionPath(Tabular):
 
     @property
     def success(self) -> bool:
-        """False where the model could not start or go on (``not_modelled``); a release, a snap or a shell
-        still held at the travel limit is a result."""
-        return self.status is not ExtractionStatus.NOT_MODELLED
+        """False where the model could not start or go on (``not_modelled``, ``failed``); a release, a snap or a
+        shell still held at the travel limit is a result."""
+        return self.status not in (ExtractionStatus.NOT_MODELLED, ExtractionStatus.FAILED)
 
     def columns(self) -> dict[str, np.ndarray]:
         s = self.states
