@@ -88,8 +88,10 @@ def swing(params: RunParams) -> tuple[float, float, float]:
     grid = np.linspace(0.1, 0.3, 1024)
     residual = np.interp(grid, eps, error)
     residual -= np.polyval(np.polyfit(grid, residual, 2), grid)
-    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size)))[3:]
-    frequency = np.fft.rfftfreq(grid.size, grid[1] - grid[0])[3:]
+    # zero-padded 16-fold: the window holds only 4-8 periods, and the unpadded bins are a period apart
+    padded = 16 * grid.size
+    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size), padded))[48:]
+    frequency = np.fft.rfftfreq(padded, grid[1] - grid[0])[48:]
     return float(crossing), float(1.0 / frequency[np.argmax(spectrum)] / speed), float(residual.std())
 
 

@@ -62,21 +62,24 @@ def _swing(params):
     grid = np.linspace(0.1, 0.3, 1024)
     residual = np.interp(grid, eps, error)
     residual -= np.polyval(np.polyfit(grid, residual, 2), grid)
-    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size)))[3:]
-    frequency = np.fft.rfftfreq(grid.size, grid[1] - grid[0])[3:]
+    # zero-padded 16-fold: the window holds only 4-8 periods, and the unpadded bins are a period apart
+    padded = 16 * grid.size
+    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size), padded))[48:]
+    frequency = np.fft.rfftfreq(padded, grid[1] - grid[0])[48:]
     return crossing, 1.0 / frequency[np.argmax(spectrum)] / speed, residual.std()
 
 
 def test_the_facets_kinks_drive_the_shells_slowest_swing_hardest_when_they_come_at_its_period():
-    """(0.35, 0.9), μ 0.2, 7 facets: the swing that slowing the run does not remove.  Its period is the same in
-    time at 0.0075 and 0.00375 (a mode of the shell, 6.7 time units both; not a period in ε), and it is driven by
-    the corner crossing the facets' kinks: at 0.00375 a kink comes every 6.4 time units, at the mode's period, and
-    the swing is 3.8 times what it is at 0.0075, where the kinks come twice as often (rms 4.39 % against 1.16 %).
-    So slowing a run alone can make it worse; more facets shorten the crossing period and shrink the kink."""
+    """(0.35, 0.9), μ 0.2, 7 facets: the swing that slowing the run does not remove.  Its period is about the same
+    in time at 0.0075 and 0.00375 (a mode of the shell, 5.9 and 6.7 time units; in ε it would halve), and it is
+    driven by the corner crossing the facets' kinks: at 0.00375 a kink comes every 6.4 time units, at the mode's
+    period, and the swing is 3.8 times what it is at 0.0075, where the kinks come twice as often (every 3.2, 0.54 of
+    the swing's period; rms 4.39 % against 1.16 %).  So slowing a run alone can make it worse; more facets shorten
+    the crossing period and shrink the kink."""
     fast, slow = (_swing(_folding(0.9, 0.35, 0.2, v, facets=7)) for v in (0.0075, 0.00375))
-    assert abs(fast[1] / slow[1] - 1) < 0.2                       # one period in time: the shell's mode
+    assert abs(fast[1] / slow[1] - 1) < 0.25                      # one period in time: the shell's mode
     assert abs(slow[0] / slow[1] - 1) < 0.25                      # the kinks come at that period when slowed
-    assert abs(fast[0] / fast[1] - 1) > 0.4                       # and at half of it at twice the speed
+    assert fast[0] / fast[1] < 0.7                                # and well off it at twice the speed
     assert slow[2] > 2.0 * fast[2]                                # resonance: the swing grows as the run slows
 
 

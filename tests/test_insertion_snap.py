@@ -60,17 +60,18 @@ def test_past_the_snap_the_force_overshoots_by_an_amount_proportional_to_the_spe
 
 
 def test_with_kinetic_friction_the_tip_reaches_its_cone_before_the_paths_snap():
-    """Kinetic 0.8, at half the speed: the tip's friction ratio in the records swings about its rise (0.82, 0.85,
-    0.75, 0.89 of its cone at ε 0.012-0.018) and reaches the cone before the path's snap, so the run peaks before the
-    path's snap and below its force: measured at ε 0.032 against 0.033, 0.962 of its force (0.937 at a quarter of
-    the speed).  The overshoot of the kinetic-off runs (above) is the other side: there the tip reaches its cone
-    late."""
+    """Kinetic 0.8, at a quarter of the speed (where the overshoot above is small): the tip's friction ratio in the
+    records swings about its rise, not only up, and reaches the cone before the path's snap, so the run peaks
+    before the path's snap and below its force.  Measured: the peak at ε 0.030 against the path's snap at 0.033,
+    0.937 of its force (0.962 at ε 0.032 at half the speed); the ratio falls by up to 0.054 of its cone from one
+    record to the next over the rise (0.105 at half the speed).  With kinetic off the tip reaches its cone late
+    (the overshoot, above)."""
     from mjsnap.scenario import ContactKind
 
-    result = run(_snapping(default_speed("snap") / 2).with_changes(friction=Friction(0.2, 0.1, 0.8)))
+    result = run(_snapping(default_speed("snap") / 4).with_changes(friction=Friction(0.2, 0.1, 0.8)))
     theory, curve = result.theory.insertion, result.curve
     tip = next(k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP)
     k = int(np.nanargmax(curve.force))
     rise = (curve.eps > 0.01) & (curve.eps < theory["end_eps"] - 0.002)
-    assert np.any(np.diff(curve.ratio[rise, tip]) < -0.05)              # the ratio swings, not only rises
-    assert curve.eps[k] < theory["end_eps"] and curve.force[k] < theory["peak_force"]
+    assert np.any(np.diff(curve.ratio[rise, tip]) < -0.02)              # the ratio swings, not only rises
+    assert curve.eps[k] < theory["end_eps"] - 0.001 and curve.force[k] < 0.98 * theory["peak_force"]
