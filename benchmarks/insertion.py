@@ -55,6 +55,14 @@ def snaps_while_pushing(theory: dict) -> bool:
     return theory["end"] == "snap" and theory["release_eps"] is None
 
 
+def compared_ends(theory: dict, record: dict) -> tuple[float | None, float | None]:
+    """(the run's end, the path's) as the targets compare them: ``drop_eps`` against the snap's ``end_eps`` where the
+    path snaps while pushing, else the run's ``release_eps`` against the path's."""
+    if snaps_while_pushing(theory):
+        return record["drop_eps"], theory["end_eps"]
+    return record["release_eps"], theory["release_eps"]
+
+
 def eps_text(value: float | None) -> str:
     return "never" if value is None else f"{value:.3f}"
 
@@ -70,8 +78,7 @@ def report(psi, phi, mu_e, kinetic, names) -> None:
         record = result.to_dict()["insertion"]
         energy = record["energy"]
         snapped = snaps_while_pushing(theory)
-        lost = record["drop_eps"] if snapped else record["release_eps"]
-        reference = theory["end_eps"] if snapped else theory["release_eps"]
+        lost, reference = compared_ends(theory, record)
         peak, smooth = record["peak_force"], record["smoothed_peak_force"]
         base = smooth if name == "shipped" else base
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
@@ -93,9 +100,7 @@ def speeds(psi, phi, mu_e, kinetic) -> None:
     for fraction in (1.0, 0.5, 0.25):
         result = run(params_at(psi, phi, mu_e, kinetic, speed=fraction * shipped))
         theory, record = result.theory.insertion, result.to_dict()["insertion"]
-        snapped = snaps_while_pushing(theory)
-        end = record["drop_eps"] if snapped else record["release_eps"]
-        reference = theory["end_eps"] if snapped else theory["release_eps"]
+        end, reference = compared_ends(theory, record)
         print(f"  {label:<32} speed {fraction * shipped:<8g} largest {record['peak_force'] / theory['peak_force']:.3f}"
               f"  smoothed {record['smoothed_peak_force'] / theory['peak_force']:.3f}  end "
               f"{eps_text(end)} / path {eps_text(reference)} ({theory['end']} at {theory['end_eps']:.3f})", flush=True)

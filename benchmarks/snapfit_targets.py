@@ -70,9 +70,9 @@ def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
     theory, record = result.theory.insertion, result.to_dict()["insertion"]
     snapped = insertion.snaps_while_pushing(theory)
     energy = record["energy"]
+    end, path_end = insertion.compared_ends(theory, record)
     return {"peak": record["peak_force" if snapped else "smoothed_peak_force"] / theory["peak_force"],
-            "end": record["drop_eps" if snapped else "release_eps"],
-            "path_end": theory["end_eps" if snapped else "release_eps"], "path_lost": theory["end_eps"],
+            "end": end, "path_end": path_end, "path_lost": theory["end_eps"],
             "path_kind": theory["end"],
             "remainder": abs(energy["unaccounted"]) / energy["work"], "snapped": snapped}
 

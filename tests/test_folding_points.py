@@ -8,6 +8,7 @@ import dataclasses
 
 import numpy as np
 
+from mjsnap.analysis.postslip import swing as post_slip_swing
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.loop import simulate
 from mjsnap.engines.mujoco.numerics import Numerics
@@ -58,15 +59,7 @@ def _swing(params):
     rate = abs(np.median(np.gradient([s.s_c for s in path.states], path.eps)[sliding]))
     speed = params.loading.speed
     crossing = np.median(ModelLayout.of(params).link_angles) / params.numerics.facets / rate / speed
-    eps, error = _deviation(params, (0.1, 0.3))
-    grid = np.linspace(0.1, 0.3, 1024)
-    residual = np.interp(grid, eps, error)
-    residual -= np.polyval(np.polyfit(grid, residual, 2), grid)
-    # zero-padded 16-fold: the window holds only 4-8 periods, and the unpadded bins are a period apart
-    padded = 16 * grid.size
-    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size), padded))[48:]
-    frequency = np.fft.rfftfreq(padded, grid[1] - grid[0])[48:]
-    return crossing, 1.0 / frequency[np.argmax(spectrum)] / speed, residual.std()
+    return (float(crossing), *post_slip_swing(*_deviation(params, (0.1, 0.3)), speed))
 
 
 def test_the_facets_kinks_drive_the_shells_slowest_swing_hardest_when_they_come_at_its_period():

@@ -3,7 +3,9 @@
 Measures used by the benchmark (benchmarks/post_slip.py) and its CI variant:
 - ``deviation``: the largest |F_sim / F_qs − 1| over an ε range (F_qs interpolated);
 - ``roughness``: in windows of Δε, the standard deviation of F about a quadratic fit,
-  over the window's mean F (so a smooth curve of any shape scores 0).
+  over the window's mean F (so a smooth curve of any shape scores 0);
+- ``swing``: the dominant period (time units) and the rms of F/F_qs − 1 about a quadratic over an ε range (the
+  folding points' swing, benchmarks/folding.py).
 """
 
 from __future__ import annotations
@@ -39,3 +41,17 @@ def post_slip_figures(eps: np.ndarray, force: np.ndarray, reference_eps: np.ndar
         starts.append(float(start))
         rough.append(float(np.std(force[chosen] - fit) / np.mean(force[chosen])))
     return PostSlipFigures(deviation, tuple(starts), tuple(rough))
+
+
+def swing(eps: np.ndarray, deviation: np.ndarray, speed: float, *, low: float = 0.1,
+          high: float = 0.3) -> tuple[float, float]:
+    """(the dominant period in time units, the rms) of ``deviation`` (F/F_qs − 1 at ``eps``) about a quadratic over
+    [low, high], the indenter at ``speed``: the peak of its Hann-windowed spectrum, zero-padded 16-fold (the range
+    holds only a few periods, and the unpadded bins near the peak are a period apart)."""
+    grid = np.linspace(low, high, 1024)
+    residual = np.interp(grid, eps, deviation)
+    residual -= np.polyval(np.polyfit(grid, residual, 2), grid)
+    padded = 16 * grid.size
+    spectrum = np.abs(np.fft.rfft(residual * np.hanning(grid.size), padded))[48:]   # past the fit's slow remainder
+    frequency = np.fft.rfftfreq(padded, grid[1] - grid[0])[48:]
+    return float(1.0 / frequency[np.argmax(spectrum)] / speed), float(residual.std())
