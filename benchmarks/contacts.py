@@ -33,7 +33,10 @@ from mjsnap.scenario import ContactKind, Friction, Material, Opening
 from mjsnap.theory.quasistatic import follow_quasistatic
 
 THIN = Material(thickness=0.05e-3)
-BEFORE = Numerics(friction_timeconst=2 * Numerics().timestep, impratio=1.0, noslip_iterations=5, facets=1)
+BEFORE = Numerics(friction_timeconst=2 * Numerics().timestep, impratio=1.0, noslip_iterations=5, facets=1,
+                  pin_surface="facets")
+#: 0.4.0 before the arc meshes: the pins on three facets a link.
+FACETS = Numerics(pin_surface="facets")
 SHIPPED = Numerics()
 
 
@@ -50,7 +53,8 @@ def insertion(numerics=SHIPPED, speed=None):
 
 
 def variants(make) -> dict[str, RunParams]:
-    return {"before": make(numerics=BEFORE), "shipped": make(), "dt/2": make(numerics=dataclasses.replace(
+    return {"before": make(numerics=BEFORE), "facets": make(numerics=FACETS), "shipped": make(),
+            "dt/2": make(numerics=dataclasses.replace(
         SHIPPED, timestep=SHIPPED.timestep / 2)), "speed/2": make(speed=0.5 * make().loading.speed),
         "2N": make(numerics=dataclasses.replace(SHIPPED, segments=2 * SHIPPED.segments))}
 
@@ -89,8 +93,8 @@ def facet_phase() -> None:
     up to half the link's arc, so with one capsule a link F follows the corner across each link (issue 24)."""
     print("the insertion's F against where the corner is along its link (thin strip, (0.35, 0.6), kinetic off, "
           "speed 0.00375): mean F/F_qs - 1 in the link's inner, middle and outer fifths, and the predicted swing")
-    for facets in (1, 3, 5):
-        params = insertion(numerics=dataclasses.replace(SHIPPED, facets=facets), speed=0.00375)
+    for facets, surface in ((1, "facets"), (3, "facets"), (5, "facets"), (3, "arc")):
+        params = insertion(numerics=dataclasses.replace(SHIPPED, facets=facets, pin_surface=surface), speed=0.00375)
         params = params.with_changes(material=THIN).to_plate()
         result = run(params)
         curve, path = result.curve, result.theory.quasistatic
@@ -103,7 +107,8 @@ def facet_phase() -> None:
         phase = (s - starts[k]) / arcs[k]
         error = curve.force[chosen] / np.interp(curve.eps[chosen], path["eps"], path["force"]) - 1
         fifths = [100 * float(np.mean(error[(phase >= lo) & (phase < lo + 0.2)])) for lo in (0.0, 0.4, 0.8)]
-        print(f"  facets {facets}: inner {fifths[0]:+6.2f} %  middle {fifths[1]:+6.2f} %  outer {fifths[2]:+6.2f} %  "
+        name = "the arc" if surface == "arc" else f"facets {facets}"
+        print(f"  {name}: inner {fifths[0]:+6.2f} %  middle {fifths[1]:+6.2f} %  outer {fifths[2]:+6.2f} %  "
               f"(corr with the phase {np.corrcoef(phase, error)[0, 1]:+.2f})", flush=True)
 
 
@@ -137,15 +142,16 @@ def ringing() -> None:
 
 
 def cost(repeats: int = 5) -> None:
-    walls = {"before": [], "shipped": []}
+    walls = {"before": [], "facets": [], "shipped": []}
     for _ in range(repeats):   # A/B interleaved
-        for name, numerics in (("before", BEFORE), ("shipped", SHIPPED)):
+        for name, numerics in (("before", BEFORE), ("facets", FACETS), ("shipped", SHIPPED)):
             params = RunParams.of(Opening.from_over_pi(0.75, 0.15), numerics=numerics)
             start = time.perf_counter()
             simulate(params)
             walls[name].append(time.perf_counter() - start)
-    b, s = (statistics.median(walls[k]) for k in ("before", "shipped"))
-    print(f"simulate() at (0.15, 0.75), median of {repeats}: before {b:.2f} s, shipped {s:.2f} s ({s / b:.3f} x)")
+    b, f, s = (statistics.median(walls[k]) for k in ("before", "facets", "shipped"))
+    print(f"simulate() at (0.15, 0.75), median of {repeats}: before {b:.2f} s, facets {f:.2f} s, shipped {s:.2f} s "
+          f"({s / f:.3f} x the facets)")
 
 
 def post_slip_points() -> None:

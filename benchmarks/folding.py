@@ -5,15 +5,16 @@
 At the folding points (Ψ̃, Φ̃) = (0.25, 0.85) and (0.35, 0.9), μ = 0.2 and 0.3, kinetic off, thin and PETG, prints
 max / median |F/F_qs − 1| over ε ∈ [0.05, 0.3] against the run's own quasi-static path (targets: thin 5 / 2 %,
 PETG 6 / 3 %):
-- at the shipped numerics (speed 0.015, 3 facets a link) and at the slow setting ``SLOW`` (``--speed 0.00375
-  --facets 15``), and the slow setting under dt/2, speed/2, 2N;
+- at the shipped numerics (speed 0.015, the pins on the links' arc meshes) and at the slow setting ``SLOW``
+  (``--speed 0.00375``), and the slow setting under dt/2, speed/2, 2N; and, as before the arc meshes, the pins on
+  15 facets a link at 0.00375 (``--pin-surface facets --facets 15``);
 - the two things that keep the shipped run off its path.  The inertial part: the slide's start and the ringing of
   the shell's slowest swing after a slip, whose amplitude falls with the speed (halved with each halving, at
   (0.25, 0.85)).  The facets' part: the corner slides inward over the links' flat facets and each kink kicks the
   shell; the kicks drive its slowest swing (a period of 5-7 time units) and the swing is largest where the kicks
   come at that period, (h/K)/(|ds_c/dε| v) for K facets of a link of arc h and the path's sliding rate ds_c/dε.
-  That is why slowing the run alone does not bring (0.35, 0.9) to its path, and why 7 facets are worse at 0.00375
-  than at 0.0075.  15 facets at 0.00375 kick every 2.9 time units with a fifth of 3 facets' kink.
+  That is why slowing the run alone did not bring (0.35, 0.9) to its path on the facets, and why 7 facets are worse
+  at 0.00375 than at 0.0075 (the resonance table: the pins on the facets).  On the arc meshes the kinks are gone.
 
 About 60 runs, 10 minutes on two cores.
 """
@@ -37,7 +38,9 @@ from mjsnap.theory.quasistatic.system import ContactOffsets
 
 THIN = Material(thickness=0.05e-3)
 POINTS = ((0.85, 0.25, 0.3), (0.85, 0.25, 0.2), (0.9, 0.35, 0.3), (0.9, 0.35, 0.2))   # (Φ̃, Ψ̃, μ)
-SLOW = {"speed": 0.00375, "facets": 15}
+SLOW = {"speed": 0.00375}
+#: The slow setting as it was before the arc meshes: the pins on 15 facets a link.
+SLOW_FACETS = {"speed": 0.00375, "facets": 15, "pin_surface": "facets"}
 WINDOW = (0.05, 0.3)
 
 
@@ -94,10 +97,11 @@ def _label(point, material) -> str:
 
 def targets(pool) -> None:
     print("part 4: max / median |F/F_qs - 1| over eps 0.05-0.3, kinetic off (targets thin 5 / 2 %, PETG 6 / 3 %)")
-    settings = {"shipped (0.015, 3 facets)": {}, "slow (--speed 0.00375 --facets 15)": SLOW,
+    settings = {"shipped (0.015, arc)": {}, "slow (--speed 0.00375)": SLOW,
                 "slow, dt/2": {**SLOW, "timestep": Numerics().timestep / 2},
                 "slow, speed/2": {**SLOW, "speed": SLOW["speed"] / 2},
-                "slow, 2N": {**SLOW, "segments": 2 * Numerics().segments}}
+                "slow, 2N": {**SLOW, "segments": 2 * Numerics().segments},
+                "slow on 15 facets (before)": SLOW_FACETS}
     jobs = {(name, p, m): pool.submit(figures, *p, m, **s) for name, s in settings.items() for p in POINTS
             for m in (THIN, Material())}
     for name in settings:
@@ -112,7 +116,7 @@ def targets(pool) -> None:
 
 
 def inertia(pool) -> None:
-    print("\nthe inertial part: (0.25, 0.85), mu 0.3, thin, 3 facets, max |F/F_qs - 1| against the speed")
+    print("\nthe inertial part: (0.25, 0.85), mu 0.3, thin, the arc, max |F/F_qs - 1| against the speed")
     speeds = (0.015, 0.0075, 0.00375, 0.001875)
     jobs = [pool.submit(figures, 0.85, 0.25, 0.3, THIN, speed=v) for v in speeds]
     for v, job in zip(speeds, jobs):
@@ -121,9 +125,10 @@ def inertia(pool) -> None:
 
 
 def resonance(pool) -> None:
-    print("\nthe facets' part: (0.35, 0.9), mu 0.2, thin; the kinks' crossing period against the shell's swing")
+    print("\nthe facets' part: (0.35, 0.9), mu 0.2, thin, the pins on the facets; the kinks' crossing period against "
+          "the shell's swing")
     cases = [(k, v) for k in (3, 7, 15) for v in (0.0075, 0.00375, 0.001875)]
-    jobs = [pool.submit(swing, folding(0.9, 0.35, 0.2, speed=v, facets=k)) for k, v in cases]
+    jobs = [pool.submit(swing, folding(0.9, 0.35, 0.2, speed=v, facets=k, pin_surface="facets")) for k, v in cases]
     for (k, v), job in zip(cases, jobs):
         crossing, period, rms = job.result()
         print(f"  facets {k:<3} speed {v:<9g} a kink every {crossing:5.1f} time units; the swing's period "

@@ -16,7 +16,7 @@
   (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %).
 - Part 4, post-slip accuracy where the corners slide inward (kinetic off): max / median |F/F_qs − 1| over
   ε ∈ [0.05, 0.3] against the run's own path (thin 5 / 2 %, PETG 6 / 3 %), at the shipped numerics (printed: the
-  inertial start and ringing miss there) and at ``--speed 0.00375 --facets 15`` (counted; benchmarks/folding.py
+  inertial start and ringing miss there) and at ``--speed 0.00375`` (counted; benchmarks/folding.py
   prints its convergence and why).
 
 Each line ends in ``met`` or ``MISSED``; a count per part closes the run.  ``--quick`` takes the first case of each part
@@ -168,10 +168,10 @@ def part3(pool, names, points, kinetics) -> list[bool]:
 
 
 def part4(pool, points, strips) -> list[bool]:
-    """At the shipped numerics, which miss (the inertial start and ringing, the facets' kicks: benchmarks/folding.py),
+    """At the shipped numerics, which miss (the inertial start and ringing: benchmarks/folding.py),
     and at the slow setting a user asks for where the post-slip curve matters (``folding.SLOW``), which is counted."""
     print("part 4: folding points, kinetic off: max / median |F/F_qs - 1| over eps 0.05-0.3 (thin 5 / 2 %, PETG 6 / 3 %); "
-          "counted at --speed 0.00375 --facets 15")
+          "counted at --speed 0.00375")
     verdicts = []
     settings = {"shipped": {}, "slow": folding.SLOW}
     jobs = {(name, p, m): pool.submit(folding.figures, *p, m, **s) for name, s in settings.items() for p in points

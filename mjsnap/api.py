@@ -173,7 +173,8 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                segments: int | None = None, timestep: float | None = None, material: Material | None = None,
                scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
                cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
-               mouth_mm: float | None = None, offset_mm: float | None = None, facets: int | None = None):
+               mouth_mm: float | None = None, offset_mm: float | None = None, facets: int | None = None,
+               pin_surface: str | None = None):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
@@ -208,12 +209,13 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                 raise InputError(name, value, f"{allowed}, with scenario='arch'")
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed), ends=sides or {})
-        return RunParams(built, Numerics(**_numerics(segments, timestep, facets)))
+        return RunParams(built, Numerics(**_numerics(segments, timestep, facets, pin_surface)))
     if psi is None:
         raise InputError("psi", None, "the hole's half opening angle over π, e.g. psi=0.15")
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
-                   offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets)
+                   offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
+                   pin_surface=pin_surface)
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -237,7 +239,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
         cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
         mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False,
-        facets: int | None = None) -> RunResult:
+        facets: int | None = None, pin_surface: str | None = None) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -248,11 +250,10 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         Static friction at the indenter and the corners; ``kinetic_ratio`` (0, 1] while sliding, None for none.
     eps_max : float, optional
         Largest indentation Δ_y/R (below the tips' height; default 0.3, or the plate's depth with ``until``).
-    speed, segments, timestep : optional
-        Numerics; the defaults are converged (benchmarks/convergence.py).
-    facets : int, optional
-        Collision capsules along each link's arc, odd (default 3; 15 with speed=0.00375 keeps a corner sliding in
-        over the links within 5 % of the quasi-static path, benchmarks/folding.py).
+    speed, segments, timestep, facets, pin_surface : optional
+        Numerics, converged at their defaults (benchmarks/convergence.py).  ``facets``: capsules along each link's
+        arc, odd (3), which the indenter and the wall meet; ``pin_surface``: what the pins meet, ``"arc"`` (each
+        link's arc as a mesh, the default) or ``"facets"`` (``Numerics.pin_surface``).
     material : Material, optional
         The strip in SI (default: the paper's PETG strip).
     out : path, optional
@@ -260,7 +261,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
     mcap : path or bool, optional
         Also log the run to this MCAP file for Foxglove; ``True``: ``out``'s run.mcap; None or False: no MCAP.
     movie : bool
-        Also write ``out``'s run.gif: the shell over the hole and the force curve beside it, over ε.
+        Also write ``out``'s run.gif: the shell over the hole and the force curve beside it.
     scenario : str
         ``"hole"`` (default) or ``"arch"`` (the arch on a substrate of friction ``mu_i``; no ``psi``).
     sides : dict, optional
@@ -276,9 +277,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
     Returns
     -------
     RunResult
-        ``mode``, ``status``, ``message``, ``events``, ``curve`` (``eps``, ``force``, shape (n,);
-        ``curve.to_pandas()``), ``theory``; ``to_dict()`` for JSON.  A diverged run is a result
-        with ``success`` False, never an exception.
+        ``mode``, ``status``, ``message``, ``events``, ``curve`` (``eps``, ``force``, shape (n,); ``curve.to_pandas()``),
+        ``theory``; ``to_dict()`` for JSON.  A diverged run is a result with ``success`` False, never an exception.
     """
     from .pipeline import run as run_pipeline
 
@@ -286,7 +286,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
                         corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm,
-                        facets=facets)
+                        facets=facets, pin_surface=pin_surface)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval, movie), theory_beside=True)
 
 
@@ -295,7 +295,8 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
           eps_max: float | None = None, speed: float | None = None, segments: int | None = None,
           timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
           offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-          frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco", facets: int | None = None):
+          frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco", facets: int | None = None,
+          pin_surface: str | None = None):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
     ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
@@ -329,7 +330,8 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
-                       cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets).with_changes(engine=engine)
+                       cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
+                       pin_surface=pin_surface).with_changes(engine=engine)
     asymmetry = _friction_axes(axes, sides)
     if offset is not None:
         asymmetry += (("offset", _axis(offset, "offset")),)
@@ -381,8 +383,6 @@ def compare(results: "SweepResults | Sequence[RunResult] | str | Path", *, near:
     ``results``: RunResults, a SweepResults, or a sweep database's path.  ``near`` is the
     distance (in the (Ψ/π, Φ/π) plane) within which a point counts as near a linear boundary.
     """
-    import math
-
     from .analysis.compare import compare as compare_results
 
     if not (isinstance(near, (int, float)) and math.isfinite(near) and 0 <= near < 0.5):

@@ -69,8 +69,9 @@ def _material(material) -> None:
         raise InputError("material", repr(material), "a mjsnap.Material(thickness=..., radius=..., ...) or None")
 
 
-def _numerics(segments, timestep, facets=None) -> dict:
-    return {k: v for k, v in (("segments", segments), ("timestep", timestep), ("facets", facets)) if v is not None}
+def _numerics(segments, timestep, facets=None, pin_surface=None) -> dict:
+    chosen = (("segments", segments), ("timestep", timestep), ("facets", facets), ("pin_surface", pin_surface))
+    return {k: v for k, v in chosen if v is not None}
 
 
 def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
@@ -80,7 +81,7 @@ def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
             offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-            facets: int | None = None):
+            facets: int | None = None, pin_surface: str | None = None):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -89,9 +90,10 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     if unknown:
         raise InputError("sides", unknown[0], f"keys among {', '.join(SIDE_OVERRIDES)}")
     _material(material)
+    numerics = Numerics(**_numerics(segments, timestep, facets, pin_surface))
     params = RunParams.of(opening, material=material or Material(),
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
-                          loading=_loading(eps_max, speed, until), numerics=Numerics(**_numerics(segments, timestep, facets)),
+                          loading=_loading(eps_max, speed, until), numerics=numerics,
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
         params = params.to_plate()

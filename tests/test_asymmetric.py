@@ -170,16 +170,26 @@ def test_an_offset_sweep_is_one_option_set_with_the_offset_per_point(tmp_path):
 @pytest.mark.parametrize("offset", [0.05, 0.1])
 def test_offsets_of_either_sign_mirror_at_the_size_that_did_not(offset):
     """Issue 28, 18: at (0.75, 0.15), ε_max 0.05, offset −0.1 gave pinning and +0.1 folding, and ±0.05 did not mirror
-    either (mjsnap 0.3).  With 0.4's contacts (the pairs and facets of issue 24) they mirror: the same mode, each
-    slip on the mirrored contact in the same direction (measured: ε equal, or 0.036 against 0.040 for the far
-    corner's late outward slip at ±0.05: two records of 0.002 apart, under the 0.01 asked here)."""
+    either (mjsnap 0.3).  With 0.4's contacts they mirror: the same mode, F within 1 % of its peak at every record
+    (measured 0.25 % and 0.02 %), and each contact's first slip in each direction on the mirrored contact, at ε within
+    0.01 (measured: equal).  Not the whole list of slips: at +0.05 the far corner, which the moving shell meets at
+    ε 0.036, bounces off its pin (its normal force 0.26, 0.07, then 0 in one record and 0.016 in the mirrored run's,
+    then 0.30), and a corner that loses its contact for a record slips anew when it is met again."""
     point = Opening.from_over_pi(0.75, 0.15)
 
     def at(x: float):
         return run(RunParams.of(point, loading=DisplacementRamp(eps_max=0.05), offset=x))
 
+    def first_slips(result, mirror: bool = False) -> dict:
+        slips = {}
+        for e in result.events:
+            slips.setdefault((_mirrored(e.contact) if mirror else e.contact, e.direction), e.eps)
+        return slips
+
     right, left = at(offset), at(-offset)
     assert right.mode == left.mode
-    mirrored = [(_mirrored(e.contact), e.direction) for e in left.events]
-    assert [(e.contact, e.direction) for e in right.events] == mirrored
-    assert all(abs(a.eps - b.eps) < 0.01 for a, b in zip(right.events, left.events))
+    n = min(len(right.curve.force), len(left.curve.force))
+    assert np.nanmax(np.abs(right.curve.force[:n] - left.curve.force[:n])) < 0.01 * np.nanmax(right.curve.force)
+    ours, mirrored = first_slips(right), first_slips(left, mirror=True)
+    assert ours.keys() == mirrored.keys()
+    assert all(abs(ours[k] - mirrored[k]) < 0.01 for k in ours)

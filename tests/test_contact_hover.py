@@ -115,27 +115,54 @@ def test_a_symmetric_folding_run_stays_symmetric(folding_run):
     assert np.max(np.abs(left - right) / (0.5 * (left + right))) < 0.02
 
 
-def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
-    """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before.
-
-    The load cell's band within a record there is still above part 1's 5 % of F (19–32 % at its largest), and this
-    is why: the corners slide inward over the shell's facets, each flat, and at every kink between two the contact's
-    normal turns by the kink's angle within a few 1e-4 R of sliding, and the next facet's contact takes most of the
-    load in one step (the test below).  The records in which a corner passes a kink have over twice the band of the
-    others (measured 16.6 % against 4.8 %, a mean over the loaded records)."""
-    from mjsnap.engines.mujoco.layout import ModelLayout
-
+def _insertion(pin_surface: str):
     params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
-                          cavity_radius=1.0).to_plate()
+                          cavity_radius=1.0, numerics=Numerics(pin_surface=pin_surface)).to_plate()
     curve = run(params).curve
     tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
-    corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     pushed = (curve.eps > 0.02) & (curve.normal_force[:, tips].min(axis=1) > 0)   # the indenter presses the shell
+    loaded = pushed & (curve.eps >= 0.05) & (curve.force >= 0.25 * np.nanmax(curve.force[pushed]))
+    band = np.divide(curve.force_max - curve.force_min, curve.force, out=np.full(len(curve.eps), np.nan),
+                     where=curve.force > 0)
+    return params, curve, pushed, loaded, band
+
+
+def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
+    """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before issue 24;
+    on the arc meshes it drops none.  F's band within a record (where F is a quarter of its peak or more) is below
+    part 1's 5 % of F but where a corner crosses a link's joint, the one hand-over left (tests/test_arc_pins.py):
+    measured 4.2 % at most elsewhere, 9.3 % at a joint, a mean of 3.3 % in the records about a crossing against
+    1.2 % in the rest (on the facets 19-32 % at their kinks, the test below)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params, curve, pushed, loaded, band = _insertion("arc")
+    corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     assert pushed.sum() > 100
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
+    layout = ModelLayout.of(params)
+    crossing = np.zeros(len(curve.eps), dtype=bool)
+    for corner in corners:
+        s = np.abs(curve.arclength[:, corner])
+        link = np.where(np.isfinite(s), np.searchsorted(layout.link_starts, s, side="right") - 1, -1)
+        crossing |= np.r_[False, np.diff(link) != 0]
+    near = crossing | np.r_[crossing[1:], False] | np.r_[False, crossing[:-1]]     # a record either side
+    assert (loaded & near).sum() >= 5 and (loaded & ~near).sum() > 50
+    assert np.max(band[loaded & ~near]) < 0.05
+    assert np.mean(band[loaded & near]) > 2.0 * np.mean(band[loaded & ~near])
 
+
+def test_on_the_facets_the_corners_band_comes_at_the_kinks_they_cross():
+    """Why the facets' band was above 5 % of F (19–32 % at its largest): the corners slide inward over the shell's
+    facets, each flat, and at every kink between two the contact's normal turns by the kink's angle within a few
+    1e-4 R of sliding, and the next facet's contact takes most of the load in one step (the test below).  The
+    records in which a corner passes a kink have over twice the band of the others (measured 16.6 % against 4.8 %,
+    a mean over the loaded records)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    params, curve, pushed, loaded, band = _insertion("facets")
+    corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
+    assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
     layout, facets = ModelLayout.of(params), params.numerics.facets
-    loaded = pushed & (curve.eps >= 0.05) & (curve.force >= 0.25 * np.nanmax(curve.force[pushed]))
     crossing = np.zeros(len(curve.eps), dtype=bool)
     for corner in corners:
         s = np.abs(curve.arclength[:, corner])
@@ -143,8 +170,6 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
         along = (s - layout.link_starts[link]) / np.asarray(layout.link_angles)[link]
         facet = np.where(np.isfinite(s), link * facets + np.floor(along * facets), -1)
         crossing |= np.r_[False, np.diff(facet) != 0]
-    band = np.divide(curve.force_max - curve.force_min, curve.force, out=np.full(len(curve.eps), np.nan),
-                     where=curve.force > 0)
     assert (loaded & crossing).sum() >= 5 and (loaded & ~crossing).sum() > 50
     assert np.mean(band[loaded & crossing]) > 2.0 * np.mean(band[loaded & ~crossing])
 
@@ -158,7 +183,7 @@ def _across_links(facets: int):
     from mjsnap.engines.mujoco.layout import ModelLayout
 
     params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None),
-                          material=Material(thickness=0.05e-3), numerics=Numerics(facets=facets))
+                          material=Material(thickness=0.05e-3), numerics=Numerics(facets=facets, pin_surface="facets"))
     params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.0075, eps_max=0.3))
     result = run(params)
     curve, path = result.curve, result.theory.quasistatic
@@ -242,7 +267,8 @@ def test_a_sliding_corner_hands_its_load_to_the_next_facet_in_one_step_with_a_no
 
     from mjsnap.engines.mujoco.layout import ModelLayout
 
-    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), cavity_radius=1.0)
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), cavity_radius=1.0,
+                          numerics=Numerics(pin_surface="facets"))
     params = params.with_changes(loading=dataclasses.replace(params.loading, eps_max=0.12))
     layout = ModelLayout.of(params)
     reach = layout.capsule_radius + params.scenario.corner_radius

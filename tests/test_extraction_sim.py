@@ -21,6 +21,7 @@ import pytest
 import mjsnap.engines.mujoco.build as build
 from mjsnap.analysis.insertion import hook_rest_height, wall_held_share, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, HoleCavity, Material, Opening
@@ -30,9 +31,9 @@ THIN = Material(thickness=5e-5)       # t/R = 0.0026: the path's limit, and a ti
 JAMMED = Opening.from_over_pi(0.6, 0.35)
 
 
-def _pull_out(speed: float | None = None) -> RunParams:
+def _pull_out(speed: float | None = None, **numerics) -> RunParams:
     params = RunParams.of(JAMMED, material=THIN, friction=Friction(0.2, 0.1, 0.8), until="extract",
-                          cavity_radius=1.0).to_plate()
+                          cavity_radius=1.0, numerics=Numerics(**numerics)).to_plate()
     return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
 
 
@@ -91,11 +92,12 @@ def test_the_old_slit_catches_the_thin_tip_and_the_automatic_contacts_hold_it(mo
     """The explanation itself: the wall begun 3 pin radii along from the pin, as it was, at the default speed.  A tip
     sinks into the slit.  With the tips' automatic contacts with the wall, as they were, it holds there and the pull
     goes to over twice the path's (measured 3.6 times); with the tips' pairs it slides out again and the pull stays
-    within 5 % of the path's (measured 1.3 %)."""
+    within 5 % of the path's (measured 1.3 %).  With the pins on the facets, as they were then (on the arc meshes the
+    automatic contacts let the tip out too: measured 1.01 of the path)."""
     monkeypatch.setattr(HoleCavity, "pin_gap", property(lambda self: 3.0 * self.radius))
-    paired = run(_pull_out())
+    paired = run(_pull_out(pin_surface="facets"))
     monkeypatch.setattr(build, "_wall_rods", lambda layout: [])        # no pairs: the tips' automatic contacts
-    automatic = run(_pull_out())
+    automatic = run(_pull_out(pin_surface="facets"))
     path = paired.to_dict()["theory"]["extraction"]["smoothed_peak_force"]
     pulls = [result.to_dict()["insertion"]["extraction"]["smoothed_peak_force"] for result in (paired, automatic)]
     assert _sunk(paired) and _sunk(automatic)

@@ -20,9 +20,9 @@ from mjsnap.theory.quasistatic.system import ContactOffsets
 THIN = Material(thickness=0.05e-3)
 
 
-def _folding(phi, psi, mu, speed, facets=3):
+def _folding(phi, psi, mu, speed, facets=3, pin_surface="arc"):
     params = RunParams.of(Opening.from_over_pi(phi, psi), friction=Friction(mu, mu, None), material=THIN,
-                          numerics=Numerics(facets=facets))
+                          numerics=Numerics(facets=facets, pin_surface=pin_surface))
     return params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
 
 
@@ -42,8 +42,8 @@ def test_after_the_slip_the_shell_rings_by_an_amplitude_proportional_to_the_spee
     """(0.25, 0.85), μ 0.3: the path slips at ε 0.107 (its slope turns), and the simulated shell, which was moving
     with the indenter, overshoots and rings at its slowest swing.  The velocity the slip has to change is the
     indenter's, so the overshoot is proportional to the speed: inertia, not a bias of the contact model.  Measured
-    max |F/F_qs − 1| 15.2, 7.9, 3.9 % at 0.015, 0.0075, 0.00375 (ratios 0.52, 0.49); the last meets the part's
-    thin-strip targets (5 / 2 %)."""
+    max |F/F_qs − 1| 14.9, 8.2, 4.1 % at 0.015, 0.0075, 0.00375 (ratios 0.55, 0.50; on the facets 15.2, 7.9, 3.9 %);
+    the last meets the part's thin-strip targets (5 / 2 %)."""
     worst = {v: np.abs(_deviation(_folding(0.85, 0.25, 0.3, v))[1]) for v in (0.015, 0.0075, 0.00375)}
     assert 0.35 < worst[0.0075].max() / worst[0.015].max() < 0.65
     assert 0.35 < worst[0.00375].max() / worst[0.0075].max() < 0.65
@@ -63,24 +63,26 @@ def _swing(params):
 
 
 def test_the_facets_kinks_drive_the_shells_slowest_swing_hardest_when_they_come_at_its_period():
-    """(0.35, 0.9), μ 0.2, 7 facets: the swing that slowing the run does not remove.  Its period is about the same
+    """(0.35, 0.9), μ 0.2, the pins on 7 facets a link (``pin_surface`` "facets", before the arc meshes): the swing
+    that slowing the run did not remove.  Its period is about the same
     in time at 0.0075 and 0.00375 (a mode of the shell, 5.9 and 6.7 time units; in ε it would halve), and it is
     driven by the corner crossing the facets' kinks: at 0.00375 a kink comes every 6.4 time units, at the mode's
     period, and the swing is 3.8 times what it is at 0.0075, where the kinks come twice as often (every 3.2, 0.54 of
     the swing's period; rms 4.39 % against 1.16 %).  So slowing a run alone can make it worse; more facets shorten
     the crossing period and shrink the kink."""
-    fast, slow = (_swing(_folding(0.9, 0.35, 0.2, v, facets=7)) for v in (0.0075, 0.00375))
+    fast, slow = (_swing(_folding(0.9, 0.35, 0.2, v, facets=7, pin_surface="facets")) for v in (0.0075, 0.00375))
     assert abs(fast[1] / slow[1] - 1) < 0.25                      # one period in time: the shell's mode
     assert abs(slow[0] / slow[1] - 1) < 0.25                      # the kinks come at that period when slowed
     assert fast[0] / fast[1] < 0.7                                # and well off it at twice the speed
     assert slow[2] > 2.0 * fast[2]                                # resonance: the swing grows as the run slows
 
 
-def test_at_a_slow_push_fifteen_facets_bring_the_folding_point_to_its_path():
-    """(0.35, 0.9), μ 0.3, thin strip, at 0.00375: with the shipped 3 facets a link F strays from the run's own path
-    by over 10 % (measured 34.6 %, late, median 3.1 %); with 15 (`--facets 15 --speed 0.00375`, the setting the
-    README gives for post-slip curves at folding points) it is within the part's targets, 5 % and 2 % (measured
-    2.4 / 0.4 %; 11 facets left this point at the bound, 5.0 / 2.0 %)."""
-    errors = {k: np.abs(_deviation(_folding(0.9, 0.35, 0.3, 0.00375, facets=k))[1]) for k in (3, 15)}
-    assert errors[3].max() > 0.10
-    assert errors[15].max() <= 0.05 and np.median(errors[15]) <= 0.02
+def test_at_a_slow_push_the_arc_brings_the_folding_point_to_its_path():
+    """(0.35, 0.9), μ 0.3, thin strip, at 0.00375: with the pins on 3 facets a link F strays from the run's own path
+    by over 10 % (measured 34.6 %, late, median 3.1 %); on the arc meshes (shipped; `--speed 0.00375`, the setting
+    the README gives for post-slip curves at folding points) it is within the part's targets, 5 % and 2 %
+    (measured 2.1 / 0.5 %; 15 facets a link did as well, 2.4 / 0.4 %, at 1.6 times a run's cost)."""
+    errors = {surface: np.abs(_deviation(_folding(0.9, 0.35, 0.3, 0.00375, pin_surface=surface))[1])
+              for surface in ("facets", "arc")}
+    assert errors["facets"].max() > 0.10
+    assert errors["arc"].max() <= 0.05 and np.median(errors["arc"]) <= 0.02

@@ -4,7 +4,8 @@ slide (its slide would reverse): it slips dynamically.  The simulated shell foll
 slip takes a time of its own (τ, a few time units: the shell's rearrangement) while the indenter goes on, so F goes
 on rising along the loaded branch by about (dF/dε) v τ before it drops: an overshoot that falls with the speed, the
 rate's part of the largest record (benchmarks/insertion.py --speeds prints it at three speeds).  It falls with 2N
-as well (1.117 → 1.029 at 0.0075), not tested here: the README says what is known of that."""
+as well (1.094 → 1.049 at 0.0075 on the arc meshes; 1.117 → 1.029 on the facets), not tested here: the README says
+what is known of that."""
 
 import dataclasses
 
@@ -44,8 +45,9 @@ def test_up_to_the_paths_snap_the_insertion_follows_it(runs):
 
 
 def test_past_the_snap_the_force_overshoots_by_an_amount_proportional_to_the_speed(runs):
-    """Measured (PETG, N 48): the largest record 1.117 and 1.075 times the path's snap force at 0.0075 and 0.00375,
-    at 0.0095 and 0.0055 in ε past the snap (τ = 1.3 and 1.5 time units); 1.038 and 1.008 at 0.001875 and 0.0009375."""
+    """Measured (PETG, N 48, the pins on the arc meshes): the largest record 1.094 and 1.058 times the path's snap
+    force at 0.0075 and 0.00375, at 0.0075 and 0.0055 in ε past the snap (τ = 1.0 and 1.5 time units); 1.032 at
+    0.001875 (on the facets 1.117, 1.075, 1.038)."""
     excess, delay = {}, {}
     for speed, result in runs.items():
         theory = result.theory.insertion
@@ -59,19 +61,28 @@ def test_past_the_snap_the_force_overshoots_by_an_amount_proportional_to_the_spe
     assert all(0.5 < d < 3.0 for d in delay.values())                       # a time of its own, the same at both speeds
 
 
-def test_with_kinetic_friction_the_tip_reaches_its_cone_before_the_paths_snap():
-    """Kinetic 0.8, at a quarter of the speed (where the overshoot above is small): the tip's friction ratio in the
-    records swings about its rise, not only up, and reaches the cone before the path's snap, so the run peaks
-    before the path's snap and below its force.  Measured: the peak at ε 0.030 against the path's snap at 0.033,
-    0.937 of its force (0.962 at ε 0.032 at half the speed); the ratio falls by up to 0.054 of its cone from one
-    record to the next over the rise (0.105 at half the speed).  With kinetic off the tip reaches its cone late
-    (the overshoot, above)."""
+def test_with_kinetic_friction_the_tip_on_the_facets_reaches_its_cone_before_the_paths_snap():
+    """Kinetic 0.8, at a quarter of the speed (where the overshoot above is small).  With the pins on the facets the
+    tip's friction ratio in the records swings about its rise, not only up, and reaches the cone before the path's
+    snap, so the run peaks before the path's snap and below its force.  Measured: the peak at ε 0.030 against the
+    path's snap at 0.033, 0.937 of its force; the ratio falls by up to 0.054 of its cone from one record to the next
+    over the rise.  On the arc meshes (shipped) the ratio rises without that swing (its largest fall 0.013) and the
+    run peaks at the path's snap: 0.991 of its force at ε 0.032.  The swing was the corners' kicks at the facets'
+    kinks reaching the tip."""
+    from mjsnap.engines.mujoco.numerics import Numerics
     from mjsnap.scenario import ContactKind
 
-    result = run(_snapping(default_speed("snap") / 4).with_changes(friction=Friction(0.2, 0.1, 0.8)))
-    theory, curve = result.theory.insertion, result.curve
-    tip = next(k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP)
-    k = int(np.nanargmax(curve.force))
-    rise = (curve.eps > 0.01) & (curve.eps < theory["end_eps"] - 0.002)
-    assert np.any(np.diff(curve.ratio[rise, tip]) < -0.02)              # the ratio swings, not only rises
-    assert curve.eps[k] < theory["end_eps"] - 0.001 and curve.force[k] < 0.98 * theory["peak_force"]
+    for surface in ("facets", "arc"):
+        params = _snapping(default_speed("snap") / 4).with_changes(friction=Friction(0.2, 0.1, 0.8),
+                                                                   numerics=Numerics(pin_surface=surface))
+        result = run(params)
+        theory, curve = result.theory.insertion, result.curve
+        tip = next(k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP)
+        k = int(np.nanargmax(curve.force))
+        rise = (curve.eps > 0.01) & (curve.eps < theory["end_eps"] - 0.002)
+        swings = np.diff(curve.ratio[rise, tip]).min() < -0.02
+        early = curve.eps[k] < theory["end_eps"] - 0.001 and curve.force[k] < 0.98 * theory["peak_force"]
+        if surface == "facets":
+            assert swings and early
+        else:
+            assert not swings and curve.force[k] == pytest.approx(theory["peak_force"], rel=0.05)

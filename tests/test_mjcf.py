@@ -81,7 +81,7 @@ def test_hinge_stiffness_is_bending_modulus_over_the_arc_it_stands_for(phi, psi)
 
 @pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.15), (0.9, 0.35), (0.6, 0.02)])
 def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi, psi):
-    p = params(phi, psi)
+    p = params(phi, psi, pin_surface="facets")
     layout = ModelLayout.of(p)
     _, _, points, angles = vertex_angles(p)
     pin = np.array(next(p.centre for p in layout.primitives if p.name == "pin_right"))
@@ -100,12 +100,29 @@ def test_pins_touch_the_outer_surface_at_the_middle_of_a_link_at_the_corner(phi,
     assert np.linalg.norm(pin - foot) == pytest.approx(layout.capsule_radius + p.scenario.corner_radius, abs=1e-10)
 
 
+@pytest.mark.parametrize("phi, psi", [(0.75, 0.15), (0.6, 0.15), (0.9, 0.35), (0.6, 0.02)])
+def test_pins_on_the_arc_touch_it_at_the_corner_as_mujoco_finds_it(phi, psi):
+    """With ``pin_surface`` "arc" the pin sits r + r_pin beyond the natural arc at s = Ψ, and MuJoCo's own collision
+    of the ball with the compiled mesh finds it touching, within the faces' sag (h/256)²/8 (< 3e-8 here)."""
+    p = params(phi, psi)
+    layout = ModelLayout.of(p)
+    pin = np.array(next(q.centre for q in layout.primitives if q.name == "pin_right"))
+    centre = np.array([0.0, math.cos(p.opening.psi)])
+    assert np.linalg.norm(pin - centre) == pytest.approx(1.0 + layout.capsule_radius + p.scenario.corner_radius, abs=1e-12)
+    model, data = compiled(p)
+    fromto = np.zeros(6)
+    distance = mujoco.mj_geomDistance(model, data, model.geom("pin_right").id,
+                                      model.geom(layout.arc_name("r", layout.corner_link)).id, 0.1, fromto)
+    assert abs(distance) <= (max(layout.link_angles) / 256) ** 2 / 8 + 1e-9
+
+
 def test_no_self_contact_and_per_pair_friction():
     p = RunParams.of(Opening.from_over_pi(0.75, 0.15), friction=Friction(mu_i=0.3, mu_e=0.1))
     model, _ = compiled(p)
     names = [model.geom(g).name for g in range(model.ngeom)]
     shell = [g for g, n in enumerate(names) if n.startswith("link_")]
     facets = [g for g in shell if "_f" in names[g]]
+    arcs = [g for g in shell if names[g].endswith("_arc")]
     assert all(model.geom_conaffinity[g] == 0 for g in shell)  # shell never collides with itself
     assert all(model.geom_friction[g, 0] == 0 for g in shell)
     # the pins and the indenter meet the shell through explicit pairs, one per link, with the role's friction
@@ -114,10 +131,12 @@ def test_no_self_contact_and_per_pair_friction():
     friction: dict[str, list[float]] = {}
     for i in range(model.npair):
         friction.setdefault(names[model.pair_geom1[i]], []).extend(model.pair_friction[i, :2].tolist())
-    # the pins meet every facet; each face of the indenter its own side's (an infinite plane would meet both)
-    assert set(friction) == paired and model.npair == 2 * len(facets) + len(facets)
+    # the pins meet every link's arc; each face of the indenter its own side's facets (an infinite plane would
+    # meet both)
+    assert len(arcs) == p.numerics.segments
+    assert set(friction) == paired and model.npair == 2 * len(arcs) + len(facets)
     assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * len(facets))
-    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(facets))
+    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(arcs))
     for i in range(model.npair):
         face = names[model.pair_geom1[i]]
         if face.startswith("indenter_"):

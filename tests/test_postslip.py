@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from mjsnap.analysis.postslip import post_slip_figures
+from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
@@ -80,11 +81,12 @@ def test_where_the_corner_slides_inward_the_force_follows_the_facets_it_crosses(
     inward over the links' facets, and each facet is flat, so the contact normal jumps by the facet's angle at
     every kink (0.032 rad at N = 60, 3 facets: a friction-ratio step of ±0.017, ±2-4 % of F on the path).  The
     explanation, tested: F/F_qs − 1, grouped by where the corner is along its facet, is high at the kinks and low
-    in the middle (the speed, 0.0075, is the one where the kinks' period meets the shell's slowest swing)."""
+    in the middle (the speed, 0.0075, is the one where the kinks' period meets the shell's slowest swing).  With the
+    pins on the facets (``pin_surface`` "facets"), as before the arc meshes removed the kinks."""
     from mjsnap.engines.mujoco.layout import ModelLayout
 
     params = RunParams.of(Opening.from_over_pi(0.9, 0.35), friction=Friction(0.2, 0.2, None),
-                          material=Material(thickness=0.05e-3))
+                          material=Material(thickness=0.05e-3), numerics=Numerics(pin_surface="facets"))
     params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.0075))
     result = run(params)
     path = result.theory.quasistatic

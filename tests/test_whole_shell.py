@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from mjsnap.scenario import Friction, Opening
+from mjsnap.scenario.loading import default_speed
 from mjsnap.theory.quasistatic import EventKind, follow_quasistatic
 from mjsnap.theory.quasistatic.system import ContactOffsets, HalfShell
 from mjsnap.theory.quasistatic.whole import follow_whole
@@ -140,17 +141,21 @@ def test_the_whole_shell_at_the_papers_strip():
 def test_a_slow_shell_leaves_the_symmetric_path_at_its_bifurcation():
     """(0.35, 0.9), μ 0.2, kinetic off, 1 % more friction on the left corner, thin strip.  The imperfect whole path
     (its left corner sticks at ε = 0.130) sets the tips' loads 5 % of F apart at 0.138, just before the symmetric
-    path's bifurcation (0.152).  Pushed slowly (speed 0.001) the simulated tips are 5 % apart before ε = 0.16
-    (measured from 0.104: the run's own asymmetry, 0.4-1 %, adds to the 1 %); at the default speed they never are
-    to ε = 0.3 (measured at most 3.7 %, 1.9 % at 0.3): the unstable mode grows over time units
-    (benchmarks/whole_shell.py)."""
+    path's bifurcation (0.146).  Pushed slowly (speed 0.001) the simulated tips come 5 % apart no earlier than the
+    imperfect path's, past the bifurcation (measured 0.168 with the pins on the arc meshes; on the facets their
+    kicks added 0.4-1 % of asymmetry and the tips were 5 % apart from 0.104); at the default speed they never are to
+    ε = 0.3 (measured at most 3.7 %, 1.9 % at 0.3): the unstable mode grows over time units, so the lag behind the
+    imperfect path, 30 time units at 0.001, puts the default run's departure past 0.3 (benchmarks/whole_shell.py)."""
     import mjsnap
 
     friction = Friction(0.2, 0.2, None, mu_e_left=0.202)
     path = follow_whole(Opening.from_over_pi(0.9, 0.35), friction, 0.3, points=151)
     apart = np.abs(path.normal("tip-left") - path.normal("tip-right"))[1:] / path.force[1:]
-    assert 0.13 < float(np.interp(0.05, apart, path.eps[1:])) < 0.152
+    imperfect = float(np.interp(0.05, apart, path.eps[1:]))
+    assert 0.13 < imperfect < 0.152
     assert any(e.kind is EventKind.STICK and e.contact == "edge-left" for e in path.events)
+    (bifurcation,) = [e.eps for e in follow_whole(Opening.from_over_pi(0.9, 0.35), Friction(0.2, 0.2, None), 0.3,
+                                                  points=151).events if e.contact is None]
 
     def tips_apart(result) -> np.ndarray:
         curve, names = result.curve, [role.name for role in result.curve.roles]
@@ -159,6 +164,9 @@ def test_a_slow_shell_leaves_the_symmetric_path_at_its_bifurcation():
 
     common = dict(phi=0.9, psi=0.35, mu_i=0.2, mu_e=0.2, sides={"mu_e_left": 0.202}, kinetic_ratio=None,
                   material=mjsnap.Material(thickness=5e-5))
-    slow = mjsnap.run(**common, eps_max=0.16, speed=0.001)
-    assert tips_apart(slow)[slow.curve.eps > 0.02].max() > 0.05
+    slow = mjsnap.run(**common, eps_max=0.18, speed=0.001)
+    apart_from = slow.curve.eps[(slow.curve.eps > 0.02) & (tips_apart(slow) > 0.05)]
+    assert apart_from.size and max(imperfect, bifurcation) <= apart_from[0]
+    lag = (apart_from[0] - imperfect) / 0.001                                   # time units behind the path
+    assert imperfect + lag * default_speed("eps_max") > 0.3
     assert tips_apart(mjsnap.run(**common, eps_max=0.3))[1:].max() < 0.05

@@ -126,7 +126,7 @@ def kinetic(args: argparse.Namespace) -> float | None:
 
 
 def add_numerics(parser: argparse.ArgumentParser) -> None:
-    from ..engines.mujoco.numerics import Numerics
+    from ..engines.mujoco.numerics import PIN_SURFACES, Numerics
     from ..scenario import DisplacementRamp
     from ..scenario.loading import default_speed
 
@@ -138,9 +138,12 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
                           help=f"stop at this indentation Δy/R (default {loading.eps_max:g}; with --until, the "
                                "indenter goes no deeper: by default to one strip thickness above the plate)")
     numerics.add_argument("--facets", type=integer, default=engine.facets, metavar="K",
-                          help=f"collision capsules along each link's arc, odd (default {engine.facets}; 15 with --speed "
-                               "0.00375 keeps a corner sliding in over the links within 5 %% of the quasi-static path, "
-                               "benchmarks/folding.py; more costs collision work every step)")
+                          help=f"collision capsules along each link's arc, odd, which the indenter and the cavity's wall "
+                               f"meet (default {engine.facets}), and the pins with --pin-surface facets")
+    numerics.add_argument("--pin-surface", choices=PIN_SURFACES, default=engine.pin_surface,
+                          help=f"what the hole's corners meet: each link's arc as one convex mesh, or its facets, as "
+                               f"before the arc meshes (default {engine.pin_surface}; on the facets a corner sliding over their "
+                               "kinks shakes F, benchmarks/contacts.py)")
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, metavar="V",
@@ -278,8 +281,8 @@ def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | 
 def numerics(args: argparse.Namespace):
     from ..engines.mujoco.numerics import Numerics
 
-    facets = getattr(args, "facets", None)
-    return Numerics(segments=args.segments, timestep=args.timestep, **({} if facets is None else {"facets": facets}))
+    chosen = {name: getattr(args, name, None) for name in ("facets", "pin_surface")}
+    return Numerics(segments=args.segments, timestep=args.timestep, **{k: v for k, v in chosen.items() if v is not None})
 
 
 def eps_max(args: argparse.Namespace) -> float:

@@ -8,7 +8,8 @@ The shell is a chain of ``segments`` links, each the chord of an arc of angle
 about dθ = 2Φ/N (so every vertex lies on the arc), with hinge stiffness B/(R ΔS),
 ΔS the arc a hinge stands for (B/(R dθ) for equal links).  A link's mass is its chord
 capsule's (class ``mass``, which touches nothing); what touches is ``Numerics.facets``
-capsules along its natural arc (class ``shell``).  The corner sits at the middle of a
+capsules along its natural arc (class ``shell``) and, for the pins, a convex mesh of that arc (class ``arc``,
+``Numerics.pin_surface``).  The corner sits at the middle of a
 link's middle facet (see ``corner_centred_partition``).  Each child body is rotated
 from its parent by the mean of the two links' arcs in the XML, with
 ref = springref = 0, so the reset pose is exactly the stress-free arc.  The chain is rooted at its
@@ -23,7 +24,7 @@ import math
 from ...params import RunParams
 from ...scenario import Circle, Primitive, Rod, Side, Slab
 from ...scenario.obstacles import CROWN_GEOM, DEPTH
-from .layout import ModelLayout
+from .layout import ARC_TURN, ModelLayout
 
 #: The mocap body that carries the moving primitives (the indenter).
 MOVING_BODY = "indenter"
@@ -97,7 +98,23 @@ def _link_geom(layout: ModelLayout, side: str, k: int, indent: str) -> str:
     bits = ' contype="2"' if k == layout.segments // 2 - 1 and _wall_rods(layout) else ""
     for facet, (a, b) in zip(layout.facet_names(side, k), zip(points[:-1], points[1:])):
         text += f'{indent}<geom name="{facet}" class="shell" fromto="{_v(a[0], a[1], 0, b[0], b[1], 0)}"{bits}/>\n'
+    if layout.on_arc:   # what the pins meet
+        arc = layout.arc_name(side, k)
+        turn = "" if ARC_TURN[side] is None else f' quat="{ARC_TURN[side]}"'
+        text += f'{indent}<geom name="{arc}" class="arc" mesh="{layout.arc_mesh(k)}"{turn}/>\n'
     return text
+
+
+def _arc_meshes(layout: ModelLayout) -> str:
+    """The links' arc meshes (``ModelLayout.arc_vertices``), one for each distinct arc, where the pins meet the arc;
+    else nothing."""
+    if not layout.on_arc:
+        return ""
+    first = {layout.arc_mesh(k): k for k in reversed(range(layout.segments // 2))}
+    # nine digits: MuJoCo keeps a mesh's vertices in single precision
+    rows = [f'    <mesh name="{mesh}" vertex="{" ".join(_f(float(f"{x:.9g}")) for x in layout.arc_vertices(k).ravel())}"/>\n'
+            for mesh, k in sorted(first.items())]
+    return "  <asset>\n" + "".join(rows) + "  </asset>\n"
 
 
 def _crown_bead(layout: ModelLayout, indent: str) -> str:
@@ -154,15 +171,21 @@ def _partners(layout: ModelLayout, primitive: Primitive) -> list[str]:
         return [touches]
     if isinstance(primitive, Slab):
         return _side_facets(layout, ("r" if primitive.role.side is Side.RIGHT else "l",))
-    return _side_facets(layout, ("r", "l"))
+    return [g for side in ("r", "l") for k in range(layout.segments // 2) for g in layout.pin_partners(side, k)]
 
 
-def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float = 0.0) -> str:
+def _obstacle_geom(primitive: Primitive, mu: float, indent: str, origin_y: float = 0.0, on_arc: bool = False) -> str:
     """One primitive as an MJCF geom; a moving one is placed relative to its body at height ``origin_y``.
-    A paired one collides through its pairs only (class ``paired``: contype = conaffinity = 0)."""
+    A paired one collides through its pairs only (class ``paired``: contype = conaffinity = 0).  A pin that meets
+    the links' arc meshes (``on_arc``) is a ball in the shell's plane: MuJoCo's capsule-mesh contact along the
+    mesh's depth lost the corners in 11 % of the records (the ball's in-plane contact is the capsule's)."""
     colour = f'rgba="{_v(*primitive.colour)}"'
     # a paired geom's friction is its pairs' (_pairs): the geom's own would be read by nothing
     contact = 'class="paired"' if paired(primitive) else f'friction="{_v(mu, 0, 0)}"'
+    if isinstance(primitive, Circle) and on_arc and not getattr(primitive, "touches", None):
+        x, y = primitive.centre
+        return (f'{indent}<geom name="{primitive.name}" type="sphere" size="{_f(primitive.radius)}" '
+                f'pos="{_v(x, y, 0)}" {contact} {colour}/>\n')
     if isinstance(primitive, Circle):
         x, y = primitive.centre
         return (f'{indent}<geom name="{primitive.name}" type="capsule" size="{_f(primitive.radius)}"\n'
@@ -189,11 +212,11 @@ def _obstacles(layout: ModelLayout, params: RunParams) -> str:
     static = params.friction.static
     fixed = [p for p in layout.primitives if not p.moving]
     moving = [p for p in layout.primitives if p.moving]
-    text = "".join(_obstacle_geom(p, static(p.role), "    ") for p in fixed)
+    text = "".join(_obstacle_geom(p, static(p.role), "    ", on_arc=layout.on_arc) for p in fixed)
     if moving:
         origin_y = moving[0].centre[1]
         text += (f'    <body name="{MOVING_BODY}" mocap="true" pos="{_v(0, origin_y, 0)}">\n'
-                 + "".join(_obstacle_geom(p, static(p.role), "      ", origin_y) for p in moving)
+                 + "".join(_obstacle_geom(p, static(p.role), "      ", origin_y, layout.on_arc) for p in moving)
                  + "    </body>\n")
     return text
 
@@ -258,6 +281,10 @@ def build_mjcf(params: RunParams) -> str:
       <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="{contype}" conaffinity="{conaffinity}" condim="3"
             friction="0 0 0" mass="0" rgba="0.95 0.55 0.15 1"/>
     </default>
+    <default class="arc">
+      <geom type="mesh" contype="0" conaffinity="0" condim="3" friction="0 0 0" mass="0" group="3"
+            rgba="0.95 0.55 0.15 0.3"/>
+    </default>
     <default class="mass">
       <geom type="capsule" size="{_f(lay.capsule_radius)}" contype="0" conaffinity="0" friction="0 0 0" group="3"/>
     </default>
@@ -273,7 +300,7 @@ def build_mjcf(params: RunParams) -> str:
       <geom contype="0" conaffinity="0"/>
     </default>
   </default>
-  <worldbody>
+{_arc_meshes(lay)}  <worldbody>
 {_obstacles(lay, params)}{hook_body}    <body name="{lay.link_name("r", 0)}" pos="{_v(0, bottom_y, 0)}" \
 euler="{_v(0, 0, 0.5 * middle)}">
       <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>

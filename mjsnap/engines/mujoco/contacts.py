@@ -55,7 +55,7 @@ class ContactIndex:
         for side, sign in (("r", 1.0), ("l", -1.0)):
             for k, arc in enumerate(layout.link_angles):
                 # the arch's crown bead sits at link r0's inner vertex: it is that link's surface there
-                names = layout.facet_names(side, k) + ([CROWN_GEOM] if (side, k) == ("r", 0) else [])
+                names = layout.surface_names(side, k) + ([CROWN_GEOM] if (side, k) == ("r", 0) else [])
                 for name in names:
                     gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
                     if gid >= 0:

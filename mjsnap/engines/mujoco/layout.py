@@ -11,6 +11,17 @@ from ...params import RunParams
 from ...scenario import Primitive, Scene, Wall
 from .partition import corner_centred_partition
 
+#: Faces of a link's arc mesh (``Numerics.pin_surface`` "arc").  A face's normal is off the arc's by up to half its
+#: angle, h/512 at N = 48 (4e-4 rad at Φ̃ = 0.9), and late in an insertion F moves by that over μ − |n_y| of itself;
+#: at 64 faces the crossings swung F by 2.5 % (benchmarks/contacts.py).
+ARC_FACES = 256
+#: The arc mesh's half depth along z: the pins meet it as balls at z = 0.
+ARC_DEPTH = 0.05
+#: A left link's arc geom's orientation (a quaternion): the right's mesh turned half a turn about the chord (x).
+#: A mirrored copy of the vertices would differ from the right's in MuJoCo's single-precision, recentred mesh, and
+#: the runs at mirrored offsets did not mirror (a corner's re-slip at ε 0.042 on one side only).
+ARC_TURN = {"r": None, "l": "0 1 0 0"}
+
 
 @dataclass(frozen=True)
 class ModelLayout:
@@ -32,6 +43,7 @@ class ModelLayout:
     primitives: tuple[Primitive, ...] = ()
     scenery: tuple[Wall, ...] = ()
     facets: int = 1             # collision capsules per link, along its natural arc (``Numerics.facets``)
+    pin_surface: str = "facets"  # what the pins meet (``Numerics.pin_surface``)
 
     @classmethod
     def of(cls, params: RunParams) -> "ModelLayout":
@@ -42,7 +54,8 @@ class ModelLayout:
                   else corner_centred_partition(op.phi, op.psi, n // 2, params.numerics.corner_link_ratio))
         shell = cls(segments=n, link_angles=angles, corner_link=int(np.searchsorted(np.cumsum(angles), op.psi)),
                     capsule_radius=params.material.half_thickness, tip_height=op.tip_height,
-                    tip_x=math.sin(op.phi), psi=op.psi, facets=params.numerics.facets)
+                    tip_x=math.sin(op.phi), psi=op.psi, facets=params.numerics.facets,
+                    pin_surface=params.numerics.pin_surface)
         obstacles = params.scenario.obstacles
         extent = shell.tip_x + 3.0   # scenery reaches past anything a figure shows; figures clip it
         return replace(shell, primitives=tuple(p for o in obstacles for p in o.primitives(shell)),
@@ -78,6 +91,8 @@ class ModelLayout:
         s = abs(s)
         if s >= self.tip_angle:
             raise ValueError(f"s = {s:g} is beyond the tip (Φ = {self.tip_angle:g})")
+        if self.on_arc:     # the pins meet the arc itself
+            return 1.0 + self.capsule_radius
         if math.isclose(s, self.psi):
             return math.cos(0.5 * self.link_angles[self.corner_link] / self.facets) + self.capsule_radius
         angles = self.surface_angles
@@ -96,6 +111,10 @@ class ModelLayout:
         boundaries there.
         """
         reach = self.capsule_radius + radius
+        if self.on_arc:     # the arc grown by the pin's radius
+            if abs(x) >= 1.0 + reach:
+                raise ValueError(f"x = {x:g} is not under the shell")
+            return math.cos(self.psi) - math.sqrt((1.0 + reach) ** 2 - x * x)
         s = np.cumsum(self.surface_angles)
         s = np.concatenate([-s[::-1], [0.0], s])
         px, py = np.sin(s), math.cos(self.psi) - np.cos(s)     # the unloaded vertices, on the arc
@@ -116,6 +135,11 @@ class ModelLayout:
         if not candidates:
             raise ValueError(f"x = {x:g} is not under the shell")
         return float(min(candidates))
+
+    @property
+    def on_arc(self) -> bool:
+        """Whether the pins meet each link's arc mesh (else its facets)."""
+        return self.pin_surface == "arc"
 
     @property
     def tip_angle(self) -> float:
@@ -149,6 +173,36 @@ class ModelLayout:
     def facet_names(self, side: str, k: int) -> list[str]:
         """The collision capsules of link k, from its inner vertex out."""
         return [f"{self.link_name(side, k)}_f{j}" for j in range(self.facets)]
+
+    def arc_name(self, side: str, k: int) -> str:
+        """Link k's arc mesh (and its geom), which the pins meet with ``pin_surface`` "arc"."""
+        return f"{self.link_name(side, k)}_arc"
+
+    def arc_mesh(self, k: int) -> str:
+        """The mesh of link k's arc (either side's), one for each distinct arc (a partition has a few)."""
+        return f"arc_{sorted(set(self.link_angles)).index(self.link_angles[k])}"
+
+    def pin_partners(self, side: str, k: int) -> list[str]:
+        """The geoms of link k that the pins meet: its arc, or its facets."""
+        return [self.arc_name(side, k)] if self.on_arc else self.facet_names(side, k)
+
+    def surface_names(self, side: str, k: int) -> list[str]:
+        """Every geom of link k that touches something: its facets, and its arc if the pins meet it."""
+        return self.facet_names(side, k) + ([self.arc_name(side, k)] if self.on_arc else [])
+
+    def arc_vertices(self, k: int) -> np.ndarray:
+        """Link k's arc mesh in a right link's frame, (2 (ARC_FACES + 3), 3): its outer surface, the natural arc a
+        capsule radius out, at ARC_FACES + 1 angles, and its inner surface's two ends, at z = -ARC_DEPTH and again
+        at +ARC_DEPTH.  Its convex hull is the thick arc less the inner side's sliver, which only the shell itself
+        could reach.  A left link's is the same mesh turned half a turn about its chord (``ARC_TURN``): it is
+        symmetric in z, so that is its mirror image, and both sides' contacts come from the same vertices."""
+        a = self.link_angles[k]
+        inner = 1.0
+        centre = np.array([math.sin(0.5 * a), inner * math.cos(0.5 * a)])
+        phi = np.concatenate([np.linspace(-0.5 * a, 0.5 * a, ARC_FACES + 1), [-0.5 * a, 0.5 * a]])
+        radius = np.concatenate([np.full(ARC_FACES + 1, 1.0 + self.capsule_radius), [1.0 - self.capsule_radius] * 2])
+        ring = centre + radius[:, None] * np.column_stack([np.sin(phi), -inner * np.cos(phi)])
+        return np.vstack([np.column_stack([ring, np.full(len(ring), z)]) for z in (-ARC_DEPTH, ARC_DEPTH)])
 
     def facet_points(self, side: str, k: int) -> np.ndarray:
         """The facets' ends in link k's frame (origin at its inner vertex, x along its chord), (facets + 1, 2).

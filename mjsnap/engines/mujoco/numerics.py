@@ -19,6 +19,8 @@ MAX_TIMESTEP = 5e-3
 #: compiler overflows its stack (and its XML parser refuses the nesting at 1000), and a step costs
 #: about nv² (2.8 ms at 400 against 61 µs at 60, measured), so 400 already takes a minute per run.
 MAX_SEGMENTS = 400
+#: What the pins may meet (``Numerics.pin_surface``).
+PIN_SURFACES = ("arc", "facets")
 
 
 @dataclass(frozen=True)
@@ -65,6 +67,15 @@ class Numerics:
     Facets divide that by their number without adding a degree of freedom (the link's mass and inertia stay
     the chord capsule's).
 
+    ``pin_surface`` is what the round pins (the hole's corners) meet: ``"arc"``, one convex mesh a link, its thick
+    natural arc (``ARC_FACES`` faces, pins as balls), or ``"facets"``, the capsules above (as before the arc
+    meshes).  A pin crossing from one capsule to the next is handed to a new contact, which MuJoCo makes with a
+    normal tilted back and which takes most of the load in its first step: a kick at each kink, which drove the
+    insertion's band within a record to 19-32 % and, at folding points, the shell's slowest swing (benchmarks/
+    contacts.py, folding.py, tests/test_arc_pins.py).  On the arc a pin changes geom only at the links' joints, its
+    depth follows the arc within the faces' sag and its normal within half a face's angle (h/512).  The indenter and
+    the cavity's wall still meet the facets.
+
     ``control_interval`` is how many steps pass between control steps (the contacts measured, each contact's
     friction switched between static and kinetic, the load cell sampled); a record always gets a control step
     of its own.  At 20 (it was 10) a run costs 0.93 of what it did (1.12 times a bare mj_step loop at N = 60,
@@ -99,6 +110,7 @@ class Numerics:
     control_interval: int = CONTROL_INTERVAL
     corner_link_ratio: float = 0.9
     bending_damping: float | None = 0.004
+    pin_surface: str = "arc"
 
     def __post_init__(self) -> None:
         for name in ("segments", "noslip_iterations", "facets", "control_interval"):   # numpy integers; not a bool
@@ -132,6 +144,8 @@ class Numerics:
             raise InputError("impratio", self.impratio, "impratio >= 1")
         if not (isinstance(self.facets, int) and 1 <= self.facets <= 15 and self.facets % 2 == 1):
             raise InputError("facets", self.facets, "an odd integer from 1 to 15")
+        if self.pin_surface not in PIN_SURFACES:
+            raise InputError("pin_surface", self.pin_surface, " or ".join(repr(p) for p in PIN_SURFACES))
         if not (isinstance(self.noslip_iterations, int) and 0 <= self.noslip_iterations <= 1000):
             raise InputError("noslip_iterations", self.noslip_iterations, "an integer from 0 to 1000")
         if not (math.isfinite(self.corner_link_ratio) and 0.25 <= self.corner_link_ratio <= 2.0):
