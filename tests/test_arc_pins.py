@@ -56,3 +56,23 @@ def test_a_pin_on_the_arc_keeps_its_depth_and_the_arcs_normal_but_at_a_joint(dep
     assert all(len(r) == 1 for x, r in zip(places, rows) if abs(x) > 1.5 * reach)
     _, facets = sweep("facets", depth, points=321)
     assert max(t for r in facets for _, t in r) > 100 * h / ARC_FACES
+
+
+def test_twice_the_faces_leave_a_sliding_corners_force_where_it_was(monkeypatch):
+    """``ARC_FACES`` converged: at the folding point (0.35, 0.9), μ 0.2, thin, where the corners slide inward over
+    the whole window, 512 faces a link move F by under 0.5 % in every record of ε ∈ [0.05, 0.3] and 0.01 % in the
+    median (measured 0.15 % and 0.003 %; at 128, 256 and 512 faces the insertion's smoothed peak at (0.35, 0.6) and
+    the slow folding figures agree to the digits printed, benchmarks/README.md)."""
+    import mjsnap.engines.mujoco.layout as layout_module
+    from mjsnap.engines.mujoco.loop import simulate
+    from mjsnap.scenario import Friction, Material
+
+    params = RunParams.of(Opening.from_over_pi(0.9, 0.35), friction=Friction(0.2, 0.2, None),
+                          material=Material(thickness=0.05e-3))
+    shipped = simulate(params).curve
+    monkeypatch.setattr(layout_module, "ARC_FACES", 2 * ARC_FACES)
+    finer = simulate(params).curve
+    n = min(len(shipped.eps), len(finer.eps))
+    window = (shipped.eps[:n] >= 0.05) & (shipped.eps[:n] <= 0.3)
+    moved = np.abs(shipped.force[:n][window] / finer.force[:n][window] - 1)
+    assert moved.max() < 0.005 and np.median(moved) < 1e-4

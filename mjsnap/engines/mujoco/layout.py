@@ -12,14 +12,13 @@ from ...scenario import Primitive, Scene, Wall
 from .partition import corner_centred_partition
 
 #: Faces of a link's arc mesh (``Numerics.pin_surface`` "arc").  A face's normal is off the arc's by up to half its
-#: angle, h/512 at N = 48 (4e-4 rad at Φ̃ = 0.9), and late in an insertion F moves by that over μ − |n_y| of itself;
-#: at 64 faces the crossings swung F by 2.5 % (benchmarks/contacts.py).
+#: angle, h/512 (2.3e-4 rad at N = 48, Φ̃ = 0.9), and late in an insertion F moves by that over μ − |n_y| of itself:
+#: with 64 faces each crossing swung F by 2.5 % (measured at dt/2, (0.35, 0.6), ε 0.34).
 ARC_FACES = 256
 #: The arc mesh's half depth along z: the pins meet it as balls at z = 0.
 ARC_DEPTH = 0.05
-#: A left link's arc geom's orientation (a quaternion): the right's mesh turned half a turn about the chord (x).
-#: A mirrored copy of the vertices would differ from the right's in MuJoCo's single-precision, recentred mesh, and
-#: the runs at mirrored offsets did not mirror (a corner's re-slip at ε 0.042 on one side only).
+#: A left link's arc geom's orientation (a quaternion): the right's mesh turned half a turn about the chord (x),
+#: which, the mesh being symmetric in z, is its mirror image; one mesh serves both sides (half the model's text).
 ARC_TURN = {"r": None, "l": "0 1 0 0"}
 
 
