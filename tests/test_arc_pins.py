@@ -76,3 +76,16 @@ def test_twice_the_faces_leave_a_sliding_corners_force_where_it_was(monkeypatch)
     window = (shipped.eps[:n] >= 0.05) & (shipped.eps[:n] <= 0.3)
     moved = np.abs(shipped.force[:n][window] / finer.force[:n][window] - 1)
     assert moved.max() < 0.005 and np.median(moved) < 1e-4
+
+
+@pytest.mark.parametrize("value", ["mesh", "", None, 3])
+def test_a_bad_pin_surface_is_refused_naming_it_and_the_choices(value):
+    """Validated at the boundary, from Python too: one InputError naming ``pin_surface``, the value and the two
+    surfaces (the command line's ``--pin-surface`` is argparse's choice, tests/test_bad_input.py)."""
+    import mjsnap
+
+    with pytest.raises(mjsnap.InputError, match="^pin_surface") as caught:
+        Numerics(pin_surface=value)
+    assert "'arc' or 'facets'" in str(caught.value)
+    with pytest.raises(mjsnap.InputError, match="^pin_surface"):
+        mjsnap.run_params(phi=0.75, psi=0.15, pin_surface="mesh")

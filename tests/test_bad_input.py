@@ -51,6 +51,7 @@ BAD = [
     (["run", *GEOMETRY, "--segments", "7", "--out", "{tmp}/out"], "segments", "7"),
     (["run", *GEOMETRY, "--segments", "4", "--out", "{tmp}/out"], "segments", "4"),
     (["run", *GEOMETRY, "--facets", "4", "--out", "{tmp}/out"], "facets", "4"),
+    (["run", *GEOMETRY, "--pin-surface", "mesh", "--out", "{tmp}/out"], "pin-surface", "mesh"),
     (["sweep", "--phi", "0.75", "--psi", "0.15", "--facets", "0", "--db", "{tmp}/s.db"], "facets", "0"),
     (["model", *GEOMETRY, "--segments", "x", "-o", "{tmp}/m.xml"], "segments", "x"),
     (["run", *GEOMETRY, "--speed", "0", "--out", "{tmp}/out"], "speed", "0"),
