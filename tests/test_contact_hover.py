@@ -127,24 +127,32 @@ def _insertion(pin_surface: str):
     return params, curve, pushed, loaded, band
 
 
+def _crossings(params: RunParams, curve, parts: int) -> np.ndarray:
+    """The records in which a corner moved onto another of its links' ``parts`` (1: another link)."""
+    from mjsnap.engines.mujoco.layout import ModelLayout
+
+    layout = ModelLayout.of(params)
+    crossing = np.zeros(len(curve.eps), dtype=bool)
+    for corner in (k for k, role in enumerate(curve.roles) if role.kind.value == "edge"):
+        s = np.abs(curve.arclength[:, corner])
+        link = np.clip(np.searchsorted(layout.link_starts, s, side="right") - 1, 0, len(layout.link_angles) - 1)
+        along = (s - layout.link_starts[link]) / np.asarray(layout.link_angles)[link]
+        part = np.where(np.isfinite(s), link * parts + np.floor(along * parts), -1)
+        crossing |= np.r_[False, np.diff(part) != 0]
+    return crossing
+
+
 def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before issue 24;
     on the arc meshes it drops none.  F's band within a record (where F is a quarter of its peak or more) is below
     part 1's 5 % of F but where a corner crosses a link's joint, the one hand-over left (tests/test_arc_pins.py):
     measured 4.2 % at most elsewhere, 9.3 % at a joint, a mean of 3.3 % in the records about a crossing against
     1.2 % in the rest (on the facets 19-32 % at their kinks, the test below)."""
-    from mjsnap.engines.mujoco.layout import ModelLayout
-
     params, curve, pushed, loaded, band = _insertion("arc")
     corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     assert pushed.sum() > 100
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
-    layout = ModelLayout.of(params)
-    crossing = np.zeros(len(curve.eps), dtype=bool)
-    for corner in corners:
-        s = np.abs(curve.arclength[:, corner])
-        link = np.where(np.isfinite(s), np.searchsorted(layout.link_starts, s, side="right") - 1, -1)
-        crossing |= np.r_[False, np.diff(link) != 0]
+    crossing = _crossings(params, curve, 1)
     near = crossing | np.r_[crossing[1:], False] | np.r_[False, crossing[:-1]]     # a record either side
     assert (loaded & near).sum() >= 5 and (loaded & ~near).sum() > 50
     assert np.max(band[loaded & ~near]) < 0.05
@@ -157,19 +165,10 @@ def test_on_the_facets_the_corners_band_comes_at_the_kinks_they_cross():
     1e-4 R of sliding, and the next facet's contact takes most of the load in one step (the test below).  The
     records in which a corner passes a kink have over twice the band of the others (measured 16.6 % against 4.8 %,
     a mean over the loaded records)."""
-    from mjsnap.engines.mujoco.layout import ModelLayout
-
     params, curve, pushed, loaded, band = _insertion("facets")
     corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
-    layout, facets = ModelLayout.of(params), params.numerics.facets
-    crossing = np.zeros(len(curve.eps), dtype=bool)
-    for corner in corners:
-        s = np.abs(curve.arclength[:, corner])
-        link = np.clip(np.searchsorted(layout.link_starts, s, side="right") - 1, 0, len(layout.link_angles) - 1)
-        along = (s - layout.link_starts[link]) / np.asarray(layout.link_angles)[link]
-        facet = np.where(np.isfinite(s), link * facets + np.floor(along * facets), -1)
-        crossing |= np.r_[False, np.diff(facet) != 0]
+    crossing = _crossings(params, curve, params.numerics.facets)
     assert (loaded & crossing).sum() >= 5 and (loaded & ~crossing).sum() > 50
     assert np.mean(band[loaded & crossing]) > 2.0 * np.mean(band[loaded & ~crossing])
 

@@ -110,10 +110,10 @@ def _arc_meshes(layout: ModelLayout) -> str:
     else nothing."""
     if not layout.on_arc:
         return ""
-    first = {layout.arc_mesh(k): k for k in reversed(range(layout.segments // 2))}
+    links = {layout.arc_mesh(k): k for k in range(layout.segments // 2)}   # any link of that arc
     # nine digits: MuJoCo keeps a mesh's vertices in single precision
     rows = [f'    <mesh name="{mesh}" vertex="{" ".join(_f(float(f"{x:.9g}")) for x in layout.arc_vertices(k).ravel())}"/>\n'
-            for mesh, k in sorted(first.items())]
+            for mesh, k in sorted(links.items())]
     return "  <asset>\n" + "".join(rows) + "  </asset>\n"
 
 
