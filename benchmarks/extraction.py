@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -14,6 +14,10 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
   averages the ringing after the snap in, and the largest record before it is the measure, as at the insertion's snap;
 - the path's release travel (where the corners let go) and how the simulated run ended.
 ``--thin`` runs the thin strip (t/R = 0.0026), the theory's limit; the default is the paper's strip (t/R = 0.026).
+Each row prints the rest's tilt (``rest_tilt``: the right tip's height less the left's where the hook takes hold).
+``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled at its own friction:
+at (0.3, 0.6) the pull-out from a level rest, which the symmetric path describes, where the point's own snap-in turns
+the rest.
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -35,27 +39,41 @@ from mjsnap.theory.quasistatic.extraction import follow_extraction
 #: Issue 24's grid, (Ψ̃, Φ̃, μ_e): (0.35, 0.6), (0.3, 0.6), (0.35, 0.55) at μ_e 0.2, 0.1, 0.4 (the first is --quick's)
 POINTS = tuple((psi, phi, mu_e) for psi, phi in ((0.35, 0.6), (0.3, 0.6), (0.35, 0.55)) for mu_e in (0.2, 0.1, 0.4))
 THIN = Material(thickness=5e-5)
+#: The points whose pull-out misses its path after the thin shell's own snap-in, turned in the cavity or lodged in the
+#: mouth (README, "The pull-out of a turned rest"): their pull-out is also run pushed in at ``LEVEL_MU_E``, kinetic 1,
+#: and pulled at the point's μ_e and kinetic ratio (``Friction.pull_mu_e``), for a rest nearer the level one the
+#: symmetric path starts from.
+LEVEL_POINTS = ((0.3, 0.6, 0.4), (0.35, 0.55, 0.4))
+#: Pushed in at this μ_e with kinetic 1 the thin shell rests level at (0.3, 0.6) (|rest_tilt| 0.0004–0.0028 R under
+#: the four variants; its own snap-in at μ_e 0.4 left 0.0004–0.067 R, and the pull jammed from 0.0063 R up) and
+#: comes to rest in the cavity at (0.35, 0.55), turned by 0.0028–0.022 R (its own snap-in at μ_e 0.4 lodges).
+LEVEL_MU_E = 0.2
 
 
-def params_at(psi, phi, mu_e, kinetic, material, numerics=Numerics(), speed=None) -> RunParams:
-    params = RunParams.of(Opening.from_over_pi(phi, psi), material=material, friction=Friction(0.2, mu_e, kinetic),
+def params_at(psi, phi, mu_e, kinetic, material, numerics=Numerics(), speed=None, level=False) -> RunParams:
+    """The run at a point; ``level``: pushed in at LEVEL_MU_E, kinetic 1, and pulled at ``mu_e`` and ``kinetic``."""
+    friction = (Friction(0.2, LEVEL_MU_E, None, pull_mu_e=mu_e, pull_kinetic_ratio=kinetic) if level
+                else Friction(0.2, mu_e, kinetic))
+    params = RunParams.of(Opening.from_over_pi(phi, psi), material=material, friction=friction,
                           until="extract", cavity_radius=1.0, numerics=numerics).to_plate()
     return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
 
 
-def variants(psi, phi, mu_e, kinetic, material) -> dict[str, RunParams]:
+def variants(psi, phi, mu_e, kinetic, material, level=False) -> dict[str, RunParams]:
     shipped = Numerics()
-    base = params_at(psi, phi, mu_e, kinetic, material)
+    base = params_at(psi, phi, mu_e, kinetic, material, level=level)
     return {"shipped": base,
-            "dt/2": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, timestep=shipped.timestep / 2)),
-            "speed/2": params_at(psi, phi, mu_e, kinetic, material, speed=0.5 * base.loading.speed),
-            "2N": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, segments=2 * shipped.segments))}
+            "dt/2": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, timestep=shipped.timestep / 2),
+                              level=level),
+            "speed/2": params_at(psi, phi, mu_e, kinetic, material, speed=0.5 * base.loading.speed, level=level),
+            "2N": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, segments=2 * shipped.segments),
+                            level=level)}
 
 
-def report(psi, phi, mu_e, kinetic, material, names) -> None:
-    label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}"
+def report(psi, phi, mu_e, kinetic, material, names, level=False) -> None:
+    label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}" + (" level" if level else "")
     base = None
-    for name, params in variants(psi, phi, mu_e, kinetic, material).items():
+    for name, params in variants(psi, phi, mu_e, kinetic, material, level).items():
         if name not in names:
             continue
         result = run(params)
@@ -69,7 +87,7 @@ def report(psi, phi, mu_e, kinetic, material, names) -> None:
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
         # the simulated shell rests wedged on the wall, higher than the path's (on the wall's bottom): by height
         offset = pulled["rest_height"] - theory["rest_height"]
-        print(f"  {label:<32} {name:<8} rest {offset:+.4f} R above the path's; peak at height "
+        print(f"  {label:<32} {name:<8} rest {offset:+.4f} R above the path's, tilt {pulled['rest_tilt']:+.4f} R; peak at height "
               f"{pulled['rest_height'] + pulled['smoothed_peak_travel']:+.3f} / filtered path "
               f"{theory['rest_height'] + theory['smoothed_peak_travel']:+.3f} R", flush=True)
         print(f"  {label:<32} {name:<8} smoothed {smooth:.4f} at {pulled['smoothed_peak_travel']:.3f} R / path "
@@ -105,6 +123,8 @@ def main() -> None:
     parser.add_argument("--thin", action="store_true", help="the thin strip (t/R = 0.0026) instead of the paper's")
     parser.add_argument("--variants", action="store_true", help="dt/2, speed/2 and 2N too")
     parser.add_argument("--wall-phase", action="store_true", help="the pull while the tips slide up the wall, instead")
+    parser.add_argument("--level", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E (kinetic 1), pulled at "
+                                                             "their own friction, instead")
     args = parser.parse_args()
     if args.wall_phase:
         print("the wall phase (thin strip, kinetic 1, the default speed): the mean pull over the path's")
@@ -113,14 +133,14 @@ def main() -> None:
                 wall_phase(psi, phi, mu_e)
                 wall_phase(psi, phi, mu_e, thickness=1e-5, corner_radius=0.001)
         return
-    points = POINTS[:1] if args.quick else POINTS
+    points = (LEVEL_POINTS if args.level else POINTS)[:1 if args.quick else None]
     names = ("shipped", "dt/2", "speed/2", "2N") if args.variants else ("shipped",)
     material = THIN if args.thin else Material()
     print(f"extraction ({'thin strip' if args.thin else 'paper strip'}): simulated against the pull-out's "
           "quasi-static path (targets: smoothed peak within 5 %, moved <= 3 %)")
     for psi, phi, mu_e in points:
         for kinetic in ((None,) if args.quick else (None, 0.8)):
-            report(psi, phi, mu_e, kinetic, material, names)
+            report(psi, phi, mu_e, kinetic, material, names, args.level)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Issue 24's targets, parts 1–4, in one place: every figure beside its target, met or missed.
 
-    python benchmarks/snapfit_targets.py [--quick] [--jobs N]
+    python benchmarks/snapfit_targets.py [--quick] [--jobs N] [--part N ...]
 
 - Part 1, contacts that hold while they slide (kinetic off; the folding points, thin, and the insertion, PETG): the
   share of records in which a corner that should carry load has zero normal force (< 1 %), and the largest min–max
@@ -13,7 +13,10 @@
   snap, or ``release_eps`` against the path's own, read by the same criterion, where the path goes on past its
   peak to lose the indenter or to the plate) and the energy account's remainder (≤ 1 % of the work).
 - Part 3, the pull-out (thin, ``extraction.POINTS``, kinetic 1 and 0.8): the smoothed peak over the filtered path's
-  (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %).
+  (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %), with each rest's tilt; then the same at
+  ``extraction.LEVEL_POINTS``, where the point's own snap-in turns the rest or leaves it in the mouth, pushed in at
+  ``extraction.LEVEL_MU_E`` (kinetic 1; a level rest at (0.3, 0.6)) and pulled at the point's friction
+  (``Friction.pull_mu_e``).
 - Part 4, post-slip accuracy where the corners slide inward (kinetic off): max / median |F/F_qs − 1| over
   ε ∈ [0.05, 0.3] against the run's own path (thin 5 / 2 %, PETG 6 / 3 %), at the shipped numerics (printed: the
   inertial start and ringing miss there) and at ``--speed 0.00375`` (counted; benchmarks/folding.py
@@ -27,6 +30,7 @@ The same figures, with more columns, come from benchmarks/contacts.py, insertion
 from __future__ import annotations
 
 import argparse
+import itertools
 from concurrent.futures import ProcessPoolExecutor
 
 import contacts
@@ -77,13 +81,18 @@ def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
             "remainder": abs(energy["unaccounted"]) / energy["work"], "snapped": snapped}
 
 
-def _extraction(point: tuple, kinetic: float | None, name: str) -> dict:
-    record = run(extraction.variants(*point, kinetic, extraction.THIN)[name]).to_dict()
+def _extraction(point: tuple, kinetic: float | None, name: str, level: bool = False) -> dict:
+    record = run(extraction.variants(*point, kinetic, extraction.THIN, level)[name]).to_dict()
     pulled, path = record["insertion"].get("extraction") or {}, record["theory"]["extraction"]
     smooth = pulled.get("smoothed_peak_force")
     # a shell the indenter pushed to the plate without snapping in, as its insertion path does, has no pull-out
     never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
-    return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in}
+    return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in,
+            "tilt": pulled.get("rest_tilt"), "status": record["status"]}
+
+
+def _level_extraction(point: tuple, kinetic: float | None, name: str) -> dict:
+    return _extraction(point, kinetic, name, level=True)
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -147,11 +156,24 @@ def part2(pool, names, points, kinetics) -> list[bool]:
     return verdicts
 
 
-def part3(pool, names, points, kinetics) -> list[bool]:
-    print("part 3: the pull-out (thin): smoothed peak / filtered path (< 5 %), moved by dt/2, speed/2, 2N (<= 3 %)")
+def _tilts(figures: dict[str, dict]) -> str:
+    """Each variant's rest tilt (R), or its status where it did not come to rest in the cavity."""
+    return ", ".join(f"{f['status']}" if f["tilt"] is None else f"{f['tilt']:+.4f}" for f in figures.values())
+
+
+def part3(pool, names, points, kinetics, level_points=()) -> list[bool]:
+    """The pull-out at each point after its own snap-in, then at ``level_points`` pushed in at
+    ``extraction.LEVEL_MU_E`` (kinetic 1): both are counted; the rest's tilt is printed beside each row."""
+    print("part 3: the pull-out (thin): smoothed peak / filtered path (< 5 %), moved by dt/2, speed/2, 2N (<= 3 %); "
+          "the rests' tilts (R)")
+    pushed = f", pushed in at mu_e {extraction.LEVEL_MU_E:g} kinetic 1"
+    rows = itertools.chain(((point, kinetic, figures, "") for point, kinetic, figures
+                            in _paired(pool, _extraction, points, kinetics, names)),
+                           ((point, kinetic, figures, pushed) for point, kinetic, figures
+                            in _paired(pool, _level_extraction, level_points, kinetics, names)))
     verdicts = []
-    for point, kinetic, figures in _paired(pool, _extraction, points, kinetics, names):
-        label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}"
+    for point, kinetic, figures, rest in rows:
+        label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}{rest}"
         peak = figures["shipped"]["peak"]
         if peak is None and figures["shipped"]["never_in"]:   # not counted: no pull-out to compare, in either
             print(f"  {label:<32} not in the cavity: pushed to the plate and lodged in the mouth, as its insertion path "
@@ -162,8 +184,8 @@ def part3(pool, names, points, kinetics) -> list[bool]:
         ok_moved = len(moved) == len(names) - 1 and all(abs(m) <= MOVED for m in moved.values())
         verdicts += [ok_peak] + ([ok_moved] if len(names) > 1 else [])
         moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
-        print(f"  {label:<32} {'none' if peak is None else f'{peak:.3f}'} {_verdict(ok_peak):<7} moved [{moves}] "
-              f"{_verdict(ok_moved) if len(names) > 1 else '-'}", flush=True)
+        print(f"  {label:<60} {'none' if peak is None else f'{peak:.3f}'} {_verdict(ok_peak):<7} moved [{moves}] "
+              f"{_verdict(ok_moved) if len(names) > 1 else '-'}  tilts [{_tilts(figures)}]", flush=True)
     return verdicts
 
 
@@ -190,17 +212,20 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first case of each part, shipped numerics only")
     parser.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    parser.add_argument("--part", type=int, action="append", choices=(1, 2, 3, 4),
+                        help="only this part (repeatable; default: all four)")
     args = parser.parse_args()
     names = ("shipped",) if args.quick else VARIANTS
     kinetics = (None,) if args.quick else (None, 0.8)
+    first = (lambda cases: cases[:1]) if args.quick else (lambda cases: cases)
+    parts = {
+        1: lambda pool: part1(pool, names, first(list(CONTACT_CASES))),
+        2: lambda pool: part2(pool, names, first(insertion.POINTS), kinetics),
+        3: lambda pool: part3(pool, names, first(extraction.POINTS), kinetics, first(extraction.LEVEL_POINTS)),
+        4: lambda pool: part4(pool, first(folding.POINTS), first((folding.THIN, Material()))),
+    }
     with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-        counts = {
-            "part 1": part1(pool, names, list(CONTACT_CASES)[:1] if args.quick else list(CONTACT_CASES)),
-            "part 2": part2(pool, names, insertion.POINTS[:1] if args.quick else insertion.POINTS, kinetics),
-            "part 3": part3(pool, names, extraction.POINTS[:1] if args.quick else extraction.POINTS, kinetics),
-            "part 4": part4(pool, folding.POINTS[:1] if args.quick else folding.POINTS,
-                            (folding.THIN,) if args.quick else (folding.THIN, Material())),
-        }
+        counts = {f"part {n}": parts[n](pool) for n in sorted(set(args.part or parts))}
     for part, verdicts in counts.items():
         print(f"{part}: {sum(verdicts)} of {len(verdicts)} targets met")
 

@@ -25,6 +25,7 @@ from .api_inputs import (
     _numerics,
     _opening,
     _params,
+    _refuse_for_arch,
     _si_geometry,
     _si_offset,
     _sinks,
@@ -174,7 +175,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
                cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
                mouth_mm: float | None = None, offset_mm: float | None = None, facets: int | None = None,
-               pin_surface: str | None = None):
+               pin_surface: str | None = None, pull: dict | None = None):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
@@ -183,6 +184,8 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     "extract" (the cavity of ``cavity_radius``, R by default; ``eps_max`` then defaults to the plate's depth).
     ``length_mm`` and ``mouth_mm`` (the shell's half length L and the mouth's half width W, with the
     material's R) instead of ``phi`` and ``psi``, as the command line's ``--length-mm`` and ``--mouth-mm``.
+    ``pull``: the hole's friction while the hook pulls (until "extract"), ``{"mu_e": 0.4, "kinetic_ratio": 1.0}``
+    (``Friction.pull_mu_e``, ``pull_kinetic_ratio``; either key may be left out: the run's).
     """
     from .scenario import SETUPS, arch_scenario
 
@@ -196,17 +199,8 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
         from .engines.mujoco.numerics import Numerics
         from .params import RunParams
 
-        for name, value, refused, allowed in (
-                ("psi", psi, psi is not None, "no psi (the arch has no hole)"),
-                ("offset", offset, bool(offset), "offset = 0 (the arch has no hole to miss)"),
-                ("until", until, until != "eps_max", "until='eps_max' (it has no hole to snap into)"),
-                ("cavity_radius", cavity_radius, cavity_radius is not None, "None (it has no hole)"),
-                ("sides", sides, bool(set(sides or {}) - {"mu_i_left", "mu_i_right"}),
-                 "only mu_i_left / mu_i_right (the ends'; the crown's indenter holds the crown)"),
-                ("mu_e", mu_e, mu_e != 0.2, "the default (its crown's indenter holds the crown)"),
-                ("corner_radius", corner_radius, corner_radius != 0.005, "the default (it has no corners)")):
-            if refused:
-                raise InputError(name, value, f"{allowed}, with scenario='arch'")
+        _refuse_for_arch(psi=psi, offset=offset, until=until, cavity_radius=cavity_radius, sides=sides, mu_e=mu_e,
+                         corner_radius=corner_radius, pull=pull)
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed), ends=sides or {})
         return RunParams(built, Numerics(**_numerics(segments, timestep, facets, pin_surface)))
@@ -215,7 +209,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
                    offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
-                   pin_surface=pin_surface)
+                   pin_surface=pin_surface, pull=pull)
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -239,7 +233,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
         cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
         mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False,
-        facets: int | None = None, pin_surface: str | None = None) -> RunResult:
+        facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -273,6 +267,8 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         to rest (``result.to_dict()["insertion"]``); ``"extract"``: that, then pull it out by a hook at its middle.
     cavity_radius, corner_radius : float, optional
         The cavity below the mouth (over R; R by default with ``until``) and the corners' radius (over R).
+    pull : dict, optional
+        The hole's friction while the hook pulls, ``{"mu_e": ..., "kinetic_ratio": ...}`` (``run_params``).
 
     Returns
     -------
@@ -286,7 +282,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
                         corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm,
-                        facets=facets, pin_surface=pin_surface)
+                        facets=facets, pin_surface=pin_surface, pull=pull)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval, movie), theory_beside=True)
 
 
@@ -296,14 +292,15 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
           timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
           offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
           frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco", facets: int | None = None,
-          pin_surface: str | None = None):
+          pin_surface: str | None = None, pull: dict | None = None):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
     ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
     ``sides``' values (per-side friction axes, ``{"mu_i_left": "0.05:0.35:4"}``) and ``offset`` (units of R).
     ``until`` "snap" or "extract": each point pushes to its own plate (no ``eps_max``), into a cavity of
-    ``cavity_radius``.  ``mcap``: a folder, one MCAP a point, a frame every ``frame_interval``.  ``progress``: a
-    bar over the points (``tqdm.auto``: a widget in a notebook, text on a terminal); False for none.
+    ``cavity_radius``; ``pull``: the pull-out's friction at every point (``run_params``).  ``mcap``: a folder, one
+    MCAP a point, a frame every ``frame_interval``.  ``progress``: a bar over the points (``tqdm.auto``: a widget in
+    a notebook, text on a terminal); False for none.
     ``engine="quasistatic"``: each point is the theory's quasi-static path instead of a simulation (the symmetric
     hole to ``eps_max``; a fraction of a second a point), stored the same way.
     Returns the ``SweepReport`` (plan, outcome, modes); read the points back with ``load_sweep(db)``.
@@ -331,7 +328,7 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
                        cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
-                       pin_surface=pin_surface).with_changes(engine=engine)
+                       pin_surface=pin_surface, pull=pull).with_changes(engine=engine)
     asymmetry = _friction_axes(axes, sides)
     if offset is not None:
         asymmetry += (("offset", _axis(offset, "offset")),)

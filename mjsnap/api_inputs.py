@@ -79,9 +79,39 @@ def _loading(eps_max, speed, until: str = "eps_max") -> DisplacementRamp:
                             speed=default_speed(until) if speed is None else speed)
 
 
+#: The ``pull`` keyword's keys, and the Friction fields they set (``Friction.pulling``).
+PULL_KEYS = {"mu_e": "pull_mu_e", "kinetic_ratio": "pull_kinetic_ratio"}
+
+
+def _pull(pull) -> dict:
+    """Friction's pull-out fields from the API's ``pull`` (``{"mu_e": 0.4}``; None: the run's friction)."""
+    if pull is None:
+        return {}
+    if not isinstance(pull, dict) or set(pull) - set(PULL_KEYS):
+        raise InputError("pull", repr(pull), f"a dict with keys among {', '.join(PULL_KEYS)}, or None")
+    return {PULL_KEYS[key]: value for key, value in pull.items()}
+
+
+def _refuse_for_arch(**given) -> None:
+    """An InputError for the first of ``given`` (run_params' keywords) that the arch set-up has no use for."""
+    sides = given["sides"]
+    for name, refused, allowed in (
+            ("psi", given["psi"] is not None, "no psi (the arch has no hole)"),
+            ("offset", bool(given["offset"]), "offset = 0 (the arch has no hole to miss)"),
+            ("until", given["until"] != "eps_max", "until='eps_max' (it has no hole to snap into)"),
+            ("cavity_radius", given["cavity_radius"] is not None, "None (it has no hole)"),
+            ("sides", bool(set(sides or {}) - {"mu_i_left", "mu_i_right"}),
+             "only mu_i_left / mu_i_right (the ends'; the crown's indenter holds the crown)"),
+            ("mu_e", given["mu_e"] != 0.2, "the default (its crown's indenter holds the crown)"),
+            ("corner_radius", given["corner_radius"] != 0.005, "the default (it has no corners)"),
+            ("pull", given["pull"] is not None, "None (nothing pulls it out)")):
+        if refused:
+            raise InputError(name, given[name], f"{allowed}, with scenario='arch'")
+
+
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
             offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-            facets: int | None = None, pin_surface: str | None = None):
+            facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -92,7 +122,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     _material(material)
     numerics = Numerics(**_numerics(segments, timestep, facets, pin_surface))
     params = RunParams.of(opening, material=material or Material(),
-                          friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {})),
+                          friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}), **_pull(pull)),
                           loading=_loading(eps_max, speed, until), numerics=numerics,
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter

@@ -109,6 +109,10 @@ BAD = [
     (["run", "--phi", "0.6", "--psi", "0.35", "--until", "snap", "--cavity-radius", "0.95", "--eps-max", "0.762",
       "--out", "{tmp}/out"], "eps_max", "0.762"),
     (["run", *GEOMETRY, "--corner-radius", "100", "--out", "{tmp}/out"], "corner_radius", "100"),
+    (["run", *GEOMETRY, "--pull-mu-e", "0.4", "--out", "{tmp}/out"], "pull_mu_e", "0.4"),   # nothing pulls
+    (["run", *GEOMETRY, "--until", "extract", "--pull-mu-e", "-1", "--out", "{tmp}/out"], "pull_mu_e", "-1"),
+    (["run", *GEOMETRY, "--until", "extract", "--pull-kinetic-ratio", "0", "--out", "{tmp}/out"], "pull_kinetic_ratio",
+     "0"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "100000000"], "points", "100000000"),
     (["elastica", *GEOMETRY, "--points", "100000"], "points", "100000"),
     # the strip's thickness in the linear theory and the elastica (issue 25, part 3)

@@ -107,7 +107,7 @@ def test_numpy_numbers_are_numbers():
 #: The command line's options that the API spells another way (keyword: how), and those that are about output.
 API_SPELLING = {"mu_i_left": "sides", "mu_i_right": "sides", "mu_e_left": "sides", "mu_e_right": "sides",
                 "no_kinetic": "kinetic_ratio", "no_mcap": "mcap", "radius_mm": "material", "thickness_mm": "material",
-                "width_mm": "material", "youngs_gpa": "material"}
+                "width_mm": "material", "youngs_gpa": "material", "pull_mu_e": "pull", "pull_kinetic_ratio": "pull"}
 OUTPUT_ONLY = {"json", "quiet", "progress", "help"}
 
 

@@ -23,7 +23,8 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
 - ``extraction``: the hook's pull-out: its peak force and where, its work, whether the shell came out, its own
   energy account (the hook's work and the changes of the energy held),
   ``smoothed_peak_force`` and ``smoothed_peak_travel`` (F under a Hann window of ``EXTRACTION_SMOOTHING`` of the
-  hook's travel), and ``ratio``, the extraction's smoothed peak over the insertion's.
+  hook's travel), ``rest_height`` and ``rest_tilt`` (where the hook took hold: the middle's height, the right tip's
+  height less the left's), and ``ratio``, the extraction's smoothed peak over the insertion's.
 """
 
 from __future__ import annotations
@@ -148,6 +149,14 @@ def hook_rest_height(extraction: Extraction) -> float | None:
     return _number(vertices[0][len(vertices[0]) // 2][1]) if len(vertices) else None
 
 
+def hook_rest_tilt(extraction: Extraction) -> float | None:
+    """Where the hook took hold, the right tip's height less the left's (R; None without records): 0 for the level
+    rest of the pull-out's symmetric path.  A friction-held rest may be turned in the cavity (README, "The pull-out
+    of a turned rest"); this is a state, set by the snap-in's dynamics, not a figure that converges."""
+    vertices = extraction.vertices
+    return _number(vertices[0][-1][1] - vertices[0][0][1]) if len(vertices) else None
+
+
 def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
     """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force."""
     peak, where = _peak(extraction.travel, extraction.force)
@@ -159,7 +168,8 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
     ratio = smooth_peak / insertion_peak if smooth_peak is not None and insertion_peak else None
     rest = hook_rest_height(extraction)
     return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
-            "smoothed_peak_travel": smooth_where, "rest_height": rest, "work": work, "extracted": extraction.extracted,
+            "smoothed_peak_travel": smooth_where, "rest_height": rest, "rest_tilt": hook_rest_tilt(extraction),
+            "work": work, "extracted": extraction.extracted,
             "message": extraction.message, "ratio": ratio,
             "energy": None if extraction.energy is None else {k: float(v) for k, v in extraction.energy.items()}}
 
@@ -186,7 +196,7 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
 #: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R), with the quasi-static paths'.
 INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "insertion_peak_eps", "insertion_work",
                      "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
-                     "extraction_work", "extracted", "extraction_ratio", "theory_insertion_peak_force",
+                     "extraction_rest_tilt", "extraction_work", "extracted", "extraction_ratio", "theory_insertion_peak_force",
                      "theory_extraction_peak_force", "theory_extraction_ratio")
 
 
@@ -202,7 +212,7 @@ def insertion_columns(record: dict) -> dict:
             "insertion_peak_eps": inserted.get("peak_eps"), "insertion_work": inserted.get("work"),
             "snap_eps": inserted.get("snap_eps"), "extraction_peak_force": pulled.get("peak_force"),
             "extraction_smoothed_peak_force": pulled.get("smoothed_peak_force"),
-            "extraction_peak_travel": pulled.get("smoothed_peak_travel"),
+            "extraction_peak_travel": pulled.get("smoothed_peak_travel"), "extraction_rest_tilt": pulled.get("rest_tilt"),
             "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
             "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
             "theory_extraction_peak_force": theory_out,

@@ -114,7 +114,7 @@ class TheoryAtPoint:
                                          offsets=strip)
             if cavity_radius is None:
                 return theory
-            pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
+            pulled = follow_extraction(opening, friction.pulling, cavity_radius=cavity_radius)
             return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
         sliding_path = quasistatic if quasistatic is not None else (
             follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets) if sliding else None)

@@ -100,7 +100,8 @@ class SweepGrid:
         for mu_i, mu_e, *extra in itertools.product(self.mu_i, self.mu_e, *(v for _, v in self.asymmetry)):
             extra = dict(zip(names, extra))
             offset = extra.pop("offset", 0.0)
-            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **extra)
+            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **extra,
+                                pull_mu_e=base.friction.pull_mu_e, pull_kinetic_ratio=base.friction.pull_kinetic_ratio)
             for psi, phi in itertools.product(self.psi, self.phi):   # friction outermost, then Ψ̃, then Φ̃
                 until_snap = base.scenario.until != "eps_max"
                 reason = _skip_reason(phi, psi, None if until_snap else base.loading.eps_max)

@@ -181,6 +181,10 @@ def add_insertion(parser: argparse.ArgumentParser) -> None:
                        help="the hole's round cavity below the mouth, radius over R (default: none; 1 with --until)")
     group.add_argument("--corner-radius", type=number, default=0.005, metavar="RC",
                        help="radius of the hole's corners over R (default 0.005)")
+    group.add_argument("--pull-mu-e", type=number, metavar="MU",
+                       help="the hole's static friction while the hook pulls (--until extract; default: --mu-e's)")
+    group.add_argument("--pull-kinetic-ratio", type=number, metavar="R",
+                       help="kinetic/static friction while the hook pulls (--until extract; default: the run's)")
 
 
 def insertion(args: argparse.Namespace) -> dict:
@@ -274,8 +278,9 @@ def friction(args: argparse.Namespace, mu_i: float | None = None, mu_e: float | 
     from ..scenario import Friction
 
     overrides = {name: getattr(args, name, None) for name in ("mu_i_left", "mu_i_right", "mu_e_left", "mu_e_right")}
+    pulling = {name: getattr(args, name, None) for name in ("pull_mu_e", "pull_kinetic_ratio")}
     return Friction(args.mu_i if mu_i is None else mu_i, args.mu_e if mu_e is None else mu_e, kinetic(args),
-                    **(overrides if sides else {}))
+                    **(overrides if sides else {}), **pulling)
 
 
 def numerics(args: argparse.Namespace):

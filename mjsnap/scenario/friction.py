@@ -31,6 +31,10 @@ class Friction:
     (the paper uses 0.8); None keeps the static coefficient throughout.
     ``mu_i_left`` ... ``mu_e_right`` override ``mu_i``/``mu_e`` on one side (None: the same as it):
     the paper names unequal tip friction as the likely cause of asymmetric sliding.
+    ``pull_mu_e`` and ``pull_kinetic_ratio`` are the hole's friction while the hook pulls the shell out (``until``
+    extract; None: as while it went in): a fit pushed in at one friction and pulled at another, a lubricated
+    assembly, say.  Pushed in at a lower μ_e the shell comes to rest level, where its own snap-in may leave it
+    turned in the cavity and the pull-out depends on that turn (README, "The pull-out of a turned rest").
     """
 
     mu_i: float = 0.2
@@ -40,15 +44,19 @@ class Friction:
     mu_i_right: float | None = None
     mu_e_left: float | None = None
     mu_e_right: float | None = None
+    pull_mu_e: float | None = None
+    pull_kinetic_ratio: float | None = None
 
     def __post_init__(self) -> None:
         validate_friction("mu_i", self.mu_i)
         validate_friction("mu_e", self.mu_e)
-        for name in SIDE_OVERRIDES:
+        for name in SIDE_OVERRIDES + ("pull_mu_e",):
             if getattr(self, name) is not None:
                 validate_friction(name, getattr(self, name))
-        if self.kinetic_ratio is not None and not (math.isfinite(self.kinetic_ratio) and 0.0 < self.kinetic_ratio <= 1.0):
-            raise InputError("kinetic_ratio", self.kinetic_ratio, "0 < kinetic_ratio <= 1")
+        for name in ("kinetic_ratio", "pull_kinetic_ratio"):
+            ratio = getattr(self, name)
+            if ratio is not None and not (isinstance(ratio, numbers.Real) and math.isfinite(ratio) and 0.0 < ratio <= 1.0):
+                raise InputError(name, ratio, f"0 < {name} <= 1")
 
     def static(self, role: ContactRole) -> float:
         """The static coefficient at a contact of this role (its side's, where one is given)."""
@@ -60,17 +68,36 @@ class Friction:
         return getattr(self, f"mu_{kind}") if value is None else value
 
     @property
+    def pulls_otherwise(self) -> bool:
+        """Whether the pull-out has friction of its own (``pull_mu_e`` or ``pull_kinetic_ratio`` given)."""
+        return self.pull_mu_e is not None or self.pull_kinetic_ratio is not None
+
+    @property
+    def pulling(self) -> "Friction":
+        """The friction while the hook pulls: ``pull_mu_e`` at every hole contact (both sides), where given, and
+        ``pull_kinetic_ratio``; the rest as it is.  A pull-out's theory and its run both read this."""
+        if not self.pulls_otherwise:
+            return self
+        sides = {"mu_i_left": self.mu_i_left, "mu_i_right": self.mu_i_right}
+        if self.pull_mu_e is None:
+            sides |= {"mu_e_left": self.mu_e_left, "mu_e_right": self.mu_e_right}
+        return Friction(self.mu_i, self.mu_e if self.pull_mu_e is None else self.pull_mu_e,
+                        self.kinetic_ratio if self.pull_kinetic_ratio is None else self.pull_kinetic_ratio, **sides)
+
+    @property
     def symmetric(self) -> bool:
         return all(self.side(k, "left") == self.side(k, "right") for k in ("i", "e"))
 
     @property
     def weakest(self) -> "Friction":
         """Each kind at its smaller side: before any slip the pinned shell is symmetric whatever the friction,
-        so the symmetric theories' first slip is this friction's, on the weaker side."""
+        so the symmetric theories' first slip is this friction's, on the weaker side (the pull-out's own kept)."""
         return Friction(min(self.side("i", "left"), self.side("i", "right")),
-                        min(self.side("e", "left"), self.side("e", "right")), self.kinetic_ratio)
+                        min(self.side("e", "left"), self.side("e", "right")), self.kinetic_ratio,
+                        pull_mu_e=self.pull_mu_e, pull_kinetic_ratio=self.pull_kinetic_ratio)
 
     def to_dict(self) -> dict:
         """A record; side overrides only where given (records of symmetric friction are as they always were)."""
         record = {"mu_i": self.mu_i, "mu_e": self.mu_e, "kinetic_ratio": self.kinetic_ratio}
-        return record | {name: getattr(self, name) for name in SIDE_OVERRIDES if getattr(self, name) is not None}
+        given = SIDE_OVERRIDES + ("pull_mu_e", "pull_kinetic_ratio")
+        return record | {name: getattr(self, name) for name in given if getattr(self, name) is not None}

@@ -124,6 +124,10 @@ class Scenario:
                              f"psi = {self.opening.psi_over_pi:.4g}: both corners under the shell")
         if self.until not in UNTIL:
             raise InputError("until", self.until, f"one of {', '.join(UNTIL)}")
+        if self.friction.pulls_otherwise and self.until != "extract":
+            name = "pull_mu_e" if self.friction.pull_mu_e is not None else "pull_kinetic_ratio"
+            raise InputError(name, getattr(self.friction, name),
+                             f"none, or until = extract (nothing pulls with until = {self.until})")
         if self.loading is None:
             object.__setattr__(self, "loading", DisplacementRamp(speed=default_speed(self.until)))
         if self.until != "eps_max" and self.cavity_radius is None:

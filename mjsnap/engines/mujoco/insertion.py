@@ -164,6 +164,8 @@ def _pull(session) -> Extraction:
     data.mocap_pos[m.mocap][1] = m.start_y + EXTRACT_LIMIT + 1.0
     hook[:] = data.xpos[root]
     start_y = float(hook[1])
+    if params.friction.pulls_otherwise:
+        session.use_friction(params.friction.pulling)
     data.eq_active[equality] = 1
     session.energy.hook_on()
     plate_top = max(p.centre[1] + getattr(p, "radius", 0.0) for p in m.layout.primitives if not p.moving)

@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 
 from ...params import RunParams
-from ...scenario import ContactKind
+from ...scenario import ContactKind, Friction
 from ..recording import CurveRecorder, EngineRun, Frame, Insertion, LoadCell, RunStatus
 from .build import MOVING_BODY, build_mjcf
 from .contacts import ContactIndex, ContactSnapshot, measure
@@ -190,6 +190,17 @@ class _Session:
         # the settling and the pull-out read the shape after later steps: it is this control step's
         self._vertices = _vertices(self.m.data, self.m.vertex_bodies)
         return None
+
+    def use_friction(self, friction: Friction) -> None:
+        """From the next control step on, every contact has ``friction``'s coefficients (the pull-out's,
+        ``Friction.pulling``): the model's (MuJoCo keeps μ = 0 as mjMINMU), the cones slips are read against,
+        and the kinetic ratio.  Each contact starts held; a slide is found again at the next control step."""
+        index = self.m.index
+        declared = np.array([friction.static(role) for role in index.roles])
+        self.m.index = dataclasses.replace(index, slot_mu=np.maximum(declared, mujoco.mjMINMU))
+        self.declared_mu, self.kinetic = declared, friction.kinetic_ratio or 1.0
+        self.m.index.set_friction(self.m.model, self.m.index.slot_mu)
+        self.mu_in_force = self.m.index.slot_mu.copy()
 
     def switch_friction(self, eps: float, detect_from: float) -> None:
         """Static or kinetic friction at each contact by whether it slides; the shape; a frame if one is due."""

@@ -1,0 +1,90 @@
+"""The pull-out of a turned rest (issue 24, part 3): at (Ψ̃, Φ̃) = (0.3, 0.6), μ_e 0.4, thin, the shell's own snap-in
+leaves it resting turned in the cavity (its tips 0.017 R apart in height), and its pull-out jams at 2.4 times the
+symmetric path's peak.  The explanation, tested here with runs: the turn, not the pull-out's mechanics, takes it off
+the path.  Pushed in at μ_e 0.2 the shell rests level and, pulled at μ_e 0.4 (``Friction.pull_mu_e``), follows the
+μ_e 0.4 path; the turned rest itself, pulled at μ_e 0.3, follows the μ_e 0.3 path, and leaves it at 0.4 (a lock that
+friction sets).  README, "The pull-out of a turned rest"."""
+
+import pytest
+
+import mjsnap
+from mjsnap.params import RunParams
+from mjsnap.pipeline import run
+from mjsnap.scenario import Friction, Material, Opening
+from mjsnap.theory.quasistatic import follow_extraction
+
+OPENING = Opening.from_over_pi(0.6, 0.3)
+THIN = Material(thickness=5e-5)
+#: Part 3's target: the smoothed pull-out peak within 5 % of the filtered path's.
+PEAK = 0.05
+
+
+def pulled_out(friction: Friction) -> tuple[dict, dict]:
+    """The run's extraction record and its theory's (the path at the pull-out's friction)."""
+    params = RunParams.of(OPENING, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
+    record = run(params).to_dict()
+    return record["insertion"]["extraction"], record["theory"]["extraction"]
+
+
+def over_path(pulled: dict, path: dict) -> float:
+    return pulled["smoothed_peak_force"] / path["smoothed_peak_force"]
+
+
+def test_a_level_rest_pulled_at_mu_e_0_4_follows_the_mu_e_0_4_path():
+    """Pushed in at μ_e 0.2 (kinetic 1) the shell rests level (the four variants' tilts 0.0004–0.0028 R, benchmarks/
+    README) and pulled at μ_e 0.4 it follows that path (measured 1.011; dt/2, speed/2, 2N within 0.1 %); the
+    summary's theory is the path at the pull-out's friction, which the theory computes on its own."""
+    pulled, path = pulled_out(Friction(0.2, 0.2, None, pull_mu_e=0.4))
+    assert abs(pulled["rest_tilt"]) <= LEVEL
+    assert pulled["extracted"]
+    alone = follow_extraction(OPENING, Friction(0.2, 0.4, None))
+    assert path["peak_force"] == pytest.approx(alone.peak[0], rel=1e-9)
+    assert alone.peak[0] > 1.5 * follow_extraction(OPENING, Friction(0.2, 0.2, None)).peak[0]
+    assert abs(over_path(pulled, path) - 1.0) < PEAK
+
+
+#: The rests' tilts (R) between which the pull at μ_e 0.4 at this point went from following its path to jamming:
+#: every rest within ``LEVEL`` pulled out on the path (ten runs: 1.008–1.011), every rest turned by ``TURNED`` or more
+#: jammed (six runs: 2.33–2.96 times the path; benchmarks/README, "The pull-out of a turned rest").
+LEVEL, TURNED = 0.0031, 0.0063
+
+
+def test_the_turned_rest_follows_the_path_pulled_at_mu_e_0_3_and_leaves_it_at_0_4():
+    """The rest the μ_e 0.4 snap-in leaves (measured: tilt −0.017 R), pulled at μ_e 0.3, follows the μ_e 0.3 path
+    (measured 1.010); pulled at 0.4 it jams (2.4 times the path).  The turn is the snap-in's, seeded by rounding
+    (README): should a change leave this rest level, its pull at 0.4 must follow the path as the level rest's does."""
+    lower, lower_path = pulled_out(Friction(0.2, 0.4, None, pull_mu_e=0.3))
+    own, own_path = pulled_out(Friction(0.2, 0.4, None))
+    assert lower["rest_tilt"] == pytest.approx(own["rest_tilt"], abs=1e-9)   # one rest, pulled two ways
+    assert lower["extracted"]
+    assert abs(over_path(lower, lower_path) - 1.0) < PEAK
+    if abs(own["rest_tilt"]) >= TURNED:
+        assert not own["extracted"] and over_path(own, own_path) > 1.5
+    elif abs(own["rest_tilt"]) <= LEVEL:
+        assert abs(over_path(own, own_path) - 1.0) < PEAK
+
+
+@pytest.mark.parametrize(("pull", "name"), [({"mu": 0.4}, "pull"), ({"mu_e": -0.1}, "pull_mu_e"),
+                                            ({"kinetic_ratio": 2.0}, "pull_kinetic_ratio")])
+def test_a_bad_pull_friction_is_refused_naming_it(pull, name):
+    """From Python: one InputError naming the key (the command line's are in tests/test_bad_input.py)."""
+    with pytest.raises(mjsnap.InputError, match=f"^{name} "):
+        mjsnap.run_params(phi=0.6, psi=0.3, until="extract", pull=pull)
+
+
+def test_a_pull_friction_needs_a_pull_out():
+    with pytest.raises(mjsnap.InputError, match="^pull_mu_e .*until = extract"):
+        mjsnap.run_params(phi=0.6, psi=0.3, until="snap", pull={"mu_e": 0.4})
+    with pytest.raises(mjsnap.InputError, match="^pull"):
+        mjsnap.run_params(phi=0.6, scenario="arch", pull={"mu_e": 0.4})
+
+
+def test_a_sweeps_points_keep_the_pull_out_friction():
+    """A sweep's grid builds each point's friction afresh: the template's pull-out friction goes with every point."""
+    from mjsnap.batch.grid import SweepGrid
+
+    template = mjsnap.run_params(phi=0.6, psi=0.3, until="extract", pull={"mu_e": 0.4, "kinetic_ratio": 1.0})
+    runs, _ = SweepGrid((0.6,), (0.3, 0.35), (0.2,), (0.1, 0.2), template, ()).points()
+    assert len(runs) == 4
+    assert {(r.friction.pulling.mu_e, r.friction.pulling.kinetic_ratio) for r in runs} == {(0.4, 1.0)}
+    assert {r.friction.mu_e for r in runs} == {0.1, 0.2}
