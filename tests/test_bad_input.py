@@ -124,6 +124,8 @@ BAD = [
     # the arch's per-end friction: its ends only
     (["quasistatic", "--scenario", "arch", "--phi", "0.9", "--mu-e-right", "0.3"], "sides", "mu_e_right"),
     (["quasistatic", "--scenario", "arch", "--phi", "0.9", "--mu-i-left", "-1"], "mu_i_left", "-1"),
+    (["snapfit", "--phi", "0.6", "--speed", "-1", "--out", "{tmp}/sf"], "speed", "-1"),
+    (["snapfit", "--phi", "0.6", "--facets", "4", "--out", "{tmp}/sf"], "facets", "4"),
     (["snapfit", "--phi", "0.6", "--psi", "0.3:0.35:1000", "--mu-e", "0:0.4:1000", "--out", "{tmp}/sf"], "psi",
      "0.3:0.35:1000"),
     (["theory", "--scenario", "arch", "--phi", "1e-6"], "phi", "1e-06"),

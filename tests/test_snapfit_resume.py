@@ -62,3 +62,17 @@ def test_a_second_snapfit_into_a_folder_in_use_is_refused(tmp_path, capsys):
     error = capsys.readouterr().err
     assert error.count("\n") == 1 and "out = " in error and "no other mjsnap run is writing into" in error
     assert _saved(out) == []
+
+
+def test_the_numerics_a_snapfit_is_given_are_its_points_and_key_them(tmp_path):
+    """``--speed``, ``--pin-surface`` (and ``--facets``) reach every point's run, as its saved parameters say, and a
+    point run at another speed is not taken for it on resuming (README: halve the speed to check a figure)."""
+    out = tmp_path / "study"
+    one = ["snapfit", "--phi", "0.6", "--psi", "0.35", "--mu-e", "0.2", "--segments", "16", "--timestep", "0.004",
+           "--jobs", "1", "--out", str(out), "--quiet"]
+    assert main([*one, "--speed", "0.015", "--pin-surface", "facets"]) == 0
+    (saved,) = _saved(out)
+    params = json.loads(saved.read_text())["params"]
+    assert params["loading"]["speed"] == 0.015 and params["numerics"]["pin_surface"] == "facets"
+    assert main([*one, "--speed", "0.0075", "--pin-surface", "facets"]) == 0
+    assert len(_saved(out)) == 2    # the slower point ran: a new key, the first point kept

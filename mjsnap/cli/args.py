@@ -125,8 +125,22 @@ def kinetic(args: argparse.Namespace) -> float | None:
     return ratio
 
 
-def add_numerics(parser: argparse.ArgumentParser) -> None:
+def add_surfaces(group) -> None:
+    """``--facets`` and ``--pin-surface``: what the shell's links touch with."""
     from ..engines.mujoco.numerics import PIN_SURFACES, Numerics
+
+    engine = Numerics()
+    group.add_argument("--facets", type=integer, default=engine.facets, metavar="K",
+                       help=f"collision capsules along each link's arc, odd, which the indenter and the cavity's wall "
+                            f"meet (default {engine.facets}), and the pins with --pin-surface facets")
+    group.add_argument("--pin-surface", choices=PIN_SURFACES, default=engine.pin_surface,
+                       help=f"what the hole's corners meet: each link's arc as one convex mesh, or its facets, as "
+                            f"before the arc meshes (default {engine.pin_surface}; on the facets a corner sliding over "
+                            "their kinks shakes F, benchmarks/contacts.py)")
+
+
+def add_numerics(parser: argparse.ArgumentParser) -> None:
+    from ..engines.mujoco.numerics import Numerics
     from ..scenario import DisplacementRamp
     from ..scenario.loading import default_speed
 
@@ -137,13 +151,7 @@ def add_numerics(parser: argparse.ArgumentParser) -> None:
     numerics.add_argument("--eps-max", type=number, metavar="EPS",
                           help=f"stop at this indentation Δy/R (default {loading.eps_max:g}; with --until, the "
                                "indenter goes no deeper: by default to one strip thickness above the plate)")
-    numerics.add_argument("--facets", type=integer, default=engine.facets, metavar="K",
-                          help=f"collision capsules along each link's arc, odd, which the indenter and the cavity's wall "
-                               f"meet (default {engine.facets}), and the pins with --pin-surface facets")
-    numerics.add_argument("--pin-surface", choices=PIN_SURFACES, default=engine.pin_surface,
-                          help=f"what the hole's corners meet: each link's arc as one convex mesh, or its facets, as "
-                               f"before the arc meshes (default {engine.pin_surface}; on the facets a corner sliding over their "
-                               "kinks shakes F, benchmarks/contacts.py)")
+    add_surfaces(numerics)
     numerics.add_argument("--timestep", type=number, default=engine.timestep, metavar="DT",
                           help=f"time step (default {engine.timestep:g}; time unit sqrt(ρA R⁴/B))")
     numerics.add_argument("--speed", type=number, metavar="V",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import functools
 import os
 import sys
@@ -31,6 +32,8 @@ def cmd_snapfit(args: argparse.Namespace, out: TextIO) -> int:
                             friction=a.friction(args, mu_e=mu_e[0], sides=False), until="extract",
                             cavity_radius=args.cavity_radius, corner_radius=args.corner_radius,
                             numerics=a.numerics(args))
+    if args.speed is not None:
+        template = template.with_changes(loading=dataclasses.replace(template.loading, speed=args.speed))
     points = SnapFitPlan(template, psi, mu_e).points()   # every point validated before any runs
     folder = writable_folder(args.out, "out")
     lock = lock_folder(folder)   # one snapfit per folder: a second one into it is refused
@@ -130,12 +133,17 @@ def add_commands(commands) -> None:
                         help="the corners' radius over R (default 0.005)")
     a.add_material(parser)
     from ..engines.mujoco.numerics import Numerics
+    from ..scenario.loading import default_speed
 
     engine = Numerics()
     parser.add_argument("--segments", type=a.integer, default=engine.segments, metavar="N",
                         help=f"capsules in the chain (default {engine.segments})")
     parser.add_argument("--timestep", type=a.number, default=engine.timestep, metavar="DT",
                         help=f"time step (default {engine.timestep:g})")
+    parser.add_argument("--speed", type=a.number, metavar="V",
+                        help=f"the indenter's and the hook's speed, R per time unit (default {default_speed('snap'):g}; "
+                             "where the insertion's path snaps, its peak overshoots in proportion: README)")
+    a.add_surfaces(parser)
     parser.add_argument("--out", "-o", required=True, metavar="DIR", help="output folder")
     parser.add_argument("--format", choices=("png", "pdf", "svg"), default="png", help="figure format (default png)")
     parser.add_argument("--jobs", "-j", type=a.integer, default=os.cpu_count() or 1, metavar="N",
