@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -17,7 +17,7 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
 Each row prints the rest's tilt (``rest_tilt``: the right tip's height less the left's where the hook takes hold).
 ``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled at its own friction:
 at (0.3, 0.6) the pull-out from a level rest, which the symmetric path describes, where the point's own snap-in turns
-the rest.
+the rest.  ``--turned`` turns that level rest by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -117,15 +117,48 @@ def wall_phase(psi: float, phi: float, mu_e: float, thickness: float = 5e-5, cor
           flush=True)
 
 
+#: The level rest's turns (rad) and the pull-out frictions (μ_e, kinetic ratio) of ``--turned``.
+TURNS = (0.0, 0.001, 0.002, 0.003, 0.004, 0.005, 0.01)
+TURN_PULLS = ((0.2, None), (0.3, None), (0.4, None), (0.4, 0.8))
+
+
+def _turned(case: tuple) -> str:
+    (mu_e, kinetic), turn = case
+    params = params_at(0.3, 0.6, mu_e, kinetic, THIN, level=True).with_changes(rest_turn=turn)
+    record = run(params).to_dict()
+    pulled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
+    return (f"  pulled at mu_e {mu_e:g} kinetic {kinetic or 1:g}  turn {turn:.3f} rad  tilt {pulled['rest_tilt']:+.4f} R  "
+            f"smoothed {pulled['smoothed_peak_force'] / path['smoothed_peak_force']:.3f} of the filtered path  "
+            f"{'pulled out' if pulled['extracted'] else 'held'}")
+
+
+def turned(jobs: int) -> None:
+    """(0.3, 0.6), thin, pushed in level at LEVEL_MU_E (kinetic 1), the rest turned by each of TURNS about the cavity's
+    centre (``Scenario.rest_turn``), pulled at each of TURN_PULLS: how far the seat may be turned before the pull-out
+    leaves its path."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    print("the pull-out of a turned rest, (0.3, 0.6), thin, pushed in at mu_e 0.2 (kinetic 1): smoothed peak over the "
+          "filtered path")
+    with ProcessPoolExecutor(jobs) as pool:
+        for line in pool.map(_turned, [(pull, turn) for pull in TURN_PULLS for turn in TURNS]):
+            print(line, flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
     parser.add_argument("--thin", action="store_true", help="the thin strip (t/R = 0.0026) instead of the paper's")
     parser.add_argument("--variants", action="store_true", help="dt/2, speed/2 and 2N too")
     parser.add_argument("--wall-phase", action="store_true", help="the pull while the tips slide up the wall, instead")
+    parser.add_argument("--turned", action="store_true", help="the level rest turned by TURNS, pulled at TURN_PULLS, "
+                                                              "instead (two processes)")
     parser.add_argument("--level", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E (kinetic 1), pulled at "
                                                              "their own friction, instead")
     args = parser.parse_args()
+    if args.turned:
+        turned(2)
+        return
     if args.wall_phase:
         print("the wall phase (thin strip, kinetic 1, the default speed): the mean pull over the path's")
         for psi, phi in ((0.35, 0.55), (0.35, 0.6)):

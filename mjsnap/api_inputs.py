@@ -104,14 +104,15 @@ def _refuse_for_arch(**given) -> None:
              "only mu_i_left / mu_i_right (the ends'; the crown's indenter holds the crown)"),
             ("mu_e", given["mu_e"] != 0.2, "the default (its crown's indenter holds the crown)"),
             ("corner_radius", given["corner_radius"] != 0.005, "the default (it has no corners)"),
-            ("pull", given["pull"] is not None, "None (nothing pulls it out)")):
+            ("pull", given["pull"] is not None, "None (nothing pulls it out)"),
+            ("rest_turn", given["rest_turn"] != 0.0, "0 (nothing pulls it out)")):
         if refused:
             raise InputError(name, given[name], f"{allowed}, with scenario='arch'")
 
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
             offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-            facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None):
+            facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -124,7 +125,8 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
     params = RunParams.of(opening, material=material or Material(),
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}), **_pull(pull)),
                           loading=_loading(eps_max, speed, until), numerics=numerics,
-                          offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius)
+                          offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius,
+                          rest_turn=rest_turn)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
         params = params.to_plate()
     return params

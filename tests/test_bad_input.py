@@ -113,6 +113,9 @@ BAD = [
     (["run", *GEOMETRY, "--until", "extract", "--pull-mu-e", "-1", "--out", "{tmp}/out"], "pull_mu_e", "-1"),
     (["run", *GEOMETRY, "--until", "extract", "--pull-kinetic-ratio", "0", "--out", "{tmp}/out"], "pull_kinetic_ratio",
      "0"),
+    (["run", *GEOMETRY, "--rest-turn", "0.01", "--out", "{tmp}/out"], "rest_turn", "0.01"),   # nothing pulls
+    (["run", *GEOMETRY, "--until", "extract", "--rest-turn", "1", "--out", "{tmp}/out"], "rest_turn", "1"),
+    (["run", "--scenario", "arch", "--phi", "0.9", "--pull-mu-e", "0.3", "--out", "{tmp}/out"], "pull_mu_e", "0.3"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "100000000"], "points", "100000000"),
     (["elastica", *GEOMETRY, "--points", "100000"], "points", "100000"),
     # the strip's thickness in the linear theory and the elastica (issue 25, part 3)

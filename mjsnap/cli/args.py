@@ -193,12 +193,15 @@ def add_insertion(parser: argparse.ArgumentParser) -> None:
                        help="the hole's static friction while the hook pulls (--until extract; default: --mu-e's)")
     group.add_argument("--pull-kinetic-ratio", type=number, metavar="R",
                        help="kinetic/static friction while the hook pulls (--until extract; default: the run's)")
+    group.add_argument("--rest-turn", type=number, default=0.0, metavar="RAD",
+                       help="turn the resting shell this far about the cavity's centre (rad, counter-clockwise) "
+                            "before the hook pulls (--until extract; default 0): a seat's imperfection")
 
 
 def insertion(args: argparse.Namespace) -> dict:
     """The scenario's insertion fields from the arguments."""
     return {"until": getattr(args, "until", "eps_max"), "cavity_radius": getattr(args, "cavity_radius", None),
-            "corner_radius": getattr(args, "corner_radius", 0.005)}
+            "corner_radius": getattr(args, "corner_radius", 0.005), "rest_turn": getattr(args, "rest_turn", 0.0)}
 
 
 def add_offset(group, *, axes: bool = False) -> None:
@@ -334,6 +337,10 @@ def arch_params(args: argparse.Namespace):
     if getattr(args, "corner_radius", 0.005) != 0.005:
         raise InputError("corner_radius", args.corner_radius, "no --corner-radius with --scenario arch (it has no "
                                                               "corners)")
+    for name in ("pull_mu_e", "pull_kinetic_ratio", "rest_turn"):
+        if getattr(args, name, None):
+            raise InputError(name, getattr(args, name), f"no --{name.replace('_', '-')} with --scenario arch (nothing "
+                                                        "pulls it out)")
     ends = {name: getattr(args, name) for name in ("mu_i_left", "mu_i_right") if getattr(args, name, None) is not None}
     return api_run_params(phi=args.phi, scenario="arch", mu_i=args.mu_i, sides=ends,
                           kinetic_ratio=friction(args).kinetic_ratio, eps_max=eps_max(args), speed=args.speed,

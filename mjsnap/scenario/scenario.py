@@ -16,6 +16,8 @@ SETUPS = ("hole", "arch")
 #: How far a run goes: to the loading's eps_max (the paper's protocol); until the shell has snapped into the
 #: hole's cavity and come to rest (or is squashed); or that, and then pulled out again by a hook.
 UNTIL = ("eps_max", "snap", "extract")
+#: The largest turn of the rest accepted (rad): an imperfection, small; at 0.1 the tips move 0.19 R.
+MAX_REST_TURN = 0.1
 #: The arch's indenter: one round pin at the crown (``PointIndenter``), placed as a hole's corner at
 #: Ψ_a = 1e-4 π: the theory's Ψ → 0, where the hole's linear theory is the single-point arch's to O(Ψ_a).
 #: It holds (μ = 1000): the crown rolls on it but does not slide.
@@ -100,6 +102,10 @@ class Scenario:
     cavity_radius: float | None = None
     #: One of ``UNTIL``.  Past eps_max, the loading's eps_max is the deepest the indenter may go.
     until: str = "eps_max"
+    #: With ``until`` extract: the resting shell turned by this angle (rad, counter-clockwise) about the cavity's
+    #: centre before the hook takes hold, a seat's imperfection; the right tip rises by about R sin Φ of it and the
+    #: left one falls as much (README, "The pull-out of a turned rest").
+    rest_turn: float = 0.0
 
     def __post_init__(self) -> None:
         # pins wider than this overlap under the mouth (their centres are (1 + t/2R + r) sin Ψ off the axis)
@@ -124,6 +130,11 @@ class Scenario:
                              f"psi = {self.opening.psi_over_pi:.4g}: both corners under the shell")
         if self.until not in UNTIL:
             raise InputError("until", self.until, f"one of {', '.join(UNTIL)}")
+        require_real("rest_turn", self.rest_turn, "the rest's turn before the pull-out (rad)")
+        if not (math.isfinite(self.rest_turn) and abs(self.rest_turn) <= MAX_REST_TURN):
+            raise InputError("rest_turn", self.rest_turn, f"|rest_turn| <= {MAX_REST_TURN:g} (rad; a seat's imperfection)")
+        if self.rest_turn and self.until != "extract":
+            raise InputError("rest_turn", self.rest_turn, f"0, or until = extract (nothing pulls with until = {self.until})")
         if self.friction.pulls_otherwise and self.until != "extract":
             name = "pull_mu_e" if self.friction.pull_mu_e is not None else "pull_kinetic_ratio"
             raise InputError(name, getattr(self.friction, name),

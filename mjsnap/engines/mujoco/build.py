@@ -30,6 +30,8 @@ from .layout import ARC_TURN, ModelLayout
 MOVING_BODY = "indenter"
 #: The mocap body that pulls the shell out of the cavity by its middle (``until`` extract), and its constraint.
 HOOK_BODY, HOOK = "hook", "hook"
+#: The root link's joints to the world: its slides along x and y and its turn about z carry the whole chain.
+ROOT_JOINTS = ("root_x", "root_y", "root_rz")
 
 
 def _collision_bits(params: RunParams) -> tuple[int, int]:
@@ -303,9 +305,9 @@ def build_mjcf(params: RunParams) -> str:
 {_arc_meshes(lay)}  <worldbody>
 {_obstacles(lay, params)}{hook_body}    <body name="{lay.link_name("r", 0)}" pos="{_v(0, bottom_y, 0)}" \
 euler="{_v(0, 0, 0.5 * middle)}">
-      <joint name="root_x" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
-      <joint name="root_y" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
-      <joint name="root_rz" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
+      <joint name="{ROOT_JOINTS[0]}" type="slide" axis="1 0 0" damping="{_f(num.damping)}"/>
+      <joint name="{ROOT_JOINTS[1]}" type="slide" axis="0 1 0" damping="{_f(num.damping)}"/>
+      <joint name="{ROOT_JOINTS[2]}" type="hinge" axis="0 0 1" damping="{_f(num.damping)}"/>
 {_link_geom(lay, "r", 0, "      ")}{_crown_bead(lay, "      ")}{right_chain}{left_start}    </body>
   </worldbody>
 {_pairs(lay, params)}{hook_equality}{_indenter_sensor(params)}</mujoco>

@@ -23,8 +23,9 @@ import mujoco
 import numpy as np
 
 from ...scenario import ContactKind
+from ...scenario.obstacles import HoleCavity
 from ..recording import EngineRun, Extraction, Insertion, LoadCell, RunStatus
-from .build import HOOK, HOOK_BODY
+from .build import HOOK, HOOK_BODY, ROOT_JOINTS
 
 #: How far the indenter withdraws after the snap (R): clear of a shell that springs back up in the cavity.
 RETREAT = 0.2
@@ -151,10 +152,32 @@ def _extract(session) -> Extraction:
     return dataclasses.replace(extraction, energy={name: after[name] - before[name] for name in after})
 
 
+def turn_rest(session, angle: float) -> None:
+    """Turn the resting shell by ``angle`` (rad, counter-clockwise) about the cavity's centre, at rest: its root
+    link's slides and hinge carry the whole chain, so every point of it moves on a circle about that centre, and
+    a shell lying along the wall stays along it (``Scenario.rest_turn``)."""
+    m = session.m
+    model, data = m.model, m.data
+    cavity = next(o for o in session.params.scenario.obstacles if isinstance(o, HoleCavity))
+    (cx, cy), _ = cavity.circle(m.layout)
+    x, y, rz = (int(model.jnt_qposadr[model.joint(name).id]) for name in ROOT_JOINTS)
+    root = m.chain[1][0]
+    px, py = (float(v) for v in data.xpos[root][:2])
+    c, s = math.cos(angle), math.sin(angle)
+    data.qpos[x] += cx + c * (px - cx) - s * (py - cy) - px
+    data.qpos[y] += cy + s * (px - cx) + c * (py - cy) - py
+    data.qpos[rz] += angle
+    data.qvel[:] = 0.0
+    mujoco.mj_forward(model, data)
+    session.forget_shape()
+
+
 def _pull(session) -> Extraction:
     m, params = session.m, session.params
     load, num = params.loading, params.numerics
     model, data = m.model, m.data
+    if params.scenario.rest_turn:
+        turn_rest(session, params.scenario.rest_turn)
     equality = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, HOOK)
     hook_mocap = int(model.body(HOOK_BODY).mocapid[0])
     hook = data.mocap_pos[hook_mocap]

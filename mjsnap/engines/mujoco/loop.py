@@ -218,6 +218,10 @@ class _Session:
                                 snapshot.active, snapshot.position, snapshot.normal_force, snapshot.tangential_force,
                                 snapshot.normal, snapshot.tangent, self.slipping.copy()))
 
+    def forget_shape(self) -> None:
+        """The shape is to be read again: the shell was moved between control steps (``insertion.turn_rest``)."""
+        self._vertices = None
+
     @property
     def vertices(self) -> np.ndarray:
         """The shell's centreline at the last control step.  The push makes it only where it is read, before the
