@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--levelled]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -17,7 +17,8 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
 Each row prints the rest's tilt (``rest_tilt``: the right tip's height less the left's where the hook takes hold).
 ``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled at its own friction:
 at (0.3, 0.6) the pull-out from a level rest, which the symmetric path describes, where the point's own snap-in turns
-the rest.  ``--turned`` turns that level rest by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.
+the rest.  ``--turned`` turns that level rest by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``;
+``--levelled`` turns each ``--level`` variant's rest back to level by the tilt it read, and pulls again.
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -27,6 +28,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 
 from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
@@ -145,6 +147,34 @@ def turned(jobs: int) -> None:
             print(line, flush=True)
 
 
+def _levelled(case: tuple) -> str:
+    """One variant pushed in at LEVEL_MU_E, then again with its rest turned back to level by the tilt the first run
+    read (the tips' heights differ by 2 R sin Φ sin of a turn about the cavity's centre)."""
+    (psi, phi, mu_e), kinetic, name = case
+    params = variants(psi, phi, mu_e, kinetic, THIN, level=True)[name]
+    first = run(params).to_dict()["insertion"]["extraction"]
+    turn = -math.asin(first["rest_tilt"] / (2.0 * math.sin(params.opening.phi)))
+    record = run(params.with_changes(rest_turn=turn)).to_dict()
+    pulled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
+    return (f"  ({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g} {name:<8} tilt {first['rest_tilt']:+.4f} "
+            f"-> {pulled['rest_tilt']:+.5f} R (turned {turn:+.5f} rad): smoothed {pulled['smoothed_peak_force']:.4f} = "
+            f"{pulled['smoothed_peak_force'] / path['smoothed_peak_force']:.3f} of the filtered path (before the turn "
+            f"{first['smoothed_peak_force'] / path['smoothed_peak_force']:.3f})")
+
+
+def levelled(jobs: int) -> None:
+    """LEVEL_POINTS pushed in at LEVEL_MU_E, each variant's rest turned back to level (``Scenario.rest_turn``)
+    before the pull: the like-for-like comparison with the symmetric path, which starts level."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    print("levelled rests: pushed in at mu_e 0.2 (kinetic 1), turned level, pulled at the point's friction (thin)")
+    cases = [(point, kinetic, name) for point in LEVEL_POINTS for kinetic in (None, 0.8)
+             for name in ("shipped", "dt/2", "speed/2", "2N")]
+    with ProcessPoolExecutor(jobs) as pool:
+        for line in pool.map(_levelled, cases):
+            print(line, flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
@@ -153,11 +183,13 @@ def main() -> None:
     parser.add_argument("--wall-phase", action="store_true", help="the pull while the tips slide up the wall, instead")
     parser.add_argument("--turned", action="store_true", help="the level rest turned by TURNS, pulled at TURN_PULLS, "
                                                               "instead (two processes)")
+    parser.add_argument("--levelled", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E, each rest turned "
+                                                                "back to level before the pull, instead (two processes)")
     parser.add_argument("--level", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E (kinetic 1), pulled at "
                                                              "their own friction, instead")
     args = parser.parse_args()
-    if args.turned:
-        turned(2)
+    if args.turned or args.levelled:
+        (turned if args.turned else levelled)(2)
         return
     if args.wall_phase:
         print("the wall phase (thin strip, kinetic 1, the default speed): the mean pull over the path's")

@@ -109,3 +109,17 @@ def test_a_sweeps_points_keep_the_pull_out_friction_and_turn():
     assert {r.scenario.rest_turn for r in runs} == {0.002}
     assert {RunParams.from_dict(r.to_dict()) for r in runs} == set(runs)
     assert {r.friction.mu_e for r in runs} == {0.1, 0.2}
+
+
+def test_at_0_35_0_55_the_rest_turned_back_to_level_follows_the_path_with_kinetic_0_8():
+    """(0.35, 0.55), μ_e 0.4, kinetic 0.8, pushed in at μ_e 0.2: the rest comes out turned (0.0075 R) and pulls 1.09
+    times the path; turned back to level by the tilt it read (``rest_turn``), it pulls within part 3's 5 % (measured
+    1.005; dt/2, speed/2, 2N 0.989–1.003): there too the miss is the rest's turn."""
+    opening = Opening.from_over_pi(0.55, 0.35)
+    friction = Friction(0.2, 0.2, None, pull_mu_e=0.4, pull_kinetic_ratio=0.8)
+    params = RunParams.of(opening, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
+    tilt = run(params).to_dict()["insertion"]["extraction"]["rest_tilt"]
+    record = run(params.with_changes(rest_turn=-math.asin(tilt / (2.0 * math.sin(opening.phi))))).to_dict()
+    levelled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
+    assert abs(levelled["rest_tilt"]) < 0.1 * abs(tilt) + 1e-4
+    assert levelled["extracted"] and abs(over_path(levelled, path) - 1.0) < PEAK
