@@ -28,9 +28,8 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import math
 
-from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
+from mjsnap.analysis.insertion import hook_rest_height, levelling_turn, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
@@ -149,11 +148,11 @@ def turned(jobs: int) -> None:
 
 def _levelled(case: tuple) -> str:
     """One variant pushed in at LEVEL_MU_E, then again with its rest turned back to level by the tilt the first run
-    read (the tips' heights differ by 2 R sin Φ sin of a turn about the cavity's centre)."""
+    read (``analysis.insertion.levelling_turn``)."""
     (psi, phi, mu_e), kinetic, name = case
     params = variants(psi, phi, mu_e, kinetic, THIN, level=True)[name]
     first = run(params).to_dict()["insertion"]["extraction"]
-    turn = -math.asin(first["rest_tilt"] / (2.0 * math.sin(params.opening.phi)))
+    turn = levelling_turn(first["rest_tilt"], params.opening.phi)
     record = run(params.with_changes(rest_turn=turn)).to_dict()
     pulled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
     return (f"  ({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g} {name:<8} tilt {first['rest_tilt']:+.4f} "

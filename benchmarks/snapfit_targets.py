@@ -30,6 +30,7 @@ The same figures, with more columns, come from benchmarks/contacts.py, insertion
 from __future__ import annotations
 
 import argparse
+import functools
 import itertools
 from concurrent.futures import ProcessPoolExecutor
 
@@ -89,10 +90,6 @@ def _extraction(point: tuple, kinetic: float | None, name: str, level: bool = Fa
     never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
     return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in,
             "tilt": pulled.get("rest_tilt"), "status": record["status"]}
-
-
-def _level_extraction(point: tuple, kinetic: float | None, name: str) -> dict:
-    return _extraction(point, kinetic, name, level=True)
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -170,7 +167,7 @@ def part3(pool, names, points, kinetics, level_points=()) -> list[bool]:
     rows = itertools.chain(((point, kinetic, figures, "") for point, kinetic, figures
                             in _paired(pool, _extraction, points, kinetics, names)),
                            ((point, kinetic, figures, pushed) for point, kinetic, figures
-                            in _paired(pool, _level_extraction, level_points, kinetics, names)))
+                            in _paired(pool, functools.partial(_extraction, level=True), level_points, kinetics, names)))
     verdicts = []
     for point, kinetic, figures, rest in rows:
         label = f"({point[0]:g}, {point[1]:g}) mu_e {point[2]:g} kinetic {kinetic or 1:g}{rest}"

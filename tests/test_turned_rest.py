@@ -10,6 +10,7 @@ import math
 import pytest
 
 import mjsnap
+from mjsnap.analysis.insertion import levelling_turn
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
@@ -119,7 +120,7 @@ def test_at_0_35_0_55_the_rest_turned_back_to_level_follows_the_path_with_kineti
     friction = Friction(0.2, 0.2, None, pull_mu_e=0.4, pull_kinetic_ratio=0.8)
     params = RunParams.of(opening, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
     tilt = run(params).to_dict()["insertion"]["extraction"]["rest_tilt"]
-    record = run(params.with_changes(rest_turn=-math.asin(tilt / (2.0 * math.sin(opening.phi))))).to_dict()
+    record = run(params.with_changes(rest_turn=levelling_turn(tilt, opening.phi))).to_dict()
     levelled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
     assert abs(levelled["rest_tilt"]) < 0.1 * abs(tilt) + 1e-4
     assert levelled["extracted"] and abs(over_path(levelled, path) - 1.0) < PEAK

@@ -157,6 +157,13 @@ def hook_rest_tilt(extraction: Extraction) -> float | None:
     return _number(vertices[0][-1][1] - vertices[0][0][1]) if len(vertices) else None
 
 
+def levelling_turn(tilt: float, phi: float) -> float:
+    """The ``Scenario.rest_turn`` (rad) that levels a rest of this ``rest_tilt``: a turn about the cavity's centre
+    raises the right tip and lowers the left by R sin Φ sin of it, for tips on the natural circle about that centre
+    (residual tilts ≤ 1.1e-4 R at (0.3, 0.6) and (0.35, 0.55), benchmarks/extraction.py --levelled)."""
+    return -math.asin(tilt / (2.0 * math.sin(phi)))
+
+
 def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
     """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force."""
     peak, where = _peak(extraction.travel, extraction.force)

@@ -12,7 +12,7 @@ import hashlib
 import itertools
 import json
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -100,8 +100,7 @@ class SweepGrid:
         for mu_i, mu_e, *extra in itertools.product(self.mu_i, self.mu_e, *(v for _, v in self.asymmetry)):
             extra = dict(zip(names, extra))
             offset = extra.pop("offset", 0.0)
-            friction = Friction(mu_i, mu_e, base.friction.kinetic_ratio, **extra,
-                                pull_mu_e=base.friction.pull_mu_e, pull_kinetic_ratio=base.friction.pull_kinetic_ratio)
+            friction = replace(base.friction, mu_i=mu_i, mu_e=mu_e, **extra)   # the template's kinetic and pull-out kept
             for psi, phi in itertools.product(self.psi, self.phi):   # friction outermost, then Ψ̃, then Φ̃
                 until_snap = base.scenario.until != "eps_max"
                 reason = _skip_reason(phi, psi, None if until_snap else base.loading.eps_max)
@@ -124,8 +123,6 @@ class SweepGrid:
 
 def _to_plate(base: RunParams, opening: Opening, friction: Friction, offset: float) -> RunParams:
     """A run until the snap at ``opening``: its eps_max is its own plate depth (``Scenario.plate_eps``)."""
-    from dataclasses import replace
-
     # the template's eps_max may lie above this point's tips: any valid depth will do until to_plate sets it
     shallow = replace(base.loading, eps_max=1e-9)
     return base.with_changes(opening=opening, friction=friction, offset=offset, loading=shallow).to_plate()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import InputError
 from .roles import ContactKind, ContactRole, Side
@@ -78,11 +78,9 @@ class Friction:
         ``pull_kinetic_ratio``; the rest as it is.  A pull-out's theory and its run both read this."""
         if not self.pulls_otherwise:
             return self
-        sides = {"mu_i_left": self.mu_i_left, "mu_i_right": self.mu_i_right}
-        if self.pull_mu_e is None:
-            sides |= {"mu_e_left": self.mu_e_left, "mu_e_right": self.mu_e_right}
-        return Friction(self.mu_i, self.mu_e if self.pull_mu_e is None else self.pull_mu_e,
-                        self.kinetic_ratio if self.pull_kinetic_ratio is None else self.pull_kinetic_ratio, **sides)
+        hole = {} if self.pull_mu_e is None else {"mu_e": self.pull_mu_e, "mu_e_left": None, "mu_e_right": None}
+        ratio = {} if self.pull_kinetic_ratio is None else {"kinetic_ratio": self.pull_kinetic_ratio}
+        return replace(self, pull_mu_e=None, pull_kinetic_ratio=None, **hole, **ratio)
 
     @property
     def symmetric(self) -> bool:
@@ -92,9 +90,8 @@ class Friction:
     def weakest(self) -> "Friction":
         """Each kind at its smaller side: before any slip the pinned shell is symmetric whatever the friction,
         so the symmetric theories' first slip is this friction's, on the weaker side (the pull-out's own kept)."""
-        return Friction(min(self.side("i", "left"), self.side("i", "right")),
-                        min(self.side("e", "left"), self.side("e", "right")), self.kinetic_ratio,
-                        pull_mu_e=self.pull_mu_e, pull_kinetic_ratio=self.pull_kinetic_ratio)
+        return replace(self, mu_i=min(self.side("i", "left"), self.side("i", "right")),
+                       mu_e=min(self.side("e", "left"), self.side("e", "right")), **dict.fromkeys(SIDE_OVERRIDES))
 
     def to_dict(self) -> dict:
         """A record; side overrides only where given (records of symmetric friction are as they always were)."""
