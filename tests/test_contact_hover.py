@@ -142,20 +142,36 @@ def _crossings(params: RunParams, curve, parts: int) -> np.ndarray:
     return crossing
 
 
+def _near_crossings(params: RunParams, curve) -> np.ndarray:
+    crossing = _crossings(params, curve, 1)
+    return crossing | np.r_[crossing[1:], False] | np.r_[False, crossing[:-1]]     # a record either side
+
+
 def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before issue 24;
     on the arc meshes it drops none.  F's band within a record (where F is a quarter of its peak or more) is below
-    part 1's 5 % of F but where a corner crosses a link's joint, the one hand-over left (tests/test_arc_pins.py):
-    measured 4.2 % at most elsewhere, 9.3 % at a joint, a mean of 3.3 % in the records about a crossing against
-    1.2 % in the rest (on the facets 19-32 % at their kinks, the test below)."""
+    part 1's 5 % of F everywhere, where a corner crosses a link's joint too (``engines.mujoco.pins``; measured
+    2.6 % at most, 9.3 % at a joint before the pins were handed on with their couples)."""
     params, curve, pushed, loaded, band = _insertion("arc")
     corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     assert pushed.sum() > 100
     assert (curve.normal_force[pushed][:, corners] <= 0).mean() < 0.01
-    crossing = _crossings(params, curve, 1)
-    near = crossing | np.r_[crossing[1:], False] | np.r_[False, crossing[:-1]]     # a record either side
+    near = _near_crossings(params, curve)
     assert (loaded & near).sum() >= 5 and (loaded & ~near).sum() > 50
-    assert np.max(band[loaded & ~near]) < 0.05
+    assert np.max(band[loaded]) < 0.05
+
+
+def test_a_couple_that_steps_at_each_joint_is_what_kicked_the_shell(monkeypatch):
+    """The explanation of the band at the joints (``engines.mujoco.pins``): with each pin still handed from link to
+    link but its friction couple τ F_t left where MuJoCo's contact puts it, all on the owner, it steps the joint's
+    hinge moment by τ F_t when the pin crosses, and the records about a crossing get the band back (measured 9.9 %
+    at most, a mean over twice the rest's)."""
+    from mjsnap.engines.mujoco.pins import PinOwners
+
+    monkeypatch.setattr(PinOwners, "_share", lambda self, data, pin, snapshot: None)
+    params, curve, pushed, loaded, band = _insertion("arc")
+    near = _near_crossings(params, curve)
+    assert np.max(band[loaded & near]) > 0.05
     assert np.mean(band[loaded & near]) > 2.0 * np.mean(band[loaded & ~near])
 
 

@@ -66,9 +66,13 @@ def test_with_kinetic_friction_the_tip_on_the_facets_reaches_its_cone_before_the
     tip's friction ratio in the records swings about its rise, not only up, and reaches the cone before the path's
     snap, so the run peaks before the path's snap and below its force.  Measured: the peak at ε 0.030 against the
     path's snap at 0.033, 0.937 of its force; the ratio falls by up to 0.054 of its cone from one record to the next
-    over the rise.  On the arc meshes (shipped) the ratio rises without that swing (its largest fall 0.013) and the
-    run peaks at the path's snap: 0.991 of its force at ε 0.032.  The swing was the corners' kicks at the facets'
-    kinks reaching the tip."""
+    over the rise: the corners' kicks at the facets' kinks reaching the tip.  On the arc meshes (shipped) the ratio
+    rises without that swing (its largest fall 0.013), and the tip reaches its cone at ε 0.030 too, 0.003 before the
+    path's snap (0.931 of its force; at an eighth of the speed the same, 0.924: not inertia): over the rise the run's
+    tip ratio leads the path's by 1-2 % of the cone (0.96 against 0.94 at ε 0.028), and the path meets the cone
+    nearly tangentially, so a small lead moves the snap.  Before the pins were handed on with their couples
+    (``engines.mujoco.pins``) the joint the corner crosses at ε 0.029-0.031 kicked the ratio back and the run peaked
+    at the path's snap (0.991), by that kick."""
     from mjsnap.engines.mujoco.numerics import Numerics
     from mjsnap.scenario import ContactKind
 
@@ -82,7 +86,9 @@ def test_with_kinetic_friction_the_tip_on_the_facets_reaches_its_cone_before_the
         rise = (curve.eps > 0.01) & (curve.eps < theory["end_eps"] - 0.002)
         swings = np.diff(curve.ratio[rise, tip]).min() < -0.02
         early = curve.eps[k] < theory["end_eps"] - 0.001 and curve.force[k] < 0.98 * theory["peak_force"]
-        if surface == "facets":
-            assert swings and early
-        else:
-            assert not swings and curve.force[k] == pytest.approx(theory["peak_force"], rel=0.05)
+        assert early
+        assert swings == (surface == "facets")
+        # the peak is the tip's slip, within part 2's 0.02 in ε of the path's snap
+        slipping = np.flatnonzero(curve.slipping[:, tip] & (curve.eps > 0.01))
+        assert 0.0 <= curve.eps[slipping[0]] - curve.eps[k] <= 0.004
+        assert theory["end_eps"] - curve.eps[k] < 0.02

@@ -131,12 +131,12 @@ def test_no_self_contact_and_per_pair_friction():
     friction: dict[str, list[float]] = {}
     for i in range(model.npair):
         friction.setdefault(names[model.pair_geom1[i]], []).extend(model.pair_friction[i, :2].tolist())
-    # the pins meet every link's arc; each face of the indenter its own side's facets (an infinite plane would
-    # meet both)
+    # each pin meets one link's arc, the one under it (re-aimed as it slides: engines.mujoco.pins); each face of
+    # the indenter its own side's facets (an infinite plane would meet both)
     assert len(arcs) == p.numerics.segments
-    assert set(friction) == paired and model.npair == 2 * len(arcs) + len(facets)
+    assert set(friction) == paired and model.npair == 2 + len(facets)
     assert friction["indenter_left"] == friction["indenter_right"] == pytest.approx([0.3] * len(facets))
-    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2 * len(arcs))
+    assert friction["pin_left"] == friction["pin_right"] == pytest.approx([0.1] * 2)
     for i in range(model.npair):
         face = names[model.pair_geom1[i]]
         if face.startswith("indenter_"):

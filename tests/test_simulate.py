@@ -139,11 +139,13 @@ def test_constraints_dropped_for_want_of_memory_fail_the_run(monkeypatch):
     import mjsnap.engines.mujoco.build as build
     from mjsnap.engines.mujoco.numerics import Numerics
 
-    monkeypatch.setattr(build, "_memory", lambda params: "60K")
-    # at N = 60 the rows overflow the arena (MuJoCo drops them and warns); the smaller N = 48 model overflows the
-    # solver's stack on the very first pass, which is a diverged result too, never an exception
+    # at N = 60 in 100 kB the rows overflow the arena (MuJoCo drops them and warns); in 60 kB the collision's stack
+    # (the arc meshes' convex search) overflows on the very first pass, which is a diverged result too, never an
+    # exception
+    monkeypatch.setattr(build, "_memory", lambda params: "100K")
     dropped = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(segments=60)))
     assert dropped.status is RunStatus.DIVERGED and "mjWARN_CNSTRFULL" in dropped.message
+    monkeypatch.setattr(build, "_memory", lambda params: "60K")
     first_pass = simulate(RunParams.of(Opening.from_over_pi(0.6, 0.35), numerics=Numerics(segments=48)))
     assert first_pass.status is RunStatus.DIVERGED and "MuJoCo stopped" in first_pass.message
     assert not dropped.success and dropped.classification.mode is None

@@ -72,17 +72,18 @@ def test_each_hinges_damping_is_beta_times_its_stiffness_at_every_n(shipped_and_
         assert len(hinges) == numerics.segments - 1
 
 
-def test_with_one_damping_per_hinge_the_fine_chain_chatters_on_the_facets():
+def test_with_one_damping_per_hinge_the_fine_chain_chatters():
     """The explanation itself: the old per-hinge damping (0.02 at every hinge, ``bending_damping=None``) at 2N, half
     the strip's damping of N = 48's, with the pins on the facets (as when β was chosen), leaves the tips unloaded in
     over 5 % of the records (measured 17 % at speed 0.0075) and the smoothed peak more than 3 % below the path
-    (0.933).  The facets' kinks kick the sliding shell (tests/test_contact_hover.py): on the arc meshes the same
-    chain does not chatter (measured: no record with the tips unloaded), so β is no longer what holds it."""
+    (0.933).  On the arc meshes, with the pins handed on smoothly (``engines.mujoco.pins``), the same chain chatters
+    too (measured: 5 % of the records, the smoothed peak 0.965 of the path), where β holds it (the test above: none,
+    0.995): the friction-driven vibration of the tips that β was chosen to stop (``Numerics.bending_damping``)."""
     fine = dataclasses.replace(Numerics(), segments=96, bending_damping=None, pin_surface="facets")
     result = insertion(fine)
     assert tips_unloaded(result) > 0.05
     assert result.to_dict()["insertion"]["smoothed_peak_force"] < 0.97 * result.theory.insertion["peak_force"]
-    assert tips_unloaded(insertion(dataclasses.replace(fine, pin_surface="arc"))) < 0.01
+    assert tips_unloaded(insertion(dataclasses.replace(fine, pin_surface="arc"))) > 0.01
 
 
 @pytest.mark.parametrize("value", [-0.001, float("nan"), float("inf"), "0.004", True])

@@ -69,7 +69,7 @@ def test_the_level_rest_turned_jams_at_mu_e_0_4_and_follows_the_path_at_0_3():
     (xl, yl), (xr, yr) = rest[0] - (cx, cy), rest[-1] - (cx, cy)
     rigid = (yr - yl) + (xr - xl) * math.sin(TURN) + (yr - yl) * (math.cos(TURN) - 1.0)
     assert turned["rest_tilt"] == pytest.approx(rigid, abs=1e-6)
-    assert turned["rest_tilt"] > 0.009             # counter-clockwise: the right tip up
+    assert turned["rest_tilt"] - (yr - yl) > 0.9 * (xr - xl) * math.sin(TURN)   # counter-clockwise: the right tip up
     assert not turned["extracted"] and over_path(turned, path) > 1.5
     lower, lower_path = pulled_out(Friction(0.2, 0.2, None, pull_mu_e=0.3), rest_turn=TURN)
     assert lower["rest_tilt"] == pytest.approx(turned["rest_tilt"], abs=1e-9)    # the same rest, pulled two ways

@@ -167,12 +167,15 @@ def _side_facets(layout: ModelLayout, sides: tuple[str, ...]) -> list[str]:
 def _partners(layout: ModelLayout, primitive: Primitive) -> list[str]:
     """The shell geoms a paired primitive meets.  The arch's crown pin meets its bead only.  Each face of the
     indenter is a plane (``_obstacle_geom``) and meets its own side's facets: an infinite plane would meet the
-    other side's too, two contacts where the slab had one.  The pins meet every facet."""
+    other side's too, two contacts where the slab had one.  The pins meet every facet, or on the arc meshes the
+    arc of the link under them (the pair is re-aimed as they slide: ``engines.mujoco.pins``)."""
     touches = getattr(primitive, "touches", None)
     if touches:
         return [touches]
     if isinstance(primitive, Slab):
         return _side_facets(layout, ("r" if primitive.role.side is Side.RIGHT else "l",))
+    if layout.on_arc:   # one arc at a time, the one it is over (``engines.mujoco.pins`` hands it on)
+        return [layout.arc_name(*layout.link_under(*primitive.centre))]
     return [g for side in ("r", "l") for k in range(layout.segments // 2) for g in layout.pin_partners(side, k)]
 
 

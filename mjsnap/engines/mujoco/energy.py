@@ -13,13 +13,14 @@ Every term is the power of a force on MuJoCo's own discrete trajectory, step by 
   f·(its displacement over the step);
 - the joints' damping, integrated implicitly by the Euler integrator (the force is −c v_n+1), dissipates
   c v_n+1·v_mid dt;
-- ``friction`` is what the friction rows dissipate; ``contact`` what the normal rows (and the hook's connect)
-  absorb: their softness (solref's damping) where the shell hits a wall or a corner, most of the kinetic
-  energy a snap releases (5-28 % of the insertion's work).  While the shell is pressed quasi-statically it is
-  near zero, and can be slightly negative (−0.3 % at μ_e = 0.4, where nothing snaps): a contact with a mocap
-  body sees the shell's velocity, not the relative one, so its damping holds the shell off by about b v / k
-  while the indenter moves and gives that back when it stops (tests/test_energy_account.py measures it on a
-  ball pressed into a spring: it goes with the speed);
+- ``friction`` is what the friction rows dissipate, with the hinge forces that carry the pins' friction couples
+  across the joints (``pins``: applied forces, booked at the midpoint velocity as the rows are);
+- ``contact`` what the normal rows (and the hook's connect) absorb: their softness (solref's damping) where the
+  shell hits a wall or a corner, most of the kinetic energy a snap releases (5-28 % of the insertion's work).  While
+  the shell is pressed quasi-statically it is near zero, and can be slightly negative (−0.3 % at μ_e = 0.4, where
+  nothing snaps): a contact with a mocap body sees the shell's velocity, not the relative one, so its damping holds
+  the shell off by about b v / k while the indenter moves and gives that back when it stops
+  (tests/test_energy_account.py measures it on a ball pressed into a spring: it goes with the speed);
 - ``unaccounted`` is then the integrator's own error (springs integrated explicitly, a mass matrix that
   changes with the shape): below 0.1 % of the work at the insertion benchmark's points, where the account
   sampled at the control steps without the contacts' softness left 3-28 % (benchmarks/insertion.py prints it).
@@ -88,6 +89,8 @@ class EnergyAccount:
         twice_middle += data.qvel
         np.multiply(self.damping_coefficients, data.qvel, out=self._damping_force)
         self.damping += half_dt * float(np.dot(self._damping_force, twice_middle))
+        # the pins' friction couples carried across the joints (``pins``): the friction's, at the hinges
+        self.friction -= half_dt * float(np.dot(data.qfrc_applied, twice_middle))
         rows = data.nefc
         if rows == 0:
             return

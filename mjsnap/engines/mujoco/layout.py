@@ -20,6 +20,12 @@ ARC_DEPTH = 0.05
 #: A left link's arc geom's orientation (a quaternion): the right's mesh turned half a turn about the chord (x),
 #: which, the mesh being symmetric in z, is its mirror image; one mesh serves both sides (half the model's text).
 ARC_TURN = {"r": None, "l": "0 1 0 0"}
+#: How far each arc mesh runs on past its link's joints, as a fraction of its own arc: the natural arc continued
+#: (the tip's outer end is not: nothing is there).  A pin meets one link's arc at a time (``engines.mujoco.pins``),
+#: handed to the next at the control step after it crosses the joint; until then it slides on this overlap, which
+#: is where the next link's surface is (to the joint's kink times the distance past it).  Half a link (0.018 R at
+#: N = 48, Φ̃ = 0.6) is some 60 control intervals of a corner sliding into the cavity (0.0075 R per time unit).
+ARC_OVERLAP = 0.5
 
 
 @dataclass(frozen=True)
@@ -178,8 +184,17 @@ class ModelLayout:
         return f"{self.link_name(side, k)}_arc"
 
     def arc_mesh(self, k: int) -> str:
-        """The mesh of link k's arc (either side's), one for each distinct arc (a partition has a few)."""
-        return f"arc_{sorted(set(self.link_angles)).index(self.link_angles[k])}"
+        """The mesh of link k's arc (either side's), one for each distinct arc (a partition has a few); the tip
+        link's has one of its own (its overlap is at its inner end only)."""
+        tip = "_tip" if k == self.segments // 2 - 1 else ""
+        return f"arc_{sorted(set(self.link_angles)).index(self.link_angles[k])}{tip}"
+
+    def link_under(self, x: float, y: float) -> tuple[str, int]:
+        """The link (side, k) of the unloaded shell whose arc spans the angle of the point (x, y) about the arc's
+        centre (0, cos Ψ); beyond a tip, the tip link."""
+        s = math.atan2(x, math.cos(self.psi) - y)
+        k = int(np.searchsorted(self.link_starts, abs(s), side="right")) - 1
+        return ("r" if s >= 0 else "l"), min(k, self.segments // 2 - 1)
 
     def pin_partners(self, side: str, k: int) -> list[str]:
         """The geoms of link k that the pins meet: its arc, or its facets."""
@@ -190,16 +205,20 @@ class ModelLayout:
         return self.facet_names(side, k) + ([self.arc_name(side, k)] if self.on_arc else [])
 
     def arc_vertices(self, k: int) -> np.ndarray:
-        """Link k's arc mesh in a right link's frame, (2 (ARC_FACES + 3), 3): its outer surface, the natural arc a
-        capsule radius out, at ARC_FACES + 1 angles, and its inner surface's two ends, at z = -ARC_DEPTH and again
-        at +ARC_DEPTH.  Its convex hull is the thick arc less the inner side's sliver, which only the shell itself
-        could reach.  A left link's is the same mesh turned half a turn about its chord (``ARC_TURN``): it is
-        symmetric in z, so that is its mirror image, and both sides' contacts come from the same vertices."""
+        """Link k's arc mesh in a right link's frame: its outer surface, the natural arc a capsule radius out, at
+        ARC_FACES + 1 angles a link's arc and on past its joints by ``ARC_OVERLAP``, and its inner surface's two ends,
+        at z = -ARC_DEPTH and again at +ARC_DEPTH.  Its convex hull is the thick arc less the inner side's sliver,
+        which only the shell itself could reach.  A left link's is the same mesh turned half a turn about its chord
+        (``ARC_TURN``): it is symmetric in z, so that is its mirror image, and both sides' contacts come from the same
+        vertices."""
         a = self.link_angles[k]
         inner = 1.0
         centre = np.array([math.sin(0.5 * a), inner * math.cos(0.5 * a)])
-        phi = np.concatenate([np.linspace(-0.5 * a, 0.5 * a, ARC_FACES + 1), [-0.5 * a, 0.5 * a]])
-        radius = np.concatenate([np.full(ARC_FACES + 1, 1.0 + self.capsule_radius), [1.0 - self.capsule_radius] * 2])
+        low = -(0.5 + ARC_OVERLAP) * a
+        high = 0.5 * a if k == self.segments // 2 - 1 else (0.5 + ARC_OVERLAP) * a
+        faces = round(ARC_FACES * (high - low) / a)
+        phi = np.concatenate([np.linspace(low, high, faces + 1), [low, high]])
+        radius = np.concatenate([np.full(faces + 1, 1.0 + self.capsule_radius), [1.0 - self.capsule_radius] * 2])
         ring = centre + radius[:, None] * np.column_stack([np.sin(phi), -inner * np.cos(phi)])
         return np.vstack([np.column_stack([ring, np.full(len(ring), z)]) for z in (-ARC_DEPTH, ARC_DEPTH)])
 

@@ -73,8 +73,12 @@ class Numerics:
     normal tilted back and which takes most of the load in its first step: a kick at each kink, which drove the
     insertion's band within a record to 19-32 % and, at folding points, the shell's slowest swing (benchmarks/
     contacts.py, folding.py, tests/test_arc_pins.py).  On the arc a pin changes geom only at the links' joints, its
-    depth follows the arc within the faces' sag and its normal within half a face's angle (h/512).  The indenter and
-    the cavity's wall still meet the facets.
+    depth follows the arc within the faces' sag and its normal within half a face's angle (h/512).  There it meets one
+    link at a time, handed on at the control step after it crosses a joint, and its friction's couple about the
+    centreline (τ F_t) is carried across the joints by a hat, so the joint's moment no longer steps by τ F_t when the
+    pin crosses: the insertion's band within a record at the joints was 8.6-12.3 %, 2.5-2.9 % with it
+    (``engines.mujoco.pins``, tests/test_contact_hover.py).  The indenter and the cavity's wall still meet the
+    facets.
 
     ``control_interval`` is how many steps pass between control steps (the contacts measured, each contact's
     friction switched between static and kinetic, the load cell sampled); a record always gets a control step
