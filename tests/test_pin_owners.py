@@ -48,7 +48,7 @@ def test_each_pin_has_one_pair_aimed_at_the_link_under_it():
 
 def test_past_its_joint_a_links_arc_goes_on_where_the_next_links_is():
     """With the pair kept on the corner link, a pin carried along the unloaded shell at a depth d across the joint
-    and half a link on (``ARC_OVERLAP``) meets one contact, at its depth within the faces' sag (h/ARC_FACES)²/8 and
+    and on over the overlap (``ARC_OVERLAP``) meets one contact, at its depth within the faces' sag (h/ARC_FACES)²/8 and
     with the arc's radial normal within half a face's angle: the overlap is the natural arc continued."""
     params, layout, model, data, _ = _model()
     pin, depth = model.geom("pin_right").id, 1e-6
@@ -130,3 +130,34 @@ def test_on_the_facets_every_facet_keeps_its_pair_and_nothing_is_handed():
     assert PinOwners.of(model, layout, index) is None
     pin = model.geom("pin_right").id
     assert sum(int(model.pair_geom1[i]) == pin for i in range(model.npair)) == layout.segments * layout.facets
+
+
+@pytest.mark.parametrize("speed_factor", [1.0, 4.0])
+def test_a_pin_is_handed_on_before_it_leaves_the_overlap(monkeypatch, speed_factor):
+    """``ARC_OVERLAP``: between two control steps a pin may slide past its link's joint onto the overlap, and must be
+    handed on before it runs off it.  Over the insertion at (0.35, 0.6) and the snap at (0.3, 0.6), μ_e 0.1 (the
+    corners fastest into the cavity), at the default speed and four times it, the farthest a pin in contact got past
+    its link's arc before it was handed on is a small share of the overlap (measured 0.003 and 0.050 of a link's arc
+    at the default speed, 0.015 and 0.054 at four times it, against the overlap's 0.5)."""
+    import dataclasses
+
+    from mjsnap.pipeline import run
+    from mjsnap.scenario import Friction
+
+    farthest = [0.0]
+    follow = PinOwners.follow
+
+    def watched(self, model, data, snapshot):
+        for pin in (p for p in self.pins if snapshot.active[p.slot]):   # in contact: where the surface matters
+            j = pin.owner
+            past = abs(self._angle(data, j, data.geom_xpos[pin.geom])) - self.half_angle[j]
+            farthest[0] = max(farthest[0], past / (2 * self.half_angle[j]))
+        follow(self, model, data, snapshot)
+
+    monkeypatch.setattr(PinOwners, "follow", watched)
+    for psi, mu_e in ((0.35, 0.2), (0.3, 0.1)):
+        params = RunParams.of(Opening.from_over_pi(0.6, psi), friction=Friction(0.2, mu_e, None), until="snap",
+                              cavity_radius=1.0).to_plate()
+        params = params.with_changes(loading=dataclasses.replace(params.loading, speed=speed_factor * params.loading.speed))
+        assert run(params).status.value == "snapped_in"
+    assert 0.0 < farthest[0] < 0.5 * ARC_OVERLAP
