@@ -115,10 +115,13 @@ def test_a_symmetric_folding_run_stays_symmetric(folding_run):
     assert np.max(np.abs(left - right) / (0.5 * (left + right))) < 0.02
 
 
-def _insertion(pin_surface: str):
+def _insertion(pin_surface: str, segments: int = Numerics().segments, result: list | None = None):
     params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.2, None), until="snap",
-                          cavity_radius=1.0, numerics=Numerics(pin_surface=pin_surface)).to_plate()
-    curve = run(params).curve
+                          cavity_radius=1.0, numerics=Numerics(pin_surface=pin_surface, segments=segments)).to_plate()
+    ran = run(params)
+    if result is not None:
+        result.append(ran)
+    curve = ran.curve
     tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
     pushed = (curve.eps > 0.02) & (curve.normal_force[:, tips].min(axis=1) > 0)   # the indenter presses the shell
     loaded = pushed & (curve.eps >= 0.05) & (curve.force >= 0.25 * np.nanmax(curve.force[pushed]))
@@ -159,6 +162,25 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     near = _near_crossings(params, curve)
     assert (loaded & near).sum() >= 5 and (loaded & ~near).sum() > 50
     assert np.max(band[loaded]) < 0.05
+
+
+def test_what_band_is_left_comes_where_the_paths_tips_stop_sliding():
+    """With the joints' kicks gone, a record whose band passes 5 % of F can still come where the tips stop sliding
+    inward (the path's stick at ε 0.342), the two tips sticking apart: seen at 2N (6.1 % at ε 0.334, the tips' forces
+    4 % apart) and speed/2 (5.9 % at 0.342, 8 %) with the arc meshes' overlap at a quarter of a link, not with the
+    shipped half, whose runs differ by rounding.  At 2N the run's tips slow down to a stop (below 1 % of the
+    indenter's speed) within 0.01 of the path's stick, and no record but there has a band above 5 %: a tip's stick,
+    not a joint."""
+    ran = []
+    params, curve, pushed, loaded, band = _insertion("arc", segments=2 * Numerics().segments, result=ran)
+    stick = [e["eps"] for e in ran[0].theory.quasistatic["events"] if e["contact"] == "tip" and e["kind"] == "stick"]
+    assert len(stick) == 1
+    tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
+    slow = np.abs(curve.tangential_velocity[:, tips]).max(axis=1) < 0.01 * params.loading.speed
+    held = np.flatnonzero((curve.eps > 0.2) & slow)
+    assert abs(curve.eps[held[0]] - stick[0]) < 0.01
+    wide = loaded & (band > 0.05)
+    assert np.all(np.abs(curve.eps[wide] - stick[0]) < 0.01)
 
 
 def test_a_couple_that_steps_at_each_joint_is_what_kicked_the_shell(monkeypatch):

@@ -23,10 +23,10 @@ ARC_TURN = {"r": None, "l": "0 1 0 0"}
 #: How far each arc mesh runs on past its link's joints, as a fraction of its own arc: the natural arc continued
 #: (the tip's outer end is not: nothing is there).  A pin meets one link's arc at a time (``engines.mujoco.pins``),
 #: handed to the next at the control step after it crosses the joint; until then it slides on this overlap, which
-#: is where the next link's surface is (to the joint's kink times the distance past it).  A quarter of a link (0.019 R
-#: at N = 48, Φ̃ = 0.6) is some 60 control intervals of a corner sliding into the cavity (0.0075 R per time unit), and
-#: 4.6 times the farthest a pin in contact got past its link before it was handed on (tests/test_pin_owners.py).
-ARC_OVERLAP = 0.25
+#: is where the next link's surface is (to the joint's kink times the distance past it).  Half a link (0.038 R at
+#: N = 48, Φ̃ = 0.6) is some 120 control intervals of a corner sliding into the cavity (0.0075 R per time unit), and
+#: 9 times the farthest a pin in contact got past its link before it was handed on (tests/test_pin_owners.py).
+ARC_OVERLAP = 0.5
 
 
 @dataclass(frozen=True)
