@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--levelled]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--kept]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -14,11 +14,13 @@ pulls it out by the hook at its middle and prints, beside the pull-out's quasi-s
   averages the ringing after the snap in, and the largest record before it is the measure, as at the insertion's snap;
 - the path's release travel (where the corners let go) and how the simulated run ended.
 ``--thin`` runs the thin strip (t/R = 0.0026), the theory's limit; the default is the paper's strip (t/R = 0.026).
-Each row prints the rest's tilt (``rest_tilt``: the right tip's height less the left's where the hook takes hold).
-``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled at its own friction:
-at (0.3, 0.6) the pull-out from a level rest, which the symmetric path describes, where the point's own snap-in turns
-the rest.  ``--turned`` turns that level rest by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``;
-``--levelled`` turns each ``--level`` variant's rest back to level by the tilt it read, and pulls again.
+Each row prints the rest's tilt as the snap-in left it (``settled_tilt``: the right tip's height less the left's)
+and where the hook takes hold (``rest_tilt``), after the run turned the rest level (``Scenario.level_rest``).
+``--kept`` keeps the turn the snap-in left (``level_rest`` False), as every run did before 2026-12-25: the turn, a
+state rounding sets, is what took the pull-out off its path at (0.3, 0.6), μ_e 0.4 (README, "The pull-out of a
+turned rest").  ``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled
+at its own friction: at (0.35, 0.55), μ_e 0.4 the thin shell's own snap-in lodges in the mouth.  ``--turned`` turns
+the level rest at (0.3, 0.6) by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -28,8 +30,9 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 
-from mjsnap.analysis.insertion import hook_rest_height, levelling_turn, wall_phase_over_path
+from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
@@ -51,30 +54,28 @@ LEVEL_POINTS = ((0.3, 0.6, 0.4), (0.35, 0.55, 0.4))
 LEVEL_MU_E = 0.2
 
 
-def params_at(psi, phi, mu_e, kinetic, material, numerics=Numerics(), speed=None, level=False) -> RunParams:
-    """The run at a point; ``level``: pushed in at LEVEL_MU_E, kinetic 1, and pulled at ``mu_e`` and ``kinetic``."""
+def params_at(psi, phi, mu_e, kinetic, material, numerics=Numerics(), speed=None, level=False, kept=False) -> RunParams:
+    """The run at a point; ``level``: pushed in at LEVEL_MU_E, kinetic 1, and pulled at ``mu_e`` and ``kinetic``;
+    ``kept``: the rest's turn kept (``Scenario.level_rest`` False)."""
     friction = (Friction(0.2, LEVEL_MU_E, None, pull_mu_e=mu_e, pull_kinetic_ratio=kinetic) if level
                 else Friction(0.2, mu_e, kinetic))
     params = RunParams.of(Opening.from_over_pi(phi, psi), material=material, friction=friction,
-                          until="extract", cavity_radius=1.0, numerics=numerics).to_plate()
+                          until="extract", cavity_radius=1.0, numerics=numerics, level_rest=not kept).to_plate()
     return params if speed is None else params.with_changes(loading=dataclasses.replace(params.loading, speed=speed))
 
 
-def variants(psi, phi, mu_e, kinetic, material, level=False) -> dict[str, RunParams]:
+def variants(psi, phi, mu_e, kinetic, material, level=False, kept=False) -> dict[str, RunParams]:
     shipped = Numerics()
-    base = params_at(psi, phi, mu_e, kinetic, material, level=level)
-    return {"shipped": base,
-            "dt/2": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, timestep=shipped.timestep / 2),
-                              level=level),
-            "speed/2": params_at(psi, phi, mu_e, kinetic, material, speed=0.5 * base.loading.speed, level=level),
-            "2N": params_at(psi, phi, mu_e, kinetic, material, dataclasses.replace(shipped, segments=2 * shipped.segments),
-                            level=level)}
+    at = functools.partial(params_at, psi, phi, mu_e, kinetic, material, level=level, kept=kept)
+    base = at()
+    return {"shipped": base, "dt/2": at(dataclasses.replace(shipped, timestep=shipped.timestep / 2)),
+            "speed/2": at(speed=0.5 * base.loading.speed), "2N": at(dataclasses.replace(shipped, segments=2 * shipped.segments))}
 
 
-def report(psi, phi, mu_e, kinetic, material, names, level=False) -> None:
+def report(psi, phi, mu_e, kinetic, material, names, level=False, kept=False) -> None:
     label = f"({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g}" + (" level" if level else "")
     base = None
-    for name, params in variants(psi, phi, mu_e, kinetic, material, level).items():
+    for name, params in variants(psi, phi, mu_e, kinetic, material, level, kept).items():
         if name not in names:
             continue
         result = run(params)
@@ -88,7 +89,8 @@ def report(psi, phi, mu_e, kinetic, material, names, level=False) -> None:
         moved = f"{100 * (smooth / base - 1):+6.2f} %" if base and name != "shipped" else "      -  "
         # the simulated shell rests wedged on the wall, higher than the path's (on the wall's bottom): by height
         offset = pulled["rest_height"] - theory["rest_height"]
-        print(f"  {label:<32} {name:<8} rest {offset:+.4f} R above the path's, tilt {pulled['rest_tilt']:+.4f} R; peak at height "
+        print(f"  {label:<32} {name:<8} rest {offset:+.4f} R above the path's, tilt {pulled['settled_tilt']:+.4f} -> "
+              f"{pulled['rest_tilt']:+.4f} R; peak at height "
               f"{pulled['rest_height'] + pulled['smoothed_peak_travel']:+.3f} / filtered path "
               f"{theory['rest_height'] + theory['smoothed_peak_travel']:+.3f} R", flush=True)
         print(f"  {label:<32} {name:<8} smoothed {smooth:.4f} at {pulled['smoothed_peak_travel']:.3f} R / path "
@@ -146,34 +148,6 @@ def turned(jobs: int) -> None:
             print(line, flush=True)
 
 
-def _levelled(case: tuple) -> str:
-    """One variant pushed in at LEVEL_MU_E, then again with its rest turned back to level by the tilt the first run
-    read (``analysis.insertion.levelling_turn``)."""
-    (psi, phi, mu_e), kinetic, name = case
-    params = variants(psi, phi, mu_e, kinetic, THIN, level=True)[name]
-    first = run(params).to_dict()["insertion"]["extraction"]
-    turn = levelling_turn(first["rest_tilt"], params.opening.phi)
-    record = run(params.with_changes(rest_turn=turn)).to_dict()
-    pulled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
-    return (f"  ({psi:g}, {phi:g}) mu_e {mu_e:g} kinetic {kinetic or 1:g} {name:<8} tilt {first['rest_tilt']:+.4f} "
-            f"-> {pulled['rest_tilt']:+.5f} R (turned {turn:+.5f} rad): smoothed {pulled['smoothed_peak_force']:.4f} = "
-            f"{pulled['smoothed_peak_force'] / path['smoothed_peak_force']:.3f} of the filtered path (before the turn "
-            f"{first['smoothed_peak_force'] / path['smoothed_peak_force']:.3f})")
-
-
-def levelled(jobs: int) -> None:
-    """LEVEL_POINTS pushed in at LEVEL_MU_E, each variant's rest turned back to level (``Scenario.rest_turn``)
-    before the pull: the like-for-like comparison with the symmetric path, which starts level."""
-    from concurrent.futures import ProcessPoolExecutor
-
-    print("levelled rests: pushed in at mu_e 0.2 (kinetic 1), turned level, pulled at the point's friction (thin)")
-    cases = [(point, kinetic, name) for point in LEVEL_POINTS for kinetic in (None, 0.8)
-             for name in ("shipped", "dt/2", "speed/2", "2N")]
-    with ProcessPoolExecutor(jobs) as pool:
-        for line in pool.map(_levelled, cases):
-            print(line, flush=True)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
@@ -182,13 +156,13 @@ def main() -> None:
     parser.add_argument("--wall-phase", action="store_true", help="the pull while the tips slide up the wall, instead")
     parser.add_argument("--turned", action="store_true", help="the level rest turned by TURNS, pulled at TURN_PULLS, "
                                                               "instead (two processes)")
-    parser.add_argument("--levelled", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E, each rest turned "
-                                                                "back to level before the pull, instead (two processes)")
+    parser.add_argument("--kept", action="store_true", help="the rest's turn kept as the snap-in left it "
+                                                            "(level_rest False)")
     parser.add_argument("--level", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E (kinetic 1), pulled at "
                                                              "their own friction, instead")
     args = parser.parse_args()
-    if args.turned or args.levelled:
-        (turned if args.turned else levelled)(2)
+    if args.turned:
+        turned(2)
         return
     if args.wall_phase:
         print("the wall phase (thin strip, kinetic 1, the default speed): the mean pull over the path's")
@@ -204,7 +178,7 @@ def main() -> None:
           "quasi-static path (targets: smoothed peak within 5 %, moved <= 3 %)")
     for psi, phi, mu_e in points:
         for kinetic in ((None,) if args.quick else (None, 0.8)):
-            report(psi, phi, mu_e, kinetic, material, names, args.level)
+            report(psi, phi, mu_e, kinetic, material, names, args.level, args.kept)
 
 
 if __name__ == "__main__":

@@ -89,7 +89,7 @@ def _extraction(point: tuple, kinetic: float | None, name: str, level: bool = Fa
     # a shell the indenter pushed to the plate without snapping in, as its insertion path does, has no pull-out
     never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
     return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in,
-            "tilt": pulled.get("rest_tilt"), "status": record["status"]}
+            "tilt": pulled.get("settled_tilt"), "status": record["status"]}
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -154,7 +154,8 @@ def part2(pool, names, points, kinetics) -> list[bool]:
 
 
 def _tilts(figures: dict[str, dict]) -> str:
-    """Each variant's rest tilt (R), or its status where it did not come to rest in the cavity."""
+    """Each variant's rest tilt as the snap-in left it (R; the run then turns it level: ``Scenario.level_rest``),
+    or its status where it did not come to rest in the cavity."""
     return ", ".join(f"{f['status']}" if f["tilt"] is None else f"{f['tilt']:+.4f}" for f in figures.values())
 
 

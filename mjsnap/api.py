@@ -175,7 +175,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
                scenario: str = "hole", sides: dict | None = None, offset: float = 0.0, until: str = "eps_max",
                cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
                mouth_mm: float | None = None, offset_mm: float | None = None, facets: int | None = None,
-               pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0):
+               pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0, level_rest: bool = True):
     """The RunParams of one simulation (what ``run`` uses); every value is validated by its constructor.
 
     ``scenario="arch"``: the arch on a substrate of friction ``mu_i`` (no ``psi``).  ``sides``: per-side
@@ -186,7 +186,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     material's R) instead of ``phi`` and ``psi``, as the command line's ``--length-mm`` and ``--mouth-mm``.
     ``pull``: the hole's friction while the hook pulls (until "extract"), ``{"mu_e": 0.4, "kinetic_ratio": 1.0}``
     (``Friction.pull_mu_e``, ``pull_kinetic_ratio``; either key may be left out: the run's); ``rest_turn``: the
-    rest turned that far (rad) about the cavity's centre before the hook pulls (``Scenario.rest_turn``).
+    rest turned that far (rad) about the cavity's centre before the hook pulls, from level (``Scenario.level_rest``).
     """
     from .scenario import SETUPS, arch_scenario
 
@@ -201,7 +201,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
         from .params import RunParams
 
         _refuse_for_arch(psi=psi, offset=offset, until=until, cavity_radius=cavity_radius, sides=sides, mu_e=mu_e,
-                         corner_radius=corner_radius, pull=pull, rest_turn=rest_turn)
+                         corner_radius=corner_radius, pull=pull, rest_turn=rest_turn, level_rest=level_rest)
         built = arch_scenario(parse_angle_over_pi(phi, "phi"), mu_i, kinetic_ratio=kinetic_ratio, material=material,
                               loading=_loading(eps_max, speed), ends=sides or {})
         return RunParams(built, Numerics(**_numerics(segments, timestep, facets, pin_surface)))
@@ -210,7 +210,7 @@ def run_params(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: floa
     return _params(_opening(phi, psi), mu_i=mu_i, mu_e=mu_e, kinetic_ratio=kinetic_ratio, eps_max=eps_max,
                    speed=speed, segments=segments, timestep=timestep, material=material, sides=sides or {},
                    offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
-                   pin_surface=pin_surface, pull=pull, rest_turn=rest_turn)
+                   pin_surface=pin_surface, pull=pull, rest_turn=rest_turn, level_rest=level_rest)
 
 
 def arch(*, phi: Angle, mu: float = 0.2):
@@ -235,7 +235,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         cavity_radius: float | None = None, corner_radius: float = 0.005, length_mm: float | None = None,
         mouth_mm: float | None = None, offset_mm: float | None = None, movie: bool = False,
         facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None,
-        rest_turn: float = 0.0) -> RunResult:
+        rest_turn: float = 0.0, level_rest: bool = True) -> RunResult:
     """Simulate one indentation in MuJoCo, classify its mode and put the theory beside it.
 
     Parameters
@@ -269,9 +269,9 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
         to rest (``result.to_dict()["insertion"]``); ``"extract"``: that, then pull it out by a hook at its middle.
     cavity_radius, corner_radius : float, optional
         The cavity below the mouth (over R; R by default with ``until``) and the corners' radius (over R).
-    pull, rest_turn : optional
-        The hole's friction while the hook pulls, ``{"mu_e": ..., "kinetic_ratio": ...}``, and the rest's turn (rad)
-        before it (``run_params``).
+    pull, rest_turn, level_rest : optional
+        The hole's friction while the hook pulls, ``{"mu_e": ..., "kinetic_ratio": ...}``, the rest's turn (rad)
+        before it, and whether it is turned from level (``run_params``).
 
     Returns
     -------
@@ -285,7 +285,7 @@ def run(*, phi: Angle | None = None, psi: Angle | None = None, mu_i: float = 0.2
                         speed=speed, segments=segments, timestep=timestep, material=material, scenario=scenario,
                         sides=sides, offset=offset, until=until, cavity_radius=cavity_radius,
                         corner_radius=corner_radius, length_mm=length_mm, mouth_mm=mouth_mm, offset_mm=offset_mm,
-                        facets=facets, pin_surface=pin_surface, pull=pull, rest_turn=rest_turn)
+                        facets=facets, pin_surface=pin_surface, pull=pull, rest_turn=rest_turn, level_rest=level_rest)
     return run_pipeline(params, sinks=_sinks(out, mcap, frame_interval, movie), theory_beside=True)
 
 
@@ -295,13 +295,13 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
           timestep: float | None = None, material: Material | None = None, sides: dict | None = None,
           offset=None, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
           frame_interval: float = 0.1, progress: bool = True, engine: str = "mujoco", facets: int | None = None,
-          pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0):
+          pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0, level_rest: bool = True):
     """Run the simulator over a grid into the SQLite database ``db`` (resumed if it exists).
 
     ``phi``, ``psi``, ``mu_i``, ``mu_e`` are each a number, a sequence, or a spec "START:STOP:COUNT"; so are
     ``sides``' values (per-side friction axes, ``{"mu_i_left": "0.05:0.35:4"}``) and ``offset`` (units of R).
     ``until`` "snap" or "extract": each point pushes to its own plate (no ``eps_max``), into a cavity of
-    ``cavity_radius``; ``pull``, ``rest_turn``: the pull-out's friction and turn at every point (``run_params``).
+    ``cavity_radius``; ``pull``, ``rest_turn``, ``level_rest``: the pull-out's friction and rest (``run_params``).
     ``mcap``: a folder, one MCAP a point, a frame every ``frame_interval``.  ``progress``: a bar over the points
     (``tqdm.auto``: a widget in a notebook, text on a terminal); False for none.
     ``engine="quasistatic"``: each point is the theory's quasi-static path instead of a simulation (the symmetric
@@ -330,8 +330,8 @@ def sweep(*, phi, psi, mu_i=0.2, mu_e=0.2, db: str | Path, jobs: int = 1, execut
     template = _params(Opening.from_over_pi(0.99, 0.01, warn=False), mu_i=axes["mu_i"][0], mu_e=axes["mu_e"][0],
                        kinetic_ratio=kinetic_ratio, eps_max=0.3 if eps_max is None else eps_max, speed=speed,
                        segments=segments, timestep=timestep, material=material, until=until,
-                       cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets,
-                       pin_surface=pin_surface, pull=pull, rest_turn=rest_turn).with_changes(engine=engine)
+                       cavity_radius=cavity_radius, corner_radius=corner_radius, facets=facets, pin_surface=pin_surface,
+                       pull=pull, rest_turn=rest_turn, level_rest=level_rest).with_changes(engine=engine)
     asymmetry = _friction_axes(axes, sides)
     if offset is not None:
         asymmetry += (("offset", _axis(offset, "offset")),)

@@ -105,14 +105,16 @@ def _refuse_for_arch(**given) -> None:
             ("mu_e", given["mu_e"] != 0.2, "the default (its crown's indenter holds the crown)"),
             ("corner_radius", given["corner_radius"] != 0.005, "the default (it has no corners)"),
             ("pull", given["pull"] is not None, "None (nothing pulls it out)"),
-            ("rest_turn", given["rest_turn"] != 0.0, "0 (nothing pulls it out)")):
+            ("rest_turn", given["rest_turn"] != 0.0, "0 (nothing pulls it out)"),
+            ("level_rest", given["level_rest"] is not True, "True (nothing pulls it out)")):
         if refused:
             raise InputError(name, given[name], f"{allowed}, with scenario='arch'")
 
 
 def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segments, timestep, material, sides=None,
             offset: float = 0.0, until: str = "eps_max", cavity_radius: float | None = None, corner_radius: float = 0.005,
-            facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0):
+            facets: int | None = None, pin_surface: str | None = None, pull: dict | None = None, rest_turn: float = 0.0,
+            level_rest: bool = True):
     from .engines.mujoco.numerics import Numerics
     from .params import RunParams
     from .scenario.friction import SIDE_OVERRIDES
@@ -126,7 +128,7 @@ def _params(opening: Opening, *, mu_i, mu_e, kinetic_ratio, eps_max, speed, segm
                           friction=Friction(mu_i, mu_e, kinetic_ratio, **(sides or {}), **_pull(pull)),
                           loading=_loading(eps_max, speed, until), numerics=numerics,
                           offset=offset, until=until, cavity_radius=cavity_radius, corner_radius=corner_radius,
-                          rest_turn=rest_turn)
+                          rest_turn=rest_turn, level_rest=level_rest)
     if until != "eps_max" and eps_max is None:   # as deep as the plate lets the indenter
         params = params.to_plate()
     return params

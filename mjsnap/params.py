@@ -115,6 +115,7 @@ class RunParams:
         } | ({"setup": self.scenario.setup} if self.scenario.setup != "hole" else {}) \
           | ({"until": self.scenario.until} if self.scenario.until != "eps_max" else {}) \
           | ({"rest_turn": self.scenario.rest_turn} if self.scenario.rest_turn else {}) \
+          | ({"level_rest": False} if not self.scenario.level_rest else {}) \
           | ({"engine": self.engine} if self.engine != "mujoco" else {})   # as before, if unused
 
     @classmethod
@@ -126,7 +127,7 @@ class RunParams:
         return cls(Scenario(opening, Material(**record["material"]), Friction(**record["friction"]),
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
                             corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max"),
-                            record.get("rest_turn", 0.0)),
+                            record.get("rest_turn", 0.0), record.get("level_rest", True)),
                    # a record from before the corner link was shortened had equal links, and one from before the
                    # strip's damping every hinge at the joints' damping
                    Numerics(**{"corner_link_ratio": 1.0, "bending_damping": None, **record["numerics"]}),

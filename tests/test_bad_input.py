@@ -116,6 +116,8 @@ BAD = [
     (["run", *GEOMETRY, "--rest-turn", "0.01", "--out", "{tmp}/out"], "rest_turn", "0.01"),   # nothing pulls
     (["run", *GEOMETRY, "--until", "extract", "--rest-turn", "1", "--out", "{tmp}/out"], "rest_turn", "1"),
     (["run", "--scenario", "arch", "--phi", "0.9", "--pull-mu-e", "0.3", "--out", "{tmp}/out"], "pull_mu_e", "0.3"),
+    (["run", *GEOMETRY, "--no-level-rest", "--out", "{tmp}/out"], "level_rest", "False"),   # nothing pulls
+    (["run", "--scenario", "arch", "--phi", "0.9", "--no-level-rest", "--out", "{tmp}/out"], "level_rest", "False"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.15", "--points", "100000000"], "points", "100000000"),
     (["elastica", *GEOMETRY, "--points", "100000"], "points", "100000"),
     # the strip's thickness in the linear theory and the elastica (issue 25, part 3)

@@ -190,7 +190,7 @@ def test_a_couple_that_steps_at_each_joint_is_what_kicked_the_shell(monkeypatch)
     at most, a mean over twice the rest's)."""
     from mjsnap.engines.mujoco.pins import PinOwners
 
-    monkeypatch.setattr(PinOwners, "_share", lambda self, data, pin, snapshot: None)
+    monkeypatch.setattr(PinOwners, "_share", lambda self, data, pin, angle, snapshot: None)
     params, curve, pushed, loaded, band = _insertion("arc")
     near = _near_crossings(params, curve)
     assert np.max(band[loaded & near]) > 0.05

@@ -93,11 +93,12 @@ def test_the_old_slit_catches_the_thin_tip_and_the_automatic_contacts_hold_it(mo
     sinks into the slit.  With the tips' automatic contacts with the wall, as they were, it holds there and the pull
     goes to over twice the path's (measured 3.6 times); with the tips' pairs it slides out again and the pull stays
     within 5 % of the path's (measured 1.3 %).  With the pins on the facets, as they were then (on the arc meshes the
-    automatic contacts let the tip out too: measured 1.01 of the path)."""
+    automatic contacts let the tip out too: measured 1.01 of the path), and the rest as the snap-in left it, turned
+    (``level_rest`` False; levelled, the automatic contacts let the tip out too: measured 1.009)."""
     monkeypatch.setattr(HoleCavity, "pin_gap", property(lambda self: 3.0 * self.radius))
-    paired = run(_pull_out(pin_surface="facets"))
+    paired = run(_pull_out(pin_surface="facets").with_changes(level_rest=False))
     monkeypatch.setattr(build, "_wall_rods", lambda layout: [])        # no pairs: the tips' automatic contacts
-    automatic = run(_pull_out(pin_surface="facets"))
+    automatic = run(_pull_out(pin_surface="facets").with_changes(level_rest=False))
     path = paired.to_dict()["theory"]["extraction"]["smoothed_peak_force"]
     pulls = [result.to_dict()["insertion"]["extraction"]["smoothed_peak_force"] for result in (paired, automatic)]
     assert _sunk(paired) and _sunk(automatic)

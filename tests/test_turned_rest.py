@@ -1,27 +1,28 @@
-"""The pull-out of a turned rest (issue 24, part 3): at (Ψ̃, Φ̃) = (0.3, 0.6), μ_e 0.4, thin, the shell's own snap-in
-leaves it resting turned in the cavity (its tips 0.017 R apart in height), and its pull-out jams at 2.4 times the
-symmetric path's peak.  The explanation, tested here with runs: the turn, not the pull-out's mechanics, takes it off
-the path.  Pushed in at μ_e 0.2 the shell rests level and, pulled at μ_e 0.4 (``Friction.pull_mu_e``), follows the
-μ_e 0.4 path; the turned rest itself, pulled at μ_e 0.3, follows the μ_e 0.3 path, and leaves it at 0.4 (a lock that
-friction sets).  README, "The pull-out of a turned rest"."""
+"""The pull-out of a turned rest (issue 24, part 3).  Along a wall of its own radius a turn of the rest costs nothing,
+so the shell's snap-in leaves it turned in the cavity by as much as its dynamics, seeded by rounding, happen to (a
+state dt, the speed or N re-deal); the run turns it level before the hook pulls (``Scenario.level_rest``), as the
+symmetric path starts.  Tested here: the levelling itself (a rigid turn's closed form), that a levelled pull-out
+converges where the kept turn did not, that a turn kept or given jams at μ_e 0.4, and, at (0.3, 0.6), μ_e 0.4, that a
+level rest too goes asymmetric and jams when pulled slowly enough: the path's snap there, the tips slipping over the
+corners together, is unstable (README, "The pull-out of a turned rest")."""
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 
 import mjsnap
-from mjsnap.analysis.insertion import levelling_turn
-from mjsnap.engines.mujoco.layout import ModelLayout
+from mjsnap.engines.mujoco.insertion import levelling_turn
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
-from mjsnap.scenario.obstacles import HoleCavity
 from mjsnap.theory.quasistatic import follow_extraction
 
 OPENING = Opening.from_over_pi(0.6, 0.3)
 THIN = Material(thickness=5e-5)
-#: Part 3's target: the smoothed pull-out peak within 5 % of the filtered path's.
-PEAK = 0.05
+#: Part 3's targets: the smoothed pull-out peak within 5 % of the filtered path's, moved by dt/2 no more than 3 %.
+PEAK, MOVED = 0.05, 0.03
 
 
 def pulled_out(friction: Friction, rest_turn: float = 0.0) -> tuple[dict, dict]:
@@ -36,12 +37,43 @@ def over_path(pulled: dict, path: dict) -> float:
     return pulled["smoothed_peak_force"] / path["smoothed_peak_force"]
 
 
+def test_the_levelling_turn_brings_the_tips_to_one_height():
+    """A rigid turn by ``levelling_turn`` about any centre takes a shell's tips to one height, their distance
+    unchanged, for shells turned either way and off-centre (the closed form of a rotation)."""
+    for tilt, shift in ((0.02, 0.0), (-0.05, 0.3), (0.3, -0.1)):
+        vertices = [(-0.95 + shift, -0.28), (shift, -1.6), (0.95 + shift, -0.28 + tilt)]
+        turn = levelling_turn(np.array(vertices))
+        c, s = math.cos(turn), math.sin(turn)
+        turned = [(c * x - s * y, s * x + c * y) for x, y in vertices]
+        assert turned[-1][1] == pytest.approx(turned[0][1], abs=1e-12)
+        assert math.dist(turned[0], turned[-1]) == pytest.approx(math.dist(vertices[0], vertices[-1]), rel=1e-12)
+        assert turned[-1][0] > turned[0][0]   # the right tip stays on the right
+
+
+def test_the_snap_ins_turn_is_levelled_and_the_pull_out_then_converges():
+    """(0.35, 0.55), μ_e 0.2, kinetic 1, thin: the snap-in leaves the rest turned by +0.020 R, and by −0.036 R at dt/2
+    (measured); levelled, both pull within part 3's 5 % of the path and dt/2 moves the peak by ≤ 3 % (measured
+    −0.6 %; with the turns kept, −4.0 %: benchmarks/extraction.py --kept).  ``level_rest`` False keeps the turn."""
+    opening = Opening.from_over_pi(0.55, 0.35)
+    params = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None), until="extract",
+                          cavity_radius=1.0).to_plate()
+    halved = params.with_changes(numerics=dataclasses.replace(params.numerics, timestep=0.5 * params.numerics.timestep))
+    records = [run(p).to_dict() for p in (params, halved)]
+    pulled = [r["insertion"]["extraction"] for r in records]
+    for record, extraction in zip(records, pulled):
+        assert abs(extraction["rest_tilt"]) < 1e-6
+        assert extraction["extracted"] and abs(over_path(extraction, record["theory"]["extraction"]) - 1.0) < PEAK
+    assert abs(pulled[1]["smoothed_peak_force"] / pulled[0]["smoothed_peak_force"] - 1.0) <= MOVED
+    kept = run(params.with_changes(level_rest=False)).to_dict()["insertion"]["extraction"]
+    assert kept["rest_tilt"] == pytest.approx(pulled[0]["settled_tilt"], abs=1e-9)   # the same snap-in, not turned
+
+
 def test_a_level_rest_pulled_at_mu_e_0_4_follows_the_mu_e_0_4_path():
-    """Pushed in at μ_e 0.2 (kinetic 1) the shell rests level (the four variants' tilts 0.0004–0.0028 R, benchmarks/
-    README) and pulled at μ_e 0.4 it follows that path (measured 1.011; dt/2, speed/2, 2N within 0.1 %); the
-    summary's theory is the path at the pull-out's friction, which the theory computes on its own."""
+    """Pushed in at μ_e 0.2 (kinetic 1) the shell rests nearly level (the four variants' tilts 0.0004–0.0028 R,
+    benchmarks/README) and, levelled and pulled at μ_e 0.4, it follows that path (measured 1.011; dt/2, speed/2, 2N
+    within 0.1 %); the summary's theory is the path at the pull-out's friction, which the theory computes on its own."""
     pulled, path = pulled_out(Friction(0.2, 0.2, None, pull_mu_e=0.4))
-    assert abs(pulled["rest_tilt"]) < 0.003
+    assert abs(pulled["settled_tilt"]) < 0.003 and abs(pulled["rest_tilt"]) < 1e-6
     assert pulled["extracted"]
     alone = follow_extraction(OPENING, Friction(0.2, 0.4, None))
     assert path["peak_force"] == pytest.approx(alone.peak[0], rel=1e-9)
@@ -55,25 +87,48 @@ TURN = 0.005
 
 
 def test_the_level_rest_turned_jams_at_mu_e_0_4_and_follows_the_path_at_0_3():
-    """The level rest turned by 0.005 rad about the cavity's centre (``Scenario.rest_turn``): its tips move as a rigid
-    turn moves them (the closed form, from the rest before the turn), and pulled at μ_e 0.4 it jams where the level
-    rest followed the path, while pulled at 0.3 it follows the 0.3 path: the turn, at a friction high enough,
-    is what takes the pull-out off the symmetric path."""
+    """The rest turned by 0.005 rad from level about the cavity's centre (``Scenario.rest_turn``): its tips move as a
+    rigid turn from level moves them (the right tip |d| sin 0.005 above the left, d the tips' distance at rest), and
+    pulled at μ_e 0.4 it jams where the level rest followed the path, while pulled at 0.3 it follows the 0.3 path: the
+    turn, at a friction high enough, is what takes the pull-out off the symmetric path."""
     params = RunParams.of(OPENING, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
                           cavity_radius=1.0, rest_turn=TURN).to_plate()
     result = run(params)
     record = result.to_dict()
     turned, path = record["insertion"]["extraction"], record["theory"]["extraction"]
-    (cx, cy), _ = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity)).circle(ModelLayout.of(params))
-    rest = result.insertion.final_vertices     # at rest, before the turn
-    (xl, yl), (xr, yr) = rest[0] - (cx, cy), rest[-1] - (cx, cy)
-    rigid = (yr - yl) + (xr - xl) * math.sin(TURN) + (yr - yl) * (math.cos(TURN) - 1.0)
-    assert turned["rest_tilt"] == pytest.approx(rigid, abs=1e-6)
-    assert turned["rest_tilt"] - (yr - yl) > 0.9 * (xr - xl) * math.sin(TURN)   # counter-clockwise: the right tip up
+    rest = result.insertion.final_vertices     # at rest, before the turns
+    assert turned["rest_tilt"] == pytest.approx(math.dist(rest[0], rest[-1]) * math.sin(TURN), abs=1e-6)
     assert not turned["extracted"] and over_path(turned, path) > 1.5
     lower, lower_path = pulled_out(Friction(0.2, 0.2, None, pull_mu_e=0.3), rest_turn=TURN)
     assert lower["rest_tilt"] == pytest.approx(turned["rest_tilt"], abs=1e-9)    # the same rest, pulled two ways
     assert lower["extracted"] and abs(over_path(lower, lower_path) - 1.0) < PEAK
+
+
+def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_paths_snap_and_jams():
+    """(0.3, 0.6), μ_e 0.4, kinetic 1: the point's own snap-in, levelled, follows the path at the shipped speed
+    (measured 1.011; dt/2 1.011, 2N 1.010), but pulled at half the speed it jams (2.43 times the path): the tips stay
+    level (|tilt| < 1e-3 R) while they slide up the wall, and the tilt grows past 0.01 R where the path's tips slip
+    over the corners (a snap at 0.252 R of travel, the pull dropping from 0.48 to 0.29), one tip locked below its
+    corner.  The slower the pull the surer the jam (at a quarter of the speed a rest made mirror-symmetric to
+    1e-15 R jammed too): the symmetric snap is unstable, and a slow pull-out here is not the symmetric path's."""
+    base = RunParams.of(OPENING, material=THIN, friction=Friction(0.2, 0.4, None), until="extract",
+                        cavity_radius=1.0).to_plate()
+    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
+    path = follow_extraction(OPENING, Friction(0.2, 0.4, None))
+    snap = next(e.travel for e in path.events if e.kind == "snap")
+    shipped, halved = (run(p) for p in (base, slow))
+    assert shipped.insertion.extraction.extracted
+    assert abs(over_path(*_records(shipped)) - 1.0) < PEAK
+    pulled = halved.insertion.extraction
+    tilt = pulled.vertices[:, -1, 1] - pulled.vertices[:, 0, 1]
+    assert np.all(np.abs(tilt[pulled.travel < 0.5 * snap]) < 1e-3)
+    assert np.max(np.abs(tilt[pulled.travel < snap + 0.05])) > 0.01
+    assert not pulled.extracted and over_path(*_records(halved)) > 1.5
+
+
+def _records(result) -> tuple[dict, dict]:
+    record = result.to_dict()
+    return record["insertion"]["extraction"], record["theory"]["extraction"]
 
 
 @pytest.mark.parametrize(("pull", "name"), [({"mu": 0.4}, "pull"), ({"mu_e": -0.1}, "pull_mu_e"),
@@ -112,15 +167,13 @@ def test_a_sweeps_points_keep_the_pull_out_friction_and_turn():
     assert {r.friction.mu_e for r in runs} == {0.1, 0.2}
 
 
-def test_at_0_35_0_55_the_rest_turned_back_to_level_follows_the_path_with_kinetic_0_8():
-    """(0.35, 0.55), μ_e 0.4, kinetic 0.8, pushed in at μ_e 0.2: the rest comes out turned (0.0075 R) and pulls 1.09
-    times the path; turned back to level by the tilt it read (``rest_turn``), it pulls within part 3's 5 % (measured
-    1.005; dt/2, speed/2, 2N 0.989–1.003): there too the miss is the rest's turn."""
+def test_at_0_35_0_55_the_levelled_rest_follows_the_path_with_kinetic_0_8():
+    """(0.35, 0.55), μ_e 0.4, kinetic 0.8, pushed in at μ_e 0.2: the rest comes out turned (0.0075 R) and with the turn
+    kept pulled 1.09 times the path; levelled it pulls within part 3's 5 % (measured 1.005; dt/2, speed/2, 2N
+    0.989–1.003): there too the miss was the rest's turn."""
     opening = Opening.from_over_pi(0.55, 0.35)
     friction = Friction(0.2, 0.2, None, pull_mu_e=0.4, pull_kinetic_ratio=0.8)
     params = RunParams.of(opening, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
-    tilt = run(params).to_dict()["insertion"]["extraction"]["rest_tilt"]
-    record = run(params.with_changes(rest_turn=levelling_turn(tilt, opening.phi))).to_dict()
-    levelled, path = record["insertion"]["extraction"], record["theory"]["extraction"]
-    assert abs(levelled["rest_tilt"]) < 0.1 * abs(tilt) + 1e-4
+    levelled, path = _records(run(params))
+    assert abs(levelled["rest_tilt"]) < 1e-6
     assert levelled["extracted"] and abs(over_path(levelled, path) - 1.0) < PEAK

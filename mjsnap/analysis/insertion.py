@@ -151,21 +151,20 @@ def hook_rest_height(extraction: Extraction) -> float | None:
 
 def hook_rest_tilt(extraction: Extraction) -> float | None:
     """Where the hook took hold, the right tip's height less the left's (R; None without records): 0 for the level
-    rest of the pull-out's symmetric path.  A friction-held rest may be turned in the cavity (README, "The pull-out
-    of a turned rest"); this is a state, set by the snap-in's dynamics, not a figure that converges."""
-    vertices = extraction.vertices
-    return _number(vertices[0][-1][1] - vertices[0][0][1]) if len(vertices) else None
+    rest of the pull-out's symmetric path, where the run levels the rest (``Scenario.level_rest``)."""
+    return tips_tilt(extraction.vertices[0]) if len(extraction.vertices) else None
 
 
-def levelling_turn(tilt: float, phi: float) -> float:
-    """The ``Scenario.rest_turn`` (rad) that levels a rest of this ``rest_tilt``: a turn about the cavity's centre
-    raises the right tip and lowers the left by R sin Φ sin of it, for tips on the natural circle about that centre
-    (residual tilts ≤ 1.1e-4 R at (0.3, 0.6) and (0.35, 0.55), benchmarks/extraction.py --levelled)."""
-    return -math.asin(tilt / (2.0 * math.sin(phi)))
+def tips_tilt(vertices: np.ndarray) -> float | None:
+    """The right tip's height less the left's (R; None without vertices)."""
+    return None if vertices is None or not len(vertices) else _number(vertices[-1][1] - vertices[0][1])
 
 
-def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> dict:
-    """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force."""
+def extraction_summary(extraction: Extraction, insertion_peak: float | None, settled_tilt: float | None = None) -> dict:
+    """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force; ``settled_tilt`` the
+    rest's tilt as the snap-in left it, before any turn (``tips_tilt`` of ``Insertion.final_vertices``).  A
+    friction-held rest may be turned in the cavity (README, "The pull-out of a turned rest"): a state set by the
+    snap-in's dynamics, not a figure that converges."""
     peak, where = _peak(extraction.travel, extraction.force)
     smooth_peak, smooth_where = _peak(extraction.travel,
                                       hann_smoothed(extraction.travel, extraction.force, EXTRACTION_SMOOTHING))
@@ -176,6 +175,7 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None) -> 
     rest = hook_rest_height(extraction)
     return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
             "smoothed_peak_travel": smooth_where, "rest_height": rest, "rest_tilt": hook_rest_tilt(extraction),
+            "settled_tilt": settled_tilt,
             "work": work, "extracted": extraction.extracted,
             "message": extraction.message, "ratio": ratio,
             "energy": None if extraction.energy is None else {k: float(v) for k, v in extraction.energy.items()}}
@@ -196,15 +196,15 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
               "units": {"force": "F_y R^2/B", "eps": "indenter displacement / R", "work": "B/R",
                         "travel": "hook displacement / R", "time": "sqrt(rho A R^4 / B)"}}
     if insertion.extraction is not None:
-        record["extraction"] = extraction_summary(insertion.extraction, smooth_peak)
+        record["extraction"] = extraction_summary(insertion.extraction, smooth_peak, tips_tilt(insertion.final_vertices))
     return record
 
 
 #: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R), with the quasi-static paths'.
 INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "insertion_peak_eps", "insertion_work",
                      "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
-                     "extraction_rest_tilt", "extraction_work", "extracted", "extraction_ratio", "theory_insertion_peak_force",
-                     "theory_extraction_peak_force", "theory_extraction_ratio")
+                     "extraction_settled_tilt", "extraction_rest_tilt", "extraction_work", "extracted", "extraction_ratio",
+                     "theory_insertion_peak_force", "theory_extraction_peak_force", "theory_extraction_ratio")
 
 
 def insertion_columns(record: dict) -> dict:
@@ -220,6 +220,7 @@ def insertion_columns(record: dict) -> dict:
             "snap_eps": inserted.get("snap_eps"), "extraction_peak_force": pulled.get("peak_force"),
             "extraction_smoothed_peak_force": pulled.get("smoothed_peak_force"),
             "extraction_peak_travel": pulled.get("smoothed_peak_travel"), "extraction_rest_tilt": pulled.get("rest_tilt"),
+            "extraction_settled_tilt": pulled.get("settled_tilt"),
             "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
             "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
             "theory_extraction_peak_force": theory_out,

@@ -196,12 +196,15 @@ def add_insertion(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--rest-turn", type=number, default=0.0, metavar="RAD",
                        help="turn the resting shell this far about the cavity's centre (rad, counter-clockwise) "
                             "before the hook pulls (--until extract; default 0): a seat's imperfection")
+    group.add_argument("--level-rest", action=argparse.BooleanOptionalAction, default=True,
+                       help="turn the rest level before the hook pulls (--until extract; default; --rest-turn from "
+                            "there): the snap-in leaves it turned by rounding, free along the wall; --no-level-rest keeps it")
 
 
 def insertion(args: argparse.Namespace) -> dict:
     """The scenario's insertion fields from the arguments."""
-    return {"until": getattr(args, "until", "eps_max"), "cavity_radius": getattr(args, "cavity_radius", None),
-            "corner_radius": getattr(args, "corner_radius", 0.005), "rest_turn": getattr(args, "rest_turn", 0.0)}
+    defaults = {"until": "eps_max", "cavity_radius": None, "corner_radius": 0.005, "rest_turn": 0.0, "level_rest": True}
+    return {name: getattr(args, name, default) for name, default in defaults.items()}
 
 
 def add_offset(group, *, axes: bool = False) -> None:
@@ -337,8 +340,8 @@ def arch_params(args: argparse.Namespace):
     if getattr(args, "corner_radius", 0.005) != 0.005:
         raise InputError("corner_radius", args.corner_radius, "no --corner-radius with --scenario arch (it has no "
                                                               "corners)")
-    for name in ("pull_mu_e", "pull_kinetic_ratio", "rest_turn"):
-        if getattr(args, name, None):
+    for name, unused in (("pull_mu_e", None), ("pull_kinetic_ratio", None), ("rest_turn", 0.0), ("level_rest", True)):
+        if getattr(args, name, unused) != unused:
             raise InputError(name, getattr(args, name), f"no --{name.replace('_', '-')} with --scenario arch (nothing "
                                                         "pulls it out)")
     ends = {name: getattr(args, name) for name in ("mu_i_left", "mu_i_right") if getattr(args, name, None) is not None}

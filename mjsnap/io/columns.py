@@ -81,7 +81,9 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "extraction_smoothed_peak_force": ("B/R²", "the pull's peak under a Hann window of 0.1 R of the hook's travel "
                                        "(its ringing out)"),
     "extraction_peak_travel": ("R", "the hook's travel where the smoothed pull peaked"),
-    "extraction_rest_tilt": ("R", "the right tip's height less the left's where the hook took hold (0: level)"),
+    "extraction_settled_tilt": ("R", "the right tip's height less the left's at rest after the snap-in, before any turn"),
+    "extraction_rest_tilt": ("R", "the right tip's height less the left's where the hook took hold (0: level, "
+                             "as the run turns it unless told otherwise)"),
     "theory_insertion_peak_force": ("B/R²", "the quasi-static path's insertion peak (theory.insertion)"),
     "theory_extraction_peak_force": ("B/R²", "the pull-out's quasi-static path's peak (theory.extraction)"),
     "theory_extraction_ratio": ("1", "the two paths' extraction peak over their insertion peak"),

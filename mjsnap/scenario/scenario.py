@@ -104,8 +104,13 @@ class Scenario:
     until: str = "eps_max"
     #: With ``until`` extract: the resting shell turned by this angle (rad, counter-clockwise) about the cavity's
     #: centre before the hook takes hold, a seat's imperfection; the right tip rises by about R sin Φ of it and the
-    #: left one falls as much (README, "The pull-out of a turned rest").
+    #: left one falls as much (README, "The pull-out of a turned rest").  From level, with ``level_rest``.
     rest_turn: float = 0.0
+    #: With ``until`` extract: turn the rest level (its tips at one height) before the hook takes hold.  Along a
+    #: wall of its own radius a turn of the rest costs nothing, so the snap-in leaves it turned by as much as its
+    #: dynamics, seeded by rounding, happen to: a state that dt, the speed or N re-deal, which the symmetric pull-out
+    #: path does not have and which can lock the pull-out (README).  False keeps the turn the snap-in left.
+    level_rest: bool = True
 
     def __post_init__(self) -> None:
         # pins wider than this overlap under the mouth (their centres are (1 + t/2R + r) sin Ψ off the axis)
@@ -135,6 +140,11 @@ class Scenario:
             raise InputError("rest_turn", self.rest_turn, f"|rest_turn| <= {MAX_REST_TURN:g} (rad; a seat's imperfection)")
         if self.rest_turn and self.until != "extract":
             raise InputError("rest_turn", self.rest_turn, f"0, or until = extract (nothing pulls with until = {self.until})")
+        if not isinstance(self.level_rest, bool):
+            raise InputError("level_rest", self.level_rest, "True or False")
+        if not self.level_rest and self.until != "extract":
+            raise InputError("level_rest", self.level_rest, f"True, or until = extract (nothing pulls with until = "
+                             f"{self.until})")
         if self.friction.pulls_otherwise and self.until != "extract":
             name = "pull_mu_e" if self.friction.pull_mu_e is not None else "pull_kinetic_ratio"
             raise InputError(name, getattr(self.friction, name),

@@ -79,15 +79,15 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
              "can neither hold nor slide), the smoothed peak averages the drop in and the largest record is the "
              "measure, with an overshoot that falls with the speed and with N (README, the insertion); elsewhere the "
              "smoothed peak is. The simulated ratio divides by the smoothed peak. The rest's tilt is the right tip's "
-             "height less the left's where the hook took hold (R): the pull-out's path starts level, and a turned rest "
-             "may pull harder (README, \"The pull-out of a turned rest\").", "",
+             "height less the left's as the snap-in left the shell (R); the run turns it level before the hook takes "
+             "hold, as the pull-out's path starts (README, \"The pull-out of a turned rest\").", "",
              "| Ψ/π | μ_e | status | insertion sim (largest, smoothed) / path | rest's tilt | extraction sim / path | "
              "ratio sim / paths |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['psi']:g} | {r['mu_e']:g} | {r['status']} | {_cell(r['insertion_peak_force'])}, "
                      f"{_cell(r['insertion_smoothed_peak_force'])} / "
-                     f"{_cell(r['theory_insertion_peak_force'])} | {_cell(r.get('extraction_rest_tilt'), 2)} | "
+                     f"{_cell(r['theory_insertion_peak_force'])} | {_cell(r.get('extraction_settled_tilt'), 2)} | "
                      f"{_cell(r['extraction_smoothed_peak_force'])} / "
                      f"{_cell(r['theory_extraction_peak_force'])} | {_cell(r['extraction_ratio'])} / "
                      f"{_cell(r['theory_extraction_ratio'])} |")

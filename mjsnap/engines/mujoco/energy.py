@@ -51,8 +51,9 @@ class EnergyAccount:
     and the hook has no friction rows, so a moving obstacle's work is all on the normal rows.
     """
 
-    def __init__(self, model: mujoco.MjModel, indenter: int) -> None:
+    def __init__(self, model: mujoco.MjModel, indenter: int, couples: bool = False) -> None:
         self.indenter = indenter                  # the indenter's mocap id; any other mocap body is the hook
+        self.couples = couples                    # the pins' couples are applied at the hinges (``pins``)
         sensor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, INDENTER_FORCE)
         self._indenter_force_y = int(model.sensor_adr[sensor]) + 1
         # each joint's damping power is c v_n+1·v_mid (the hinges' c follow their stiffness, build.py)
@@ -90,7 +91,8 @@ class EnergyAccount:
         np.multiply(self.damping_coefficients, data.qvel, out=self._damping_force)
         self.damping += half_dt * float(np.dot(self._damping_force, twice_middle))
         # the pins' friction couples carried across the joints (``pins``): the friction's, at the hinges
-        self.friction -= half_dt * float(np.dot(data.qfrc_applied, twice_middle))
+        if self.couples:
+            self.friction -= half_dt * float(np.dot(data.qfrc_applied, twice_middle))
         rows = data.nefc
         if rows == 0:
             return

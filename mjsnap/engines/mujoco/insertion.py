@@ -6,6 +6,8 @@ The protocol, in the simulator's units:
 - the shell is at rest when its kinetic energy has stayed below that of the whole shell moving at
   ``REST_FRACTION`` of the loading speed for ``REST_WINDOW`` (longer than its slowest free oscillation,
   so a turning point of a swing is not taken for rest); it is given ``SETTLE_TIME`` at most;
+- the rest is turned level about the cavity's centre (``Scenario.level_rest``: along the wall a turn costs
+  nothing, and the snap-in leaves whatever turn rounding gives it), then by ``Scenario.rest_turn``;
 - the indenter is lifted out of the way, and the hook is a connect constraint (a pin joint) between the
   shell's middle vertex and a mocap body,
   switched on where the middle vertex is at rest, then raised by the loading's ramp and speed; it stops
@@ -172,12 +174,20 @@ def turn_rest(session, angle: float) -> None:
     session.forget_shape()
 
 
+def levelling_turn(vertices: np.ndarray) -> float:
+    """The turn (rad, counter-clockwise) that brings the tips of a shell at ``vertices`` to one height: a rigid turn
+    by θ takes the tips' difference d to a height difference d_x sin θ + d_y cos θ, zero at tan θ = −d_y / d_x."""
+    dx, dy = (float(v) for v in vertices[-1][:2] - vertices[0][:2])
+    return math.atan2(-dy, dx)
+
+
 def _pull(session) -> Extraction:
     m, params = session.m, session.params
     load, num = params.loading, params.numerics
     model, data = m.model, m.data
-    if params.scenario.rest_turn:
-        turn_rest(session, params.scenario.rest_turn)
+    turn = params.scenario.rest_turn + (levelling_turn(session.vertices) if params.scenario.level_rest else 0.0)
+    if turn:
+        turn_rest(session, turn)
     equality = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_EQUALITY, HOOK)
     hook_mocap = int(model.body(HOOK_BODY).mocapid[0])
     hook = data.mocap_pos[hook_mocap]

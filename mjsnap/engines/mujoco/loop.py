@@ -166,7 +166,8 @@ class _Session:
         self.next_frame = 0.0
         self.step = 0
         # only a run until the snap reports its energy: the default push does not pay for the account
-        self.energy = EnergyAccount(self.m.model, self.m.mocap) if params.scenario.until != "eps_max" else None
+        self.energy = (EnergyAccount(self.m.model, self.m.mocap, couples=self.m.pins is not None)
+                       if params.scenario.until != "eps_max" else None)
 
     def control(self, eps: float, speed: float, due: bool) -> str | None:
         """A control step of the push: contacts, friction and frame, and the load cell's sample at ``eps``;

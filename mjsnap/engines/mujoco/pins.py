@@ -99,12 +99,15 @@ class PinOwners:
                 if beyond is None:
                     break
                 j = beyond
+            else:   # walked the whole chain (not reached in practice): the angle on the link it stopped at
+                angle = self._angle(data, j, point)
             if j != pin.owner:
                 pin.owner = j
                 model.pair_geom2[pin.pair] = self.arc[j]
-            self._share(data, pin, snapshot)
+            self._share(data, pin, angle, snapshot)
 
-    def _share(self, data: mujoco.MjData, pin: _Pin, snapshot: ContactSnapshot) -> None:
+    def _share(self, data: mujoco.MjData, pin: _Pin, angle: float, snapshot: ContactSnapshot) -> None:
+        """Put the share of the pin's couple across the nearer joint; ``angle`` the pin's on its owner's arc."""
         if not snapshot.active[pin.slot]:
             return
         (nx, ny), (tx, ty) = snapshot.normal[pin.slot].tolist(), snapshot.tangent[pin.slot].tolist()
@@ -112,7 +115,7 @@ class PinOwners:
         couple = -self.half_thickness * float(snapshot.tangential_force[pin.slot]) * (nx * ty - ny * tx)
         j = pin.owner
         h = self.half_angle[j]
-        along = min(max(0.5 + 0.5 * self._angle(data, j, data.geom_xpos[pin.geom]) / h, 0.0), 1.0)
+        along = min(max(0.5 + 0.5 * angle / h, 0.0), 1.0)
         outward = along >= 0.5
         other = self._neighbour(j, outward)
         if other is None:
