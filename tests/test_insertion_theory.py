@@ -169,3 +169,31 @@ def test_the_slow_simulated_insertion_snaps_where_its_path_does(kinetic):
     assert theory["end"] == "snap"
     assert record["peak_force"] == pytest.approx(theory["peak_force"], rel=0.05)
     assert record["drop_eps"] == pytest.approx(theory["end_eps"], abs=0.02)
+
+
+def _tips_dropped(result, low: float, high: float) -> float:
+    """The share of records over ε in [low, high] in which an indenter tip's normal force is zero."""
+    curve = result.curve
+    tips = [j for j, role in enumerate(curve.roles) if role.name in ("tip-left", "tip-right")]
+    window = (curve.eps > low) & (curve.eps < high)
+    return float(np.mean(curve.normal_force[window][:, tips] == 0.0))
+
+
+def test_the_release_at_light_load_is_the_paths_once_the_indenters_tips_hold():
+    """Part 2's release miss, explained (PETG, (0.35, 0.6), μ_e 0.4, kinetic 1): the path lets the shell go at ε 0.699,
+    where F falls below 2 % of its peak on a tail that falls by 0.12 B/R² per unit ε, so 0.02 in ε is 0.6 % of the
+    peak.  At the default speed the indenter's tips chatter on that tail (zero normal force in 12.7 % of the records
+    over ε 0.55–0.70, measured; 10.7 % at dt/2) and the run lets go at 0.690 (0.678 at dt/2, the miss); at half the
+    speed they hold in every record and it lets go at 0.700 (at a quarter 0.700 too; at 2N they hold, 0.694): the
+    light load's chatter, not the release's mechanics, moved it."""
+    from mjsnap.pipeline import run
+
+    params = RunParams.of(Opening.from_over_pi(0.6, 0.35), friction=Friction(0.2, 0.4, None), until="snap",
+                          cavity_radius=1.0).to_plate()
+    slow = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed))
+    shipped, halved = run(params), run(slow)
+    path_release = shipped.theory.insertion["release_eps"]
+    assert 0.6 < path_release < 0.72
+    assert _tips_dropped(shipped, 0.55, path_release) > 0.05
+    assert _tips_dropped(halved, 0.55, path_release) < 0.01
+    assert halved.to_dict()["insertion"]["release_eps"] == pytest.approx(path_release, abs=0.005)
