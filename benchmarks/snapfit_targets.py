@@ -163,7 +163,7 @@ def part3(pool, names, points, kinetics, level_points=()) -> list[bool]:
     """The pull-out at each point after its own snap-in, then at ``level_points`` pushed in at
     ``extraction.LEVEL_MU_E`` (kinetic 1): both are counted; the rest's tilt is printed beside each row."""
     print("part 3: the pull-out (thin): smoothed peak / filtered path (< 5 %), moved by dt/2, speed/2, 2N (<= 3 %); "
-          "the rests' tilts (R)")
+          "the rests' tilts as the snap-in left them (R; levelled before the pull)")
     pushed = f", pushed in at mu_e {extraction.LEVEL_MU_E:g} kinetic 1"
     rows = itertools.chain(((point, kinetic, figures, "") for point, kinetic, figures
                             in _paired(pool, _extraction, points, kinetics, names)),
