@@ -59,10 +59,19 @@ def variants(make) -> dict[str, RunParams]:
         "2N": make(numerics=dataclasses.replace(SHIPPED, segments=2 * SHIPPED.segments))}
 
 
-def contact_figures(params: RunParams) -> tuple[float, float, float]:
+def contact_figures(params: RunParams) -> tuple[float, float, float, float]:
+    """The corners' zero-force share, F's band within a record, the corners' left/right asymmetry, and the indenter's
+    tips' zero-force share (over ε 0.05–0.3, or past 0.05 where F is a quarter of its peak or more: the corners'
+    window takes only the records in which both tips press, so a tip's own drop-out is counted here)."""
     curve = simulate(params).curve
     tips = [k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP]
     corners = [k for k, role in enumerate(curve.roles) if role.kind is ContactKind.EDGE]
+    window = curve.eps >= 0.05
+    if params.scenario.until == "eps_max":
+        window &= curve.eps <= 0.3
+    else:
+        window &= np.nan_to_num(curve.force) >= 0.25 * np.nanmax(curve.force)
+    tips_dropped = float((curve.normal_force[window][:, tips] <= 0).mean())
     pressed = (curve.eps >= 0.05) & (curve.normal_force[:, tips].min(axis=1) > 0)
     if params.scenario.until == "eps_max":
         pressed &= curve.eps <= 0.3
@@ -73,7 +82,7 @@ def contact_figures(params: RunParams) -> tuple[float, float, float]:
     band = float(np.max((curve.force_max - curve.force_min)[loaded] / curve.force[loaded]))
     both = fn.min(axis=1) > 0
     asymmetry = float(np.median(np.abs(fn[both, 0] - fn[both, 1]) / fn[both].mean(axis=1))) if both.any() else np.nan
-    return dropped, band, asymmetry
+    return dropped, band, asymmetry, tips_dropped
 
 
 def drop_outs() -> None:
@@ -83,9 +92,9 @@ def drop_outs() -> None:
              "insertion (0.35, 0.6)": insertion}
     for label, make in cases.items():
         for name, params in variants(make).items():
-            dropped, band, asymmetry = contact_figures(params)
+            dropped, band, asymmetry, tips = contact_figures(params)
             print(f"  {label:<28} {name:<8} zero {100 * dropped:5.1f} %  band max {100 * band:6.1f} %  "
-                  f"asymmetry {100 * asymmetry:5.2f} %", flush=True)
+                  f"asymmetry {100 * asymmetry:5.2f} %  tips' zero {100 * tips:5.1f} %", flush=True)
 
 
 def facet_phase() -> None:

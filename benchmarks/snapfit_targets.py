@@ -3,8 +3,9 @@
     python benchmarks/snapfit_targets.py [--quick] [--jobs N] [--part N ...]
 
 - Part 1, contacts that hold while they slide (kinetic off; the folding points, thin, and the insertion, PETG): the
-  share of records in which a corner that should carry load has zero normal force (< 1 %), and the largest min–max
-  band of F within a record over F (< 5 %), at the shipped numerics and under dt/2, speed/2, 2N
+  share of records in which a corner that should carry load has zero normal force (< 1 %), the largest min–max
+  band of F within a record over F (< 5 %), and the share in which an indenter's tip has none (< 1 %; over ε
+  0.05–0.3, or where F is a quarter of its peak or more), at the shipped numerics and under dt/2, speed/2, 2N
   (``contacts.contact_figures``); and in the pull-out, the share of records in which a tip is held by neither the
   wall nor its corner while the path's tips slide up the wall (< 1 %, ``analysis.insertion.wall_held_share``).
 - Part 2, the insertion (PETG, ``insertion.POINTS``, kinetic 1 and 0.8): the peak over the path's (< 5 %: the
@@ -52,9 +53,10 @@ def _verdict(ok: bool) -> str:
     return "met" if ok else "MISSED"
 
 
-def _contacts(case: str, name: str) -> tuple[float, float]:
+def _contacts(case: str, name: str) -> tuple[float, float, float]:
     make = contacts.insertion if case == "insertion" else (lambda **kw: contacts.folding(*CONTACT_CASES[case], **kw))
-    return contacts.contact_figures(contacts.variants(make)[name])[:2]
+    dropped, band, _, tips = contacts.contact_figures(contacts.variants(make)[name])
+    return dropped, band, tips
 
 
 CONTACT_CASES = {"(0.25, 0.85) mu 0.3, thin": (0.85, 0.25, 0.3), "(0.35, 0.9) mu 0.2, thin": (0.9, 0.35, 0.2),
@@ -98,16 +100,17 @@ def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
 
 
 def part1(pool, names, cases) -> list[bool]:
-    print("part 1: contacts that hold while they slide (kinetic off): zero-force corner records (< 1 %), band (< 5 %)")
+    print("part 1: contacts that hold while they slide (kinetic off): zero-force corner records (< 1 %), band (< 5 %), "
+          "zero-force tip records (< 1 %)")
     verdicts = []
     jobs = {(case, name): pool.submit(_contacts, case, name) for case in cases for name in names}
     walls = {name: pool.submit(_wall, name) for name in names}
     for (case, name), job in jobs.items():
-        zero, band = job.result()
-        ok = (zero < ZERO, band < BAND)
+        zero, band, tips = job.result()
+        ok = (zero < ZERO, band < BAND, tips < ZERO)
         verdicts += ok
         print(f"  {case:<28} {name:<8} zero {100 * zero:5.1f} % {_verdict(ok[0]):<7} band {100 * band:5.1f} % "
-              f"{_verdict(ok[1])}", flush=True)
+              f"{_verdict(ok[1]):<7} tips' zero {100 * tips:5.1f} % {_verdict(ok[2])}", flush=True)
     for name, job in walls.items():
         unloaded = 1.0 - job.result()
         verdicts.append(unloaded < ZERO)

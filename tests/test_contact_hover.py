@@ -104,6 +104,8 @@ def test_corners_sliding_inward_keep_their_contact_in_every_record(folding_run):
     assert dropped < 0.01
     band = (curve.force_max - curve.force_min)[inside] / curve.force[inside]
     assert np.max(band) < 0.05
+    tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
+    assert (curve.normal_force[inside][:, tips] <= 0).mean() < 0.01      # the indenter's tips hold too (measured 0)
 
 
 def test_a_symmetric_folding_run_stays_symmetric(folding_run):
@@ -152,9 +154,10 @@ def _near_crossings(params: RunParams, curve) -> np.ndarray:
 
 def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     """The insertion at (0.35, 0.6), kinetic friction off, dropped 73-75 % of its corner records before issue 24;
-    on the arc meshes it drops none.  F's band within a record (where F is a quarter of its peak or more) is below
-    part 1's 5 % of F everywhere, where a corner crosses a link's joint too (``engines.mujoco.pins``; measured
-    2.6 % at most, 9.3 % at a joint before the pins were handed on with their couples)."""
+    on the arc meshes it drops none, nor do the indenter's tips.  F's band within a record (where F is a quarter of
+    its peak or more) is below part 1's 5 % of F everywhere, where a corner crosses a link's joint too
+    (``engines.mujoco.pins``; measured 2.6 % at most, 9.3 % at a joint before the pins were handed on with their
+    couples)."""
     params, curve, pushed, loaded, band = _insertion("arc")
     corners = [k for k, role in enumerate(curve.roles) if role.kind.value == "edge"]
     assert pushed.sum() > 100
@@ -162,6 +165,11 @@ def test_corners_keep_their_contact_while_the_shell_slides_into_the_cavity():
     near = _near_crossings(params, curve)
     assert (loaded & near).sum() >= 5 and (loaded & ~near).sum() > 50
     assert np.max(band[loaded]) < 0.05
+    # the indenter's tips, where F is a quarter of its peak or more (``pushed`` takes only records where both press):
+    # measured 0 at the shipped numerics, dt/2, speed/2 and 2N (snapfit_targets.py --part 1)
+    heavy = (curve.eps >= 0.05) & (np.nan_to_num(curve.force) >= 0.25 * np.nanmax(curve.force))
+    tips = [k for k, role in enumerate(curve.roles) if role.kind.value == "tip"]
+    assert heavy.sum() > 100 and (curve.normal_force[heavy][:, tips] <= 0).mean() < 0.01
 
 
 def test_what_band_is_left_comes_where_the_paths_tips_stop_sliding():
