@@ -66,15 +66,11 @@ def contact_figures(params: RunParams) -> tuple[float, float, float, float]:
     curve = simulate(params).curve
     tips = [k for k, role in enumerate(curve.roles) if role.kind is ContactKind.TIP]
     corners = [k for k, role in enumerate(curve.roles) if role.kind is ContactKind.EDGE]
-    window = curve.eps >= 0.05
-    if params.scenario.until == "eps_max":
-        window &= curve.eps <= 0.3
-    else:
-        window &= np.nan_to_num(curve.force) >= 0.25 * np.nanmax(curve.force)
+    span = (curve.eps >= 0.05) & ((curve.eps <= 0.3) if params.scenario.until == "eps_max" else True)
+    window = span if params.scenario.until == "eps_max" else span & (np.nan_to_num(curve.force)
+                                                                     >= 0.25 * np.nanmax(curve.force))
     tips_dropped = float((curve.normal_force[window][:, tips] <= 0).mean())
-    pressed = (curve.eps >= 0.05) & (curve.normal_force[:, tips].min(axis=1) > 0)
-    if params.scenario.until == "eps_max":
-        pressed &= curve.eps <= 0.3
+    pressed = span & (curve.normal_force[:, tips].min(axis=1) > 0)
     fn = curve.normal_force[pressed][:, corners]
     dropped = float((fn <= 0).mean())
     # the band where F is a quarter of its peak or more: past the insertion's peak F falls to ~0, and a band over ~0 says nothing

@@ -29,7 +29,12 @@ def pulled_out(friction: Friction, rest_turn: float = 0.0) -> tuple[dict, dict]:
     """The run's extraction record and its theory's (the path at the pull-out's friction)."""
     params = RunParams.of(OPENING, material=THIN, friction=friction, until="extract", cavity_radius=1.0,
                           rest_turn=rest_turn).to_plate()
-    record = run(params).to_dict()
+    return _records(run(params))
+
+
+def _records(result) -> tuple[dict, dict]:
+    """A run's extraction record and its theory's."""
+    record = result.to_dict()
     return record["insertion"]["extraction"], record["theory"]["extraction"]
 
 
@@ -94,8 +99,7 @@ def test_the_level_rest_turned_jams_at_mu_e_0_4_and_follows_the_path_at_0_3():
     params = RunParams.of(OPENING, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
                           cavity_radius=1.0, rest_turn=TURN).to_plate()
     result = run(params)
-    record = result.to_dict()
-    turned, path = record["insertion"]["extraction"], record["theory"]["extraction"]
+    turned, path = _records(result)
     rest = result.insertion.final_vertices     # at rest, before the turns
     assert turned["rest_tilt"] == pytest.approx(math.dist(rest[0], rest[-1]) * math.sin(TURN), abs=1e-6)
     assert not turned["extracted"] and over_path(turned, path) > 1.5
@@ -124,11 +128,6 @@ def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_p
     assert np.all(np.abs(tilt[pulled.travel < 0.5 * snap]) < 1e-3)
     assert np.max(np.abs(tilt[pulled.travel < snap + 0.05])) > 0.01
     assert not pulled.extracted and over_path(*_records(halved)) > 1.5
-
-
-def _records(result) -> tuple[dict, dict]:
-    record = result.to_dict()
-    return record["insertion"]["extraction"], record["theory"]["extraction"]
 
 
 @pytest.mark.parametrize(("pull", "name"), [({"mu": 0.4}, "pull"), ({"mu_e": -0.1}, "pull_mu_e"),
