@@ -176,3 +176,14 @@ def test_at_0_35_0_55_the_levelled_rest_follows_the_path_with_kinetic_0_8():
     levelled, path = _records(run(params))
     assert abs(levelled["rest_tilt"]) < 1e-6
     assert levelled["extracted"] and abs(over_path(levelled, path) - 1.0) < PEAK
+
+
+def test_level_rest_is_refused_where_it_means_nothing_or_is_not_a_bool():
+    """From Python: one InputError naming ``level_rest`` (the command line's are in tests/test_bad_input.py)."""
+    with pytest.raises(mjsnap.InputError, match="^level_rest .*until = extract"):
+        mjsnap.run_params(phi=0.6, psi=0.3, until="snap", level_rest=False)
+    with pytest.raises(mjsnap.InputError, match="^level_rest .*True or False"):
+        mjsnap.run_params(phi=0.6, psi=0.3, until="extract", level_rest="no")
+    with pytest.raises(mjsnap.InputError, match="^level_rest"):
+        mjsnap.run_params(phi=0.6, scenario="arch", level_rest=False)
+    assert mjsnap.run_params(phi=0.6, psi=0.3, until="extract", level_rest=False).scenario.level_rest is False
