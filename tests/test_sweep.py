@@ -116,6 +116,32 @@ def test_an_interrupted_sweep_resumes_without_losing_or_repeating_a_point(tmp_pa
     assert len(table(db)) == 3
 
 
+class _InterruptedAfterCommit:
+    """A writer around the real one whose first commit is followed at once by a Ctrl-C: the signal lands after the
+    row is in the database, before the sweep has counted it (what CI met once, the message one point short)."""
+
+    def __init__(self, writer: SweepWriter) -> None:
+        self.writer, self.commits = writer, 0
+
+    def __getattr__(self, name):
+        return getattr(self.writer, name)
+
+    def add_point(self, row: dict) -> None:
+        self.writer.add_point(row)
+        self.commits += 1
+        if self.commits == 1:
+            raise KeyboardInterrupt
+
+
+def test_an_interrupt_just_after_a_commit_is_counted_as_the_database_holds_it(tmp_path):
+    grid = SweepGrid((0.6, 0.7), (0.15,), (0.2,), (0.2,), SHORT.with_changes(loading=DisplacementRamp(eps_max=0.03)))
+    runs, _ = grid.points()
+    db = tmp_path / "race.db"
+    with SweepWriter(db) as real:
+        outcome = run_sweep(_InterruptedAfterCommit(real), plan(runs, real.finished_keys()), InProcess())
+    assert outcome.interrupted and outcome.ran == len(table(db)) == 1
+
+
 def test_dask_cluster_gives_the_same_table_as_the_process_pool(local_db, tmp_path):
     db = tmp_path / "dask.db"
     _, outcome, _ = execute_sweep(canonical_grid(), db, jobs=2, executor="dask")

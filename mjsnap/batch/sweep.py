@@ -215,6 +215,9 @@ def run_sweep(writer, sweep: SweepPlan, executor: Executor,
             interrupted = True
             for result in executor.drain():
                 commit(result)
+            # a Ctrl-C that lands between a row's commit and its count leaves the count one short: count from the
+            # database, which is what the user is told holds the points
+            ran = len({task.key for task in sweep.tasks} & writer.finished_keys())
     finally:
         executor.close()
     return SweepOutcome(ran, tuple(failures), interrupted)
