@@ -47,6 +47,29 @@ def test_a_point_that_kills_its_worker_is_lost_and_the_others_complete():
     assert lost == [("bad", "the worker process exited with status 3 while running this point (twice)")]
 
 
+def test_a_point_handed_to_a_pool_just_broken_is_run_and_not_lost():
+    """A worker that dies while the sweep hands over the next point breaks the pool under ``submit``: that point
+    was taken from the queue and dropped (CI met it once: 11 of 12 points after a killed worker).  Here the second
+    hand-over raises as a broken pool does; every point still comes back."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    pool = LocalPool(2)
+    submit, calls = pool.pool.submit, []
+
+    def breaks_on_the_second(*args, **kwargs):
+        calls.append(args)
+        if len(calls) == 2:
+            raise BrokenProcessPool("a worker died")
+        return submit(*args, **kwargs)
+
+    pool.pool.submit = breaks_on_the_second
+    try:
+        results = list(pool.results(dies_on_bad, ("a", "b", "c", "d"), lost=lambda task, why: (task, why)))
+    finally:
+        pool.close()
+    assert sorted(results) == ["a", "b", "c", "d"]
+
+
 def test_a_point_whose_dask_workers_die_is_lost_and_the_others_complete():
     pytest.importorskip("distributed")
     import dask

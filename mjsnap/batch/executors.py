@@ -7,6 +7,7 @@ coordinating process alone writes the database (``batch.sweep``).
 from __future__ import annotations
 
 import concurrent.futures as cf
+import itertools
 import multiprocessing
 import signal
 from concurrent.futures.process import BrokenProcessPool
@@ -230,11 +231,16 @@ class LocalPool:
         self.futures = []
 
         def fill() -> None:
+            nonlocal pending
             while len(in_flight) < self.jobs:
                 task = next(pending, _NO_TASK)
                 if task is _NO_TASK:
                     return
-                future = self.pool.submit(run, task)
+                try:
+                    future = self.pool.submit(run, task)
+                except BrokenProcessPool:   # a worker died before this one was handed over: it stays to run
+                    pending = itertools.chain((task,), pending)
+                    raise
                 in_flight[future] = task
                 self.futures.append(future)
 
