@@ -14,7 +14,9 @@
   snap, or ``release_eps`` against the path's own, read by the same criterion, where the path goes on past its
   peak to lose the indenter or to the plate) and the energy account's remainder (≤ 1 % of the work).
 - Part 3, the pull-out (thin, ``extraction.POINTS``, kinetic 1 and 0.8): the smoothed peak over the filtered path's
-  (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %), with each rest's tilt; then the same at
+  (< 5 %) and how far dt/2, speed/2, 2N move it (≤ 3 %), with each rest's tilt; the path is the one from the
+  rest the run came to: the cavity's bottom, or the corners, where a shell squeezed between them is held by their
+  friction (``theory.quasistatic.corner_rest``; "on the corners" beside the tilt); then the same at
   ``extraction.LEVEL_POINTS``, where the point's own snap-in turns the rest or leaves it in the mouth, pushed in at
   ``extraction.LEVEL_MU_E`` (kinetic 1; a level rest at (0.3, 0.6)) and pulled at the point's friction
   (``Friction.pull_mu_e``).
@@ -40,7 +42,7 @@ import extraction
 import folding
 import insertion
 
-from mjsnap.analysis.insertion import wall_held_share
+from mjsnap.analysis.insertion import pull_reference, wall_held_share
 from mjsnap.pipeline import run
 from mjsnap.scenario import Material
 from mjsnap.theory.quasistatic import follow_extraction
@@ -86,12 +88,14 @@ def _insertion(point: tuple, kinetic: float | None, name: str) -> dict:
 
 def _extraction(point: tuple, kinetic: float | None, name: str, level: bool = False) -> dict:
     record = run(extraction.variants(*point, kinetic, extraction.THIN, level)[name]).to_dict()
-    pulled, path = record["insertion"].get("extraction") or {}, record["theory"]["extraction"]
+    pulled = record["insertion"].get("extraction") or {}
+    # the path from the rest the run came to: the cavity's bottom, or the corners (theory.extraction.from_corners)
+    rest, path = pull_reference(record)
     smooth = pulled.get("smoothed_peak_force")
     # a shell the indenter pushed to the plate without snapping in, as its insertion path does, has no pull-out
     never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
     return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in,
-            "tilt": pulled.get("settled_tilt"), "status": record["status"]}
+            "tilt": pulled.get("settled_tilt"), "status": record["status"], "rest": rest}
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -158,8 +162,10 @@ def part2(pool, names, points, kinetics) -> list[bool]:
 
 def _tilts(figures: dict[str, dict]) -> str:
     """Each variant's rest tilt as the snap-in left it (R; the run then turns it level: ``Scenario.level_rest``),
-    or its status where it did not come to rest in the cavity."""
-    return ", ".join(f"{f['status']}" if f["tilt"] is None else f"{f['tilt']:+.4f}" for f in figures.values())
+    or its status where it did not come to rest in the cavity; "on the corners" where it rested there, and the row
+    compares it with the path from there (``analysis.insertion.pull_reference``)."""
+    return ", ".join(f"{f['status']}" if f["tilt"] is None else
+                     f"{f['tilt']:+.4f}" + (" on the corners" if f["rest"] == "corners" else "") for f in figures.values())
 
 
 def part3(pool, names, points, kinetics, level_points=()) -> list[bool]:

@@ -360,10 +360,10 @@ def test_run_parameters_either_validate_or_raise_the_documented_error(phi, psi, 
             assert error.parameter and str(error).count("\n") == 0 and "is not allowed" in str(error)
             return
     # Whatever validated is a model the simulator can take: every number finite, in its range.
-    o, n, f = params.opening, params.numerics, params.friction
+    o, n, f, load = params.opening, params.numerics, params.friction, params.loading
     assert 0 < o.psi < o.phi < math.pi
-    assert 0 < n.eps_max < o.tip_height
-    assert 0 < n.timestep <= 5e-3 and n.speed > 0 and n.segments >= 8 and n.segments % 2 == 0
+    assert 0 < load.eps_max < o.tip_height
+    assert 0 < n.timestep <= 5e-3 and load.speed > 0 and n.segments >= 8 and n.segments % 2 == 0
     assert math.isfinite(f.mu_i) and f.mu_i >= 0 and math.isfinite(f.mu_e) and f.mu_e >= 0
     assert 0 < params.material.thickness < 0.2 * params.material.radius
 

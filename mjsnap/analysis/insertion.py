@@ -200,11 +200,28 @@ def insertion_summary(curve: Curve, insertion: Insertion) -> dict:
     return record
 
 
+def pull_reference(record: dict) -> tuple[str | None, dict | None]:
+    """The rest a run's pull-out started from, ``"cavity"`` (the natural rest on its bottom) or ``"corners"`` (squeezed
+    between them, ``theory.quasistatic.corner_rest``): the one of the theory's two rest heights nearer the run's; and
+    the pull-out's path from there (``theory.extraction`` or its ``from_corners``).  (None, None) without a pull-out."""
+    pulled = ((record.get("insertion") or {}).get("extraction") or {})
+    natural = (record.get("theory") or {}).get("extraction")
+    height = pulled.get("rest_height")
+    if natural is None or height is None:
+        return None, None
+    corners = natural.get("from_corners") or {}
+    if corners.get("rest_height") is not None and natural["rest_height"] is not None and \
+            abs(height - corners["rest_height"]) < abs(height - natural["rest_height"]):
+        return "corners", corners
+    return "cavity", natural
+
+
 #: The flat columns of a record's insertion (a table's row; units of R, B/R², B/R), with the quasi-static paths'.
 INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "insertion_peak_eps", "insertion_work",
                      "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
-                     "extraction_settled_tilt", "extraction_rest_tilt", "extraction_work", "extracted", "extraction_ratio",
-                     "theory_insertion_peak_force", "theory_extraction_peak_force", "theory_extraction_ratio")
+                     "extraction_settled_tilt", "extraction_rest_tilt", "extraction_rest", "extraction_work", "extracted",
+                     "extraction_ratio", "theory_insertion_peak_force", "theory_extraction_peak_force",
+                     "theory_extraction_ratio", "theory_rest_extraction_peak_force")
 
 
 def insertion_columns(record: dict) -> dict:
@@ -214,6 +231,7 @@ def insertion_columns(record: dict) -> dict:
     theory = record.get("theory") or {}
     theory_in = (theory.get("insertion") or {}).get("peak_force")
     theory_out = (theory.get("extraction") or {}).get("peak_force")
+    rest, reference = pull_reference(record)
     return {"insertion_peak_force": inserted.get("peak_force"),
             "insertion_smoothed_peak_force": inserted.get("smoothed_peak_force"),
             "insertion_peak_eps": inserted.get("peak_eps"), "insertion_work": inserted.get("work"),
@@ -224,7 +242,8 @@ def insertion_columns(record: dict) -> dict:
             "extraction_work": pulled.get("work"), "extracted": pulled.get("extracted"),
             "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
             "theory_extraction_peak_force": theory_out,
-            "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None}
+            "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None,
+            "extraction_rest": rest, "theory_rest_extraction_peak_force": (reference or {}).get("smoothed_peak_force")}
 
 
 #: Where the tips slide up the wall, as fractions of the path's travel to the vertex: past the start of the pull,

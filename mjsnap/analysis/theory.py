@@ -11,6 +11,7 @@ from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
 from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
+from ..theory.quasistatic.corner_rest import rest_on_corners
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
 from ..theory.quasistatic.system import ContactOffsets
@@ -114,8 +115,7 @@ class TheoryAtPoint:
                                          offsets=strip)
             if cavity_radius is None:
                 return theory
-            pulled = follow_extraction(opening, friction.pulling, cavity_radius=cavity_radius)
-            return dataclasses.replace(theory, extraction=pulled.summary(curve=True) | _filtered_peak(pulled))
+            return dataclasses.replace(theory, extraction=_extraction_theory(opening, friction.pulling, cavity_radius))
         sliding_path = quasistatic if quasistatic is not None else (
             follow_quasistatic(opening, friction, eps_max, points=QUASISTATIC_POINTS, offsets=offsets) if sliding else None)
         if whole is not None:   # per-side friction: the whole shell's path, each contact on its own
@@ -174,6 +174,18 @@ class TheoryAtPoint:
 #: The spacing (R of the hook's travel) at which the pull-out's path is resampled for its filtered peak: the
 #: simulated record's (0.0021 R at the default speed and record spacing).
 RESAMPLING = 0.002
+
+
+def _extraction_theory(opening: Opening, friction: Friction, cavity_radius: float) -> dict:
+    """``theory.extraction``: the pull-out's path from the natural rest in the cavity, and under ``from_corners`` the
+    path from the rest on the corners (``corner_rest``: where the corners' friction can hold the squeezed shell,
+    a snap-in may leave it there), with that rest and the friction it needs."""
+    pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
+    corners = follow_extraction(opening, friction, cavity_radius=cavity_radius, from_corners=True)
+    rest = rest_on_corners(opening, friction.mu_e, cavity_radius) if cavity_radius >= 1.0 else None
+    return pulled.summary(curve=True) | _filtered_peak(pulled) | {
+        "from_corners": corners.summary(curve=True) | _filtered_peak(corners)
+        | {"corner_rest": None if rest is None else rest.to_dict()}}
 
 
 def _filtered_peak(path) -> dict:

@@ -73,15 +73,25 @@ def _print_run(record: dict, out: TextIO) -> None:
                   + "\n")
         pulled = inserted.get("extraction")
         if pulled is not None and pulled["peak_force"] is not None:
+            from ..analysis.insertion import pull_reference
+
             ratio = f" ({pulled['ratio']:.3g}× the insertion's)" if pulled["ratio"] is not None else ""
             out.write(f"  extraction: peak {pulled['smoothed_peak_force']:.4g} B/R² (smoothed; largest record "
                       f"{pulled['peak_force']:.4g}){ratio} at {pulled['smoothed_peak_travel']:.3g} R of "
-                      f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}\n")
+                      f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}"
+                      + (" (from a rest on the corners)" if pull_reference(record)[0] == "corners" else "") + "\n")
         theory_out = record["theory"].get("extraction")
         if theory_out is not None:
             peak = ("" if theory_out["peak_force"] is None else
                     f"peak {theory_out['peak_force']:.4g} B/R² at {theory_out['peak_travel']:.3g} R; ")
             out.write(f"  pull-out's quasi-static path: {peak}{theory_out['status']} ({theory_out['message']})\n")
+            corners = theory_out.get("from_corners") or {}
+            rest = corners.get("corner_rest")
+            if rest is not None:
+                out.write(f"  at rest on the corners (squeezed between them) the shell needs a friction ratio of "
+                          f"{rest['needed_ratio']:.3g} there: {'held' if rest['held'] else 'it slides in'}"
+                          + (f"; pulled from there: peak {corners['peak_force']:.4g} B/R²" if corners["peak_force"] is not None
+                             else "") + "\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

@@ -87,6 +87,11 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "theory_insertion_peak_force": ("B/R²", "the quasi-static path's insertion peak (theory.insertion)"),
     "theory_extraction_peak_force": ("B/R²", "the pull-out's quasi-static path's peak (theory.extraction)"),
     "theory_extraction_ratio": ("1", "the two paths' extraction peak over their insertion peak"),
+    "extraction_rest": ("", "where the shell rested when the hook took hold: cavity (on its bottom) or corners (squeezed "
+                        "between them, its tips caught on them)"),
+    "theory_rest_extraction_peak_force": ("B/R²", "the pull-out path's peak from that rest, under the simulated smoothed "
+                                          "peak's filter (theory.extraction or its from_corners): the number the "
+                                          "simulated smoothed peak compares with"),
     "extraction_work": ("B/R", "the hook's work on the shell over the pull-out"),
     "extracted": ("1", "1 where the whole shell came out of the hole, 0 where the hole held it"),
     "extraction_ratio": ("1", "the extraction's smoothed peak force over the insertion's"),

@@ -80,7 +80,9 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
              "measure, with an overshoot that falls with the speed and with N (README, the insertion); elsewhere the "
              "smoothed peak is. The simulated ratio divides by the smoothed peak. The rest's tilt is the right tip's "
              "height less the left's as the snap-in left the shell (R); the run turns it level before the hook takes "
-             "hold, as the pull-out's path starts (README, \"The pull-out of a turned rest\").", "",
+             "hold, as the pull-out's path starts (README, \"The pull-out of a turned rest\"). A shell that came to "
+             "rest on the corners (squeezed between them, its tips caught on them: `theory.extraction.from_corners`) "
+             "is compared with the path from there, filtered as the record is.", "",
              "| Ψ/π | μ_e | status | insertion sim (largest, smoothed) / path | rest's tilt | extraction sim / path | "
              "ratio sim / paths |",
              "|---|---|---|---|---|---|---|"]
@@ -88,13 +90,20 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
         lines.append(f"| {r['psi']:g} | {r['mu_e']:g} | {r['status']} | {_cell(r['insertion_peak_force'])}, "
                      f"{_cell(r['insertion_smoothed_peak_force'])} / "
                      f"{_cell(r['theory_insertion_peak_force'])} | {_cell(r.get('extraction_settled_tilt'), 2)} | "
-                     f"{_cell(r['extraction_smoothed_peak_force'])} / "
-                     f"{_cell(r['theory_extraction_peak_force'])} | {_cell(r['extraction_ratio'])} / "
+                     f"{_cell(r['extraction_smoothed_peak_force'])} / {_pull_path(r)} | {_cell(r['extraction_ratio'])} / "
                      f"{_cell(r['theory_extraction_ratio'])} |")
     lines += ["", f"![the extraction's peak over the insertion's]({ratio_figure})", ""]
     for r, name in zip(rows, figures):
         lines += [f"## Ψ/π = {r['psi']:g}, μ_e = {r['mu_e']:g}", "", r["message"], "", f"![insertion and extraction]({name})", ""]
     return "\n".join(lines)
+
+
+def _pull_path(row: dict) -> str:
+    """The pull-out path's peak beside the simulated one: the natural rest's, or the filtered peak of the path from
+    the corners where the run rested there."""
+    if row.get("extraction_rest") == "corners":
+        return f"{_cell(row['theory_rest_extraction_peak_force'])} (from the corners)"
+    return _cell(row["theory_extraction_peak_force"])
 
 
 def ratio_points(rows) -> list[tuple]:

@@ -39,6 +39,7 @@ import math
 import numpy as np
 
 from ...scenario import Friction, Opening
+from .corner_rest import corner_rest
 from .extraction_result import ExtractionEvent, ExtractionPath, ExtractionState, ExtractionStatus
 from .extraction_system import Cavity, EndContact, HangingHalf, Reach
 
@@ -133,9 +134,10 @@ def _guess(states: list, y0: float) -> np.ndarray:
 
 
 def follow_extraction(opening: Opening, friction: Friction, *, cavity_radius: float = 1.0, points: int = DEFAULT_POINTS,
-                      travel_max: float = TRAVEL_LIMIT, nodes: int = 24) -> ExtractionPath:
+                      travel_max: float = TRAVEL_LIMIT, nodes: int = 24, from_corners: bool = False) -> ExtractionPath:
     """Follow the pull-out from the shell at rest in the cavity, on ``points`` equal steps of the hook's travel
-    up to ``travel_max`` (sub-stepping where needed), until the corners release the shell or it snaps."""
+    up to ``travel_max`` (sub-stepping where needed), until the corners release the shell or it snaps.
+    ``from_corners``: from the shell at rest on the corners instead (``corner_rest``), the travel counted from there."""
     follower = _Follower(opening, friction, cavity_radius, nodes)
     out = _Path(opening, friction, cavity_radius, follower)
     if cavity_radius < 1.0 - 1e-9:
@@ -143,11 +145,30 @@ def follow_extraction(opening: Opening, friction: Friction, *, cavity_radius: fl
                         "shell's natural radius: the shell rests squeezed along the wall, which the model leaves out")
     if opening.phi + opening.psi >= math.pi:
         return out.stop(ExtractionStatus.NOT_MODELLED, "Φ + Ψ ≥ π: the shell cannot rest below the corners")
+    if from_corners:
+        return _from_corners(out, follower, points, travel_max)
     follower_start = follower.system.natural(follower.rest_y0)
     on_wall = abs(cavity_radius - 1.0) <= 1e-9
     end = (EndContact(Reach.WALL, 0, float(follower.system.wall_frame(*follower.system.end_point(follower_start)[:2])[0]))
            if on_wall else EndContact(Reach.FREE))
     out.states.append(follower.state(follower_start, end))
+    return _pulled(out, follower, points, travel_max)
+
+
+def _from_corners(out: "_Path", follower: _Follower, points: int, travel_max: float) -> ExtractionPath:
+    rest = corner_rest(follower.system, follower.mu_static, follower.rest_y0)
+    if rest is None:
+        return out.stop(ExtractionStatus.NOT_MODELLED, "no rest on the corners: the corners cannot hold the shell "
+                        "with a horizontal force at any height above its natural rest")
+    if not rest.held:
+        return out.stop(ExtractionStatus.NOT_MODELLED, f"the shell cannot rest on the corners: it needs a friction "
+                        f"ratio of {rest.needed_ratio:.3g} there, more than mu_e = {follower.mu_static:g}")
+    follower.rest_y0 = rest.height
+    out.states.append(follower.state(rest.z, EndContact(Reach.CORNER, 0, out.opening.phi)))
+    return _pulled(out, follower, points, travel_max)
+
+
+def _pulled(out: "_Path", follower: _Follower, points: int, travel_max: float) -> ExtractionPath:
     for travel in np.linspace(0.0, travel_max, points)[1:]:
         stop = out.advance(follower.rest_y0 + float(travel))
         if stop is not None:
