@@ -6,7 +6,8 @@ own snap-in (on the indenter's withdrawal) leaves it there, 0.25 R above its nat
 Tested against independent references: the rest's shape against the elastica's first integral under a horizontal end
 load (a closed form), its height against virtual work (the hook's force is the bending energy's slope), the path's
 energy account, and the simulation: its rest on the corners against the theory's (height and shape), its pull against
-the path from there, and at μ_e 0.2, below the friction the rest needs, a shell that does not rest there."""
+the path from there, a shell lodged in the mouth against the same squeezed family with the corners just below its
+tips, and at μ_e 0.2, below the friction the rest needs, a shell that does not rest there."""
 
 import math
 
@@ -17,7 +18,7 @@ from mjsnap.analysis.insertion import pull_reference
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
-from mjsnap.theory.quasistatic.corner_rest import rest_on_corners
+from mjsnap.theory.quasistatic.corner_rest import CornerRest, corner_rest, rest_on_corners
 from mjsnap.theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
 from mjsnap.theory.quasistatic.extraction_system import Cavity, EndContact, HangingHalf, Reach
 
@@ -97,9 +98,10 @@ def runs():
         params = RunParams.of(OPENING, material=THIN, friction=Friction(0.2, mu_e, kinetic), until="extract",
                               cavity_radius=1.0).to_plate()
         result = run(params)
-        return params, result.to_dict(), result.insertion.extraction.vertices[0]
+        pulled_out = result.insertion.extraction
+        return params, result.to_dict(), (pulled_out.vertices[0] if pulled_out is not None else result.insertion.final_vertices)
 
-    return {"held": pulled(0.4, 0.8), "slides in": pulled(0.2, 0.8)}
+    return {"held": pulled(0.4, 0.8), "slides in": pulled(0.2, 0.8), "lodged": pulled(0.4, None)}
 
 
 def test_a_snap_in_leaves_the_shell_on_the_corners_and_it_pulls_out_along_that_rests_path(runs):
@@ -120,15 +122,37 @@ def test_a_snap_in_leaves_the_shell_on_the_corners_and_it_pulls_out_along_that_r
     assert pulled["smoothed_peak_force"] / natural["smoothed_peak_force"] < 1.0 - PEAK   # the natural rest's path misses
 
 
-def test_the_rests_bending_moment_is_the_theorys(runs):
-    """The squeeze, read off the run's rest where the hook takes hold: the bending moment κ − 1 at each joint of the
-    half shell (κ the turn over the mean of its two links: the partition's links are not of one length) against the
-    theory's squeezed shape at the same arc length: within 2 % at every joint but the two at the tip, where the moment
-    vanishes and the contact's size tells (measured: 1.1–1.6 %, then 2.0 and 3.2 %)."""
-    _, _, vertices = runs["held"]
-    rest = rest_on_corners(OPENING, 0.4)
-    system = HangingHalf(OPENING, Cavity.of(OPENING, 1.0))
-    theta, *_, length, _ = system.split(rest.z)
+def _theory_at_the_runs_tips(vertices: np.ndarray) -> tuple[HangingHalf, CornerRest, float]:
+    """The theory's squeezed shell with its contact placed where the run's is: on the corners, the corner at the run's
+    tip; lodged, the corner moved and the contact set below the tip so that the theory's tip lands on the run's.  The
+    thin theory's corner is a point; the run's is a pin 0.005 R round touching the strip's surface, so where the
+    contact sits is the run's, to be matched, not predicted.  Returns the system, the rest, and its height in the
+    run's frame."""
+    from scipy.optimize import root
+
+    cavity = Cavity.of(OPENING, 1.0)
+    tip_x, tip_y = 0.5 * (vertices[-1][0] - vertices[0][0]), 0.5 * (vertices[-1][1] + vertices[0][1])
+
+    def member(moved: float, below: float):
+        system = HangingHalf(OPENING, Cavity(cavity.corner_x + moved, cavity.wall_y, cavity.radius))
+        rest = corner_rest(system, 0.4, cavity.wall_y - cavity.radius, below_tip=below)
+        x, _, angle = (float(v) for v in system.end_point(rest.z))
+        free = OPENING.phi - float(system.split(rest.z)[3])
+        return system, rest, (x + math.sin(angle + free) - math.sin(angle), rest.tip_height)
+
+    if tip_y <= 0.0:   # on the corners: the tip is the contact, the run's frame lower by its depth
+        system, rest, _ = member(tip_x - cavity.corner_x, 0.0)
+        return system, rest, rest.height + tip_y
+    fit = root(lambda p: np.subtract(member(*p)[2], (tip_x, tip_y)), [0.0, tip_y], tol=1e-12)
+    assert fit.success
+    system, rest, _ = member(*fit.x)
+    return system, rest, rest.height
+
+
+def _moments_over_theory(vertices: np.ndarray, system: HangingHalf, z: np.ndarray) -> np.ndarray:
+    """The run's bending moment κ − 1 at each joint of its right half but the two at the tip, over the theory's at the
+    same arc length (κ the turn over the mean of its two links: the partition's links are not of one length)."""
+    theta, *_, length, _ = system.split(z)
     half = 0.5 * float(length)
     arc, order = half * (system.xi + 1.0), np.argsort(system.xi)
     curvature = (theta @ system.d1.T) / half
@@ -139,7 +163,39 @@ def test_the_rests_bending_moment_is_the_theorys(runs):
     joint_arc = np.abs(np.cumsum(links)[:-1] - 0.5 * links.sum())
     theory = np.interp(joint_arc, arc[order], curvature[order])
     right_half = slice(len(turn) // 2, len(turn) - 2)
-    assert np.all(np.abs((simulated[right_half] - 1.0) / (theory[right_half] - 1.0) - 1.0) < 0.02)
+    return (simulated[right_half] - 1.0) / (theory[right_half] - 1.0)
+
+
+def _matches_the_theory(params, vertices: np.ndarray) -> CornerRest:
+    """The run's rest against the theory's at its tips: the middle's height within the strip's half thickness (the
+    offset of the corner force's line off the centreline, which the thin theory leaves out) and the bending moment
+    within 2 % along the half shell."""
+    system, rest, height = _theory_at_the_runs_tips(vertices)
+    assert abs(vertices[len(vertices) // 2][1] - height) < 0.5 * params.material.thickness / params.material.radius
+    assert np.all(np.abs(_moments_over_theory(vertices, system, rest.z) - 1.0) < 0.02)
+    return rest
+
+
+def test_the_rests_shape_is_the_theorys(runs):
+    """The squeeze, read off the run's rest on the corners where the hook takes hold, against the theory with its
+    corner at the run's tip (0.0008 R inside the nominal corner, 0.0034 R below it: measured): the middle's height
+    to 5e-5 R, the bending moment within 0.3–0.9 % along the half shell (measured; with the nominal corner 1.1–1.6 %,
+    the moment moving 1 % per 0.001 R of the corner's place)."""
+    params, _, vertices = runs["held"]
+    assert _matches_the_theory(params, vertices).held
+
+
+def test_a_shell_lodged_in_the_mouth_is_the_same_squeezed_family_held_by_the_corners(runs):
+    """Kinetic 1: the shell does not snap in (the indenter reaches the plate 0.0037 in ε past the path's snap, within
+    part 2's 0.02) and, withdrawn, lodges in the mouth, its tips' centreline 0.0026 R above the corners (measured).
+    The theory's squeezed shell with the corners on its outer surface just below the tips (0.0027 R of arc, fitted
+    to the run's tips): the middle's height to 8e-5 R and the moment within 0.4 % (measured), and held at μ_e 0.4,
+    needing less friction than on the corners."""
+    params, record, vertices = runs["lodged"]
+    assert record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "snap"
+    assert 0.0 < 0.5 * (vertices[0][1] + vertices[-1][1]) < 0.02
+    lodged = _matches_the_theory(params, vertices)
+    assert lodged.held and lodged.needed_ratio < rest_on_corners(OPENING, 0.4).needed_ratio
 
 
 def test_below_the_friction_the_rest_needs_the_shell_rests_in_the_cavity(runs):

@@ -34,12 +34,14 @@ HEIGHT_TOLERANCE = 1e-12
 class CornerRest:
     """The middle's ``height`` (R, below the corners, the pull-out path's frame); ``squeeze``: the horizontal force
     each corner presses its half with (B/R²); ``needed_ratio``: the friction it needs, tangential over normal at the
-    tip (positive: the corner's friction stops the shell sliding in); ``held``: within the static μ_e."""
+    tip (positive: the corner's friction stops the shell sliding in); ``held``: within the static μ_e; ``tip_height``:
+    the tips above the corners (R; 0 on them, above 0 lodged in the mouth)."""
 
     height: float
     squeeze: float
     needed_ratio: float
     held: bool
+    tip_height: float
     z: np.ndarray = field(repr=False, compare=False)
 
     def to_dict(self) -> dict:
@@ -47,13 +49,15 @@ class CornerRest:
                 "units": {"height": "R, the middle below the corners", "squeeze": "B/R², each corner, horizontal"}}
 
 
-def corner_rest(system: HangingHalf, mu_static: float, lowest: float) -> CornerRest | None:
+def corner_rest(system: HangingHalf, mu_static: float, lowest: float, below_tip: float = 0.0) -> CornerRest | None:
     """The rest on the corners, or None where no height between the natural shell's tips at the mouth and
-    ``lowest`` (the natural rest) lets the corners hold the half shell with a horizontal force."""
+    ``lowest`` (the natural rest) lets the corners hold the half shell with a horizontal force.  ``below_tip``
+    (R of arc): the corners that far below the tips on the outer surface, the shell lodged in the mouth."""
     from scipy.optimize import brentq  # here: the theory commands that never pull start without scipy
 
-    end = EndContact(Reach.CORNER, 0, system.opening.phi)
-    top = -(1.0 - math.cos(system.opening.phi))     # the unsqueezed shell's tips at the corners' height
+    contact = system.opening.phi - below_tip
+    end = EndContact(Reach.CORNER, 0, contact)
+    top = -(1.0 - math.cos(contact))     # the unsqueezed shell's contact point at the corners' height
     z, before = None, None
     for y0 in np.arange(top, lowest, -MARCH_STEP):
         z_new, _, ok = system.solve(system.natural(y0) if z is None else z, y0, end, mu_static)
@@ -70,19 +74,22 @@ def corner_rest(system: HangingHalf, mu_static: float, lowest: float) -> CornerR
     return None
 
 
-def rest_on_corners(opening: Opening, mu_static: float, cavity_radius: float = 1.0, nodes: int = 24) -> CornerRest | None:
+def rest_on_corners(opening: Opening, mu_static: float, cavity_radius: float = 1.0, nodes: int = 24,
+                    below_tip: float = 0.0) -> CornerRest | None:
     """``corner_rest`` of the half shell at ``opening`` in a cavity of ``cavity_radius`` (R)."""
     cavity = Cavity.of(opening, cavity_radius)
-    return corner_rest(HangingHalf(opening, cavity, nodes), mu_static, cavity.wall_y - cavity.radius)
+    return corner_rest(HangingHalf(opening, cavity, nodes), mu_static, cavity.wall_y - cavity.radius, below_tip)
 
 
 def _rest(system: HangingHalf, z: np.ndarray, height: float, mu_static: float) -> CornerRest:
-    _, p_x, p_y, _, _ = (float(v) if np.ndim(v) == 0 else v for v in system.split(z))
-    angle = float(system.end_point(z)[2])
-    normal = -p_x * math.sin(angle) + p_y * math.cos(angle)      # along the shell's inner normal at the tip
+    _, p_x, p_y, length, _ = (float(v) if np.ndim(v) == 0 else v for v in system.split(z))
+    _, y, angle = (float(v) for v in system.end_point(z))
+    normal = -p_x * math.sin(angle) + p_y * math.cos(angle)      # along the shell's inner normal at the contact
     tangential = p_x * math.cos(angle) + p_y * math.sin(angle)
     ratio = tangential / normal
-    return CornerRest(float(height), abs(p_x), ratio, normal > 0.0 and abs(ratio) <= mu_static, z)
+    free = system.opening.phi - length          # beyond the contact the shell keeps its natural curvature
+    tip = y + math.cos(angle) - math.cos(angle + free)
+    return CornerRest(float(height), abs(p_x), ratio, normal > 0.0 and abs(ratio) <= mu_static, tip, z)
 
 
 __all__ = ["CornerRest", "corner_rest", "rest_on_corners"]
