@@ -18,6 +18,7 @@ from .api_inputs import (
     _axis,
     _contact_offsets,
     _database,
+    _extraction_path,
     _friction_axes,
     _integer,
     _loading,
@@ -107,7 +108,7 @@ def elastica(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, ep
 def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2, kinetic_ratio: float | None = 0.8,
                 eps_max: float = 0.3, points: int | None = None, until: str = "eps_max", cavity_radius: float = 1.0,
                 sides: dict | None = None, offset: float = 0.0, material: Material | None = None,
-                corner_radius: float = 0.005):
+                corner_radius: float = 0.005, from_corners: bool = False):
     """The quasi-static path with contacts that hold or slide (Coulomb, kinetic while sliding), from ε = 0.
 
     ``material``: the strip's thickness in the theory (the contacts on its surface, the pins of ``corner_radius`` R,
@@ -119,7 +120,8 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     corner open until the shell comes down on it (a ``touch`` event).
 
     ``until="extract"``: the pull-out's path instead, the shell lifted out of the hole's round cavity (of
-    ``cavity_radius`` R) by a hook at its middle, from its rest in the cavity (``eps_max`` unused).
+    ``cavity_radius`` R) by a hook at its middle, from its rest in the cavity (``eps_max`` unused); with
+    ``from_corners``, from its rest on the corners (``theory.quasistatic.corner_rest``), where their friction holds it.
 
     Returns
     -------
@@ -144,22 +146,10 @@ def quasistatic(*, phi: Angle, psi: Angle, mu_i: float = 0.2, mu_e: float = 0.2,
     points = _theory_points(points, required=False)
     offset = _theory_offset(offset, opening)
     if until == "extract":
-        from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
-
-        if offset:
-            raise InputError("offset", offset, "offset = 0 with until='extract' (the pull-out's path is the aligned shell's)")
-        if material is not None:
-            raise InputError("material", material, "None with until='extract' (the pull-out's path is thin)")
-
-        if not friction.symmetric:
-            raise InputError("sides", sides, "no per-side friction with until='extract' (the pull-out's path is the "
-                                             "mirror-symmetric shell's)")
-
-        half = math.sin(opening.psi)
-        if not (isinstance(cavity_radius, (int, float)) and math.isfinite(cavity_radius) and half < cavity_radius <= 10.0):
-            raise InputError("cavity_radius", cavity_radius, f"{half:.4g} < cavity_radius <= 10 (R): wider than the mouth")
-        return follow_extraction(opening, friction, cavity_radius=float(cavity_radius),
-                                 points=points or DEFAULT_POINTS)
+        return _extraction_path(opening, friction, offset=offset, material=material, sides=sides, points=points,
+                                cavity_radius=cavity_radius, from_corners=from_corners)
+    if from_corners is not False:
+        raise InputError("from_corners", from_corners, "False unless until='extract'")
     validate_eps_max(eps_max, opening)
     offsets = _contact_offsets(material, corner_radius)
     if offset or not friction.symmetric:

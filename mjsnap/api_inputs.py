@@ -225,3 +225,24 @@ def _friction_axes(axes: dict, sides: dict | None) -> tuple:
         for value in values:
             Friction(**{name: value})
     return per_side
+
+
+def _extraction_path(opening: Opening, friction: Friction, *, offset: float, material, sides, points: int | None,
+                     cavity_radius, from_corners):
+    """``quasistatic(until="extract")``: its inputs checked, the pull-out's path."""
+    from .theory.quasistatic.extraction import DEFAULT_POINTS, follow_extraction
+
+    if offset:
+        raise InputError("offset", offset, "offset = 0 with until='extract' (the pull-out's path is the aligned shell's)")
+    if material is not None:
+        raise InputError("material", material, "None with until='extract' (the pull-out's path is thin)")
+    if not friction.symmetric:
+        raise InputError("sides", sides, "no per-side friction with until='extract' (the pull-out's path is the "
+                                         "mirror-symmetric shell's)")
+    half = math.sin(opening.psi)
+    if not (isinstance(cavity_radius, (int, float)) and math.isfinite(cavity_radius) and half < cavity_radius <= 10.0):
+        raise InputError("cavity_radius", cavity_radius, f"{half:.4g} < cavity_radius <= 10 (R): wider than the mouth")
+    if not isinstance(from_corners, bool):
+        raise InputError("from_corners", from_corners, "True or False")
+    return follow_extraction(opening, friction, cavity_radius=float(cavity_radius), points=points or DEFAULT_POINTS,
+                             from_corners=from_corners)

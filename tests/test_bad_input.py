@@ -135,6 +135,7 @@ BAD = [
      "0.3:0.35:1000"),
     (["theory", "--scenario", "arch", "--phi", "1e-6"], "phi", "1e-06"),
     (["theory", "--scenario", "arch", "--phi", "0.001"], "phi", "0.001"),
+    (["quasistatic", "--phi", "0.6", "--psi", "0.35", "--from-corners"], "from_corners", "True"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.35", "--until", "extract", "--cavity-radius", "0.5"], "cavity_radius",
      "0.5"),
     (["quasistatic", "--phi", "0.6", "--psi", "0.35", "--until", "extract", "--mu-i-left", "0.1"], "sides", "mu_i_left"),

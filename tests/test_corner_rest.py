@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from mjsnap.analysis.insertion import pull_reference
+from mjsnap.errors import InputError
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
@@ -90,6 +91,28 @@ def test_the_pull_from_the_corners_releases_with_its_energy_accounted():
         assert abs(finer.unaccounted) / finer.work < 0.25 * abs(path.unaccounted) / path.work
     low = follow_extraction(OPENING, Friction(0.2, 0.2, None), from_corners=True)
     assert low.status.value == "not_modelled" and "friction ratio of 0.268" in low.message
+
+
+def test_the_api_and_the_command_line_give_the_path_from_the_corners(capsys):
+    """``mjsnap.quasistatic(until="extract", from_corners=True)`` and ``mjsnap quasistatic --until extract
+    --from-corners --json``: the same path, starting at the corner rest's height with no pull; the command's record
+    says the friction the rest needs.  ``from_corners`` anywhere but the pull-out is refused, naming it."""
+    import json
+
+    import mjsnap
+    from mjsnap.cli import main
+
+    path = mjsnap.quasistatic(phi=0.55, psi=0.35, mu_e=0.4, until="extract", from_corners=True)
+    rest = rest_on_corners(OPENING, 0.4)
+    assert path.states[0].y0 == pytest.approx(rest.height) and path.force[0] == pytest.approx(0.0, abs=1e-9)
+    assert main(["quasistatic", "--phi", "0.55", "--psi", "0.35", "--mu-e", "0.4", "--until", "extract",
+                 "--from-corners", "--json"]) == 0
+    record = json.loads(capsys.readouterr().out)
+    assert record["extraction"]["peak_force"] == pytest.approx(path.peak[0])
+    assert record["corner_rest"]["needed_ratio"] == pytest.approx(rest.needed_ratio) and record["corner_rest"]["held"]
+    for bad in ({"from_corners": True}, {"until": "extract", "from_corners": "yes"}):
+        with pytest.raises(InputError, match="from_corners"):
+            mjsnap.quasistatic(phi=0.55, psi=0.35, **bad)
 
 
 @pytest.fixture(scope="module")

@@ -113,6 +113,8 @@ def cmd_quasistatic(args: argparse.Namespace, out: TextIO) -> int:
         return _arch_path(args, sides, out)
     if args.cavity_radius is not None and args.until != "extract":
         raise InputError("cavity_radius", args.cavity_radius, "--cavity-radius with --until extract only")
+    if args.from_corners and args.until != "extract":
+        raise InputError("from_corners", True, "--from-corners with --until extract only")
     if args.until == "extract":
         if args.offset:
             raise InputError("offset", args.offset, "--offset 0 with --until extract (the aligned shell's pull-out only)")
@@ -218,21 +220,29 @@ def _whole(path, args: argparse.Namespace, out: TextIO) -> int:
 def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
     """``quasistatic --until extract``: the pull-out's path from the shell at rest in the cavity."""
     from ..api import quasistatic
+    from ..theory.quasistatic.corner_rest import rest_on_corners
 
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
-                       kinetic_ratio=a.kinetic(args), points=args.points, sides=sides,
+                       kinetic_ratio=a.kinetic(args), points=args.points, sides=sides, from_corners=args.from_corners,
                        until="extract", cavity_radius=1.0 if args.cavity_radius is None else args.cavity_radius)
     op = path.opening
+    rest = rest_on_corners(op, path.friction.mu_e, path.cavity_radius) if path.cavity_radius >= 1.0 else None
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
               "kinetic_ratio": path.friction.kinetic_ratio, "cavity_radius": path.cavity_radius,
-              "extraction": path.to_dict()}
+              "from_corners": args.from_corners, "extraction": path.to_dict(),
+              "corner_rest": None if rest is None else rest.to_dict()}
     if args.json:
         a.print_json(record, out)
         return 0
     peak, where = path.peak
-    out.write(f"pull-out's quasi-static path, Φ/π = {op.phi_over_pi:.4f}, Ψ/π = {op.psi_over_pi:.4f}, "
+    out.write(f"pull-out's quasi-static path{' from the corners' if args.from_corners else ''}, "
+              f"Φ/π = {op.phi_over_pi:.4f}, Ψ/π = {op.psi_over_pi:.4f}, "
               f"μ_e = {path.friction.mu_e:g}, cavity R_h = {path.cavity_radius:g} R: {path.status.value} "
               f"({path.message})\n")
+    if rest is not None:
+        out.write(f"  at rest on the corners (squeezed between them, its middle {-rest.height:.4g} R below them) the "
+                  f"shell needs a friction ratio of {rest.needed_ratio:.3g}: {'held' if rest.held else 'it slides in'} at "
+                  f"μ_e = {path.friction.mu_e:g}\n")
     out.write(f"  {'travel':>7} {'F_y R²/B':>10} {'s_end':>8} {'normal':>8} {'ratio':>8}  contact\n")
     step = max(1, len(path.states) // 12)
     for s in path.states[1::step]:
@@ -357,6 +367,9 @@ def add_commands(commands) -> None:
                                   "hole's cavity by a hook at the shell's middle")
     quasistatic.add_argument("--cavity-radius", type=a.number, metavar="RH",
                              help="with --until extract: the cavity's radius over R (default 1)")
+    quasistatic.add_argument("--from-corners", action="store_true",
+                             help="with --until extract: pull from the shell's rest on the corners (squeezed between "
+                                  "them, held by their friction) instead of its rest on the cavity's bottom")
     a.add_output(quasistatic)
     quasistatic.set_defaults(handler=cmd_quasistatic)
 
