@@ -1,6 +1,6 @@
 """The simulated insertion against its quasi-static theory (issue 24, part 2).
 
-    python benchmarks/insertion.py [--quick]
+    python benchmarks/insertion.py [--quick] [--speeds] [--snap-links]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell until it snaps
 into the cavity and prints, beside the quasi-static path followed to the plate (``theory.insertion``):
@@ -17,7 +17,7 @@ into the cavity and prints, beside the quasi-static path followed to the plate (
   (the impacts: the snap into the cavity) took;
 each for the shipped numerics and under dt/2, speed/2 and 2N (target: each moves the smoothed peak by ≤ 3 %).
 ``--speeds`` prints the peaks and ends at 1, 1/2 and 1/4 of the shipped speed instead (the speed study in
-benchmarks/README.md).
+benchmarks/README.md); ``--snap-links`` the overshoot past the early snap at (0.3, 0.6), μ_e 0.1 at N 48, 96, 144.
 """
 
 from __future__ import annotations
@@ -106,11 +106,34 @@ def speeds(psi, phi, mu_e, kinetic) -> None:
               f"{eps_text(end)} / path {eps_text(reference)} ({theory['end']} at {theory['end_eps']:.3f})", flush=True)
 
 
+#: The early snap whose overshoot moves with N: (Ψ̃, Φ̃, μ_e), kinetic 1, pushed to ``SNAP_EPS_MAX`` only.
+EARLY_SNAP, SNAP_EPS_MAX = (0.3, 0.6, 0.1), 0.06
+
+
+def snap_links(links=(48, 96, 144)) -> None:
+    """At the early snap, the largest record over the path's snap force and how long after the path's snap it
+    comes (time units), against the number of links, at the shipped speed."""
+    psi, phi, mu_e = EARLY_SNAP
+    for segments in links:
+        params = params_at(psi, phi, mu_e, None, numerics=dataclasses.replace(Numerics(), segments=segments))
+        result = run(params.with_changes(loading=dataclasses.replace(params.loading, eps_max=SNAP_EPS_MAX)))
+        theory, curve = result.theory.insertion, result.curve
+        k = int(curve.force.argmax())
+        delay = (curve.eps[k] - theory["end_eps"]) / params.loading.speed
+        print(f"  ({psi:g}, {phi:g}) mu_e {mu_e:g} N {segments:<4} largest {curve.force[k] / theory['peak_force']:.4f} "
+              f"at eps {curve.eps[k]:.4f} (path's snap {theory['end_eps']:.4f}: {delay:.2f} time units later)", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, shipped numerics only")
     parser.add_argument("--speeds", action="store_true", help="the speed study: 1, 1/2 and 1/4 of the shipped speed")
+    parser.add_argument("--snap-links", action="store_true", help="the early snap's overshoot at N 48, 96, 144")
     args = parser.parse_args()
+    if args.snap_links:
+        print("insertion: the overshoot past the early snap against the number of links (kinetic off)")
+        snap_links()
+        return
     if args.speeds:
         print("insertion: the peaks over the path's and the end, against the loading speed")
         for psi, phi, mu_e in POINTS:

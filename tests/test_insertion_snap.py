@@ -3,9 +3,10 @@
 slide (its slide would reverse): it slips dynamically.  The simulated shell follows the path to ε_s, and past it the
 slip takes a time of its own (τ, a few time units: the shell's rearrangement) while the indenter goes on, so F goes
 on rising along the loaded branch by about (dF/dε) v τ before it drops: an overshoot that falls with the speed, the
-rate's part of the largest record (benchmarks/insertion.py --speeds prints it at three speeds).  It falls with 2N
-as well (1.094 → 1.049 at 0.0075 on the arc meshes; 1.117 → 1.029 on the facets), not tested here: the README says
-what is known of that."""
+rate's part of the largest record (benchmarks/insertion.py --speeds prints it at three speeds).  It falls with N
+as well (1.095, 1.048, 1.043 at N 48, 96, 144 at 0.0075 on the arc meshes; 1.058, 1.009, 0.984 at 0.00375:
+benchmarks/insertion.py --snap-links), not tested here: the runs at N 144 take minutes; the README says what is known
+of that."""
 
 import dataclasses
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed
+from ..analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, pull_reference
 
 
 def insertion_figure(result) -> Figure:
     """One run until the snap: F(ε) on the way in, the snap marked, and (if it was pulled out) F(travel) on the
     way out, with the ratio of the two peaks."""
-    record = result.to_dict()["insertion"]
+    full = result.to_dict()
+    record = full["insertion"]
     p = result.params
     extraction = result.insertion.extraction
     fig = Figure(figsize=(10.0 if extraction is not None else 6.4, 4.4), layout="constrained")
@@ -44,10 +45,12 @@ def insertion_figure(result) -> Figure:
             ratio = f", {out['ratio']:.3g}× the insertion's" if out["ratio"] is not None else ""
             ax.plot([out["smoothed_peak_travel"]], [out["smoothed_peak_force"]], "^", color="C2", markersize=7,
                     label=rf"peak {out['smoothed_peak_force']:.3g} $B/R^2${ratio}")
-        path = (result.theory.extraction if result.theory is not None else None) or {}
-        if path.get("peak_force") is not None:
+        # the path from the rest the run came to: the cavity's bottom, or the corners
+        rest, path = pull_reference(full)
+        if path is not None and path.get("peak_force") is not None:
+            where = " from the corners" if rest == "corners" else ""
             ax.plot(path["travel"], path["hook_force"], color="k", linestyle="--", linewidth=1.0,
-                    label=rf"quasi-static path (peak {path['peak_force']:.3g})")
+                    label=rf"quasi-static path{where} (peak {path['peak_force']:.3g})")
         ax.axhline(0.0, color="0.6", linewidth=0.6)
         ax.set_xlabel(r"hook travel / $R$")
         ax.set_ylabel(r"$F_y R^2 / B$ (up, on the shell)")
