@@ -128,6 +128,43 @@ def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_p
     assert np.all(np.abs(tilt[pulled.travel < 0.5 * snap]) < 1e-3)
     assert np.max(np.abs(tilt[pulled.travel < snap + 0.05])) > 0.01
     assert not pulled.extracted and over_path(*_records(halved)) > 1.5
+    _the_lock_is_a_self_locking_wedge(halved, path, snap)
+
+
+def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:
+    """Why the tip locks: the hook is a pin (a connect constraint) and the half that came out touches nothing, so the
+    held half is loaded at its two ends only, and the wall's force on its tip lies along the chord to the middle,
+    pressing the tip into the overhanging wall.  Friction holds it whatever the pull while that chord is within
+    atan μ_e of the wall's normal at the tip: a self-locking wedge.  Measured in the half-speed run: in the 536
+    records past the path's snap where one tip is held by the wall, the other half free and the hook pulls, the
+    chord is within the cone (21.8°) in all but the lock's first and last few (up to 22.6° and 23.3°, the tip sliding
+    in and out, at 0.30–0.34 R and 1.38–1.40 R of travel); the wall's normal force is the pull's along that chord to
+    0.6 % at 0.4 and 1.2–1.35 R.  At the symmetric path's snap, a tip on its corner, the chord is 22.8° off the
+    normal: 1.0° outside the cone, so the lock's window opens just past the snap and a tip that lags there locks."""
+    from mjsnap.theory.quasistatic.extraction_system import Cavity
+
+    cone = math.degrees(math.atan(0.4))
+    cavity = Cavity.of(OPENING, 1.0)
+
+    def off_normal(tip: np.ndarray, middle: np.ndarray) -> float:
+        chord, normal = middle - tip, np.array([0.0, cavity.wall_y]) - tip
+        return math.degrees(math.acos(chord @ normal / np.linalg.norm(chord) / np.linalg.norm(normal)))
+
+    state = min(path.states, key=lambda s: abs(s.travel - snap))
+    at_snap = off_normal(np.array([cavity.corner_x, 0.0]), np.array([0.0, state.y0]))
+    assert cone < at_snap < cone + 2.0
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    force = pulled.normal_force
+    angles = []
+    for k in np.flatnonzero((pulled.travel > snap) & (pulled.force > 0.1)):
+        for held, free, tip in (("left", "right", 0), ("right", "left", -1)):
+            others = [roles.index(f"{kind}-{free}") for kind in ("tip", "edge", "wall")]
+            if force[k, roles.index(f"wall-{held}")] > 0.0 and not force[k, others].any():
+                vertices = pulled.vertices[k]
+                angles.append(off_normal(vertices[tip], vertices[len(vertices) // 2]))
+    angles = np.array(angles)
+    assert len(angles) > 300
+    assert np.mean(angles < cone) > 0.95 and angles.max() < cone + 2.0
 
 
 @pytest.mark.parametrize(("pull", "name"), [({"mu": 0.4}, "pull"), ({"mu_e": -0.1}, "pull_mu_e"),
