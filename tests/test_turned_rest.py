@@ -139,8 +139,10 @@ def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:
     records past the path's snap where one tip is held by the wall, the other half free and the hook pulls, the
     chord is within the cone (21.8°) in all but the lock's first and last few (up to 22.6° and 23.3°, the tip sliding
     in and out, at 0.30–0.34 R and 1.38–1.40 R of travel); the wall's normal force is the pull's along that chord to
-    0.6 % at 0.4 and 1.2–1.35 R.  At the symmetric path's snap, a tip on its corner, the chord is 22.8° off the
-    normal: 1.0° outside the cone, so the lock's window opens just past the snap and a tip that lags there locks."""
+    0.6 % at 0.4 and 1.2–1.35 R (at 0.6–1.0 R the held half touches the wall 2–3 links from its tip, traced, and the
+    chord from there is a few degrees off the tip's, inside the cone too).  At the symmetric path's snap, a tip on
+    its corner, the chord is 22.8° off the normal: 1.0° outside the cone, so the lock's window opens just past the
+    snap and a tip that lags there locks."""
     from mjsnap.theory.quasistatic.extraction_system import Cavity
 
     cone = math.degrees(math.atan(0.4))
