@@ -11,7 +11,6 @@ from ..theory.elastica import ElasticaPath, PathStatus, follow_path
 from ..theory.linear import LinearPrediction, predict
 from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
-from ..theory.quasistatic.corner_rest import rest_on_corners
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
 from ..theory.quasistatic.system import ContactOffsets
@@ -182,7 +181,7 @@ def _extraction_theory(opening: Opening, friction: Friction, cavity_radius: floa
     a snap-in may leave it there), with that rest and the friction it needs."""
     pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
     corners = follow_extraction(opening, friction, cavity_radius=cavity_radius, from_corners=True)
-    rest = rest_on_corners(opening, friction.mu_e, cavity_radius) if cavity_radius >= 1.0 else None
+    rest = corners.corner_rest
     return pulled.summary(curve=True) | _filtered_peak(pulled) | {
         "from_corners": corners.summary(curve=True) | _filtered_peak(corners)
         | {"corner_rest": None if rest is None else rest.to_dict()}}

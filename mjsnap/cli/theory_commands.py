@@ -226,7 +226,7 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
                        kinetic_ratio=a.kinetic(args), points=args.points, sides=sides, from_corners=args.from_corners,
                        until="extract", cavity_radius=1.0 if args.cavity_radius is None else args.cavity_radius)
     op = path.opening
-    rest = rest_on_corners(op, path.friction.mu_e, path.cavity_radius) if path.cavity_radius >= 1.0 else None
+    rest = path.corner_rest if args.from_corners else rest_on_corners(op, path.friction.mu_e, path.cavity_radius)
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
               "kinetic_ratio": path.friction.kinetic_ratio, "cavity_radius": path.cavity_radius,
               "from_corners": args.from_corners, "extraction": path.to_dict(),

@@ -76,7 +76,10 @@ def corner_rest(system: HangingHalf, mu_static: float, lowest: float, below_tip:
 
 def rest_on_corners(opening: Opening, mu_static: float, cavity_radius: float = 1.0, nodes: int = 24,
                     below_tip: float = 0.0) -> CornerRest | None:
-    """``corner_rest`` of the half shell at ``opening`` in a cavity of ``cavity_radius`` (R)."""
+    """``corner_rest`` of the half shell at ``opening`` in a cavity of ``cavity_radius`` (R); None in a cavity narrower
+    than the shell, which the pull-out's model leaves out (``follow_extraction``)."""
+    if cavity_radius < 1.0 - 1e-9:
+        return None
     cavity = Cavity.of(opening, cavity_radius)
     return corner_rest(HangingHalf(opening, cavity, nodes), mu_static, cavity.wall_y - cavity.radius, below_tip)
 

@@ -39,7 +39,7 @@ import math
 import numpy as np
 
 from ...scenario import Friction, Opening
-from .corner_rest import corner_rest
+from .corner_rest import CornerRest, corner_rest
 from .extraction_result import ExtractionEvent, ExtractionPath, ExtractionState, ExtractionStatus
 from .extraction_system import Cavity, EndContact, HangingHalf, Reach
 
@@ -143,6 +143,8 @@ def follow_extraction(opening: Opening, friction: Friction, *, cavity_radius: fl
     if cavity_radius < 1.0 - 1e-9:
         return out.stop(ExtractionStatus.NOT_MODELLED, f"cavity_radius = {cavity_radius:g} R is narrower than the "
                         "shell's natural radius: the shell rests squeezed along the wall, which the model leaves out")
+    if from_corners:
+        out.corner_rest = corner_rest(follower.system, follower.mu_static, follower.rest_y0)
     if opening.phi + opening.psi >= math.pi:
         return out.stop(ExtractionStatus.NOT_MODELLED, "Φ + Ψ ≥ π: the shell cannot rest below the corners")
     if from_corners:
@@ -156,13 +158,11 @@ def follow_extraction(opening: Opening, friction: Friction, *, cavity_radius: fl
 
 
 def _from_corners(out: "_Path", follower: _Follower, points: int, travel_max: float) -> ExtractionPath:
-    rest = corner_rest(follower.system, follower.mu_static, follower.rest_y0)
-    if rest is None:
-        return out.stop(ExtractionStatus.NOT_MODELLED, "no rest on the corners: the corners cannot hold the shell "
-                        "with a horizontal force at any height above its natural rest")
-    if not rest.held:
-        return out.stop(ExtractionStatus.NOT_MODELLED, f"the shell cannot rest on the corners: it needs a friction "
-                        f"ratio of {rest.needed_ratio:.3g} there, more than mu_e = {follower.mu_static:g}")
+    rest = out.corner_rest
+    if rest is None or not rest.held:
+        why = ("the corners press it horizontally at no height above its natural rest" if rest is None else
+               f"it needs a friction ratio of {rest.needed_ratio:.3g} there, more than mu_e = {follower.mu_static:g}")
+        return out.stop(ExtractionStatus.NOT_MODELLED, f"the shell cannot rest on the corners: {why}")
     follower.rest_y0 = rest.height
     out.states.append(follower.state(rest.z, EndContact(Reach.CORNER, 0, out.opening.phi)))
     return _pulled(out, follower, points, travel_max)
@@ -180,8 +180,8 @@ class _Path:
     """The growing path: states, events, and the stepping between targets."""
 
     def __init__(self, opening, friction, cavity_radius, follower: _Follower) -> None:
-        self.opening, self.friction, self.cavity_radius = opening, friction, cavity_radius
-        self.follower = follower
+        self.opening, self.friction, self.cavity_radius, self.follower = opening, friction, cavity_radius, follower
+        self.corner_rest: CornerRest | None = None
         self.states: list[ExtractionState] = []
         self.events: list[ExtractionEvent] = []
         self.release_travel: float | None = None
@@ -189,7 +189,7 @@ class _Path:
 
     def stop(self, status: ExtractionStatus, message: str) -> ExtractionPath:
         return ExtractionPath(self.opening, self.friction, self.cavity_radius, tuple(self.states), tuple(self.events),
-                              status, message, self.release_travel)
+                              status, message, self.release_travel, self.corner_rest)
 
     def advance(self, target: float):
         """States up to hook height ``target``; (status, message) where the path ends."""

@@ -12,6 +12,7 @@ import numpy as np
 
 from ...results import Tabular
 from ...scenario import Friction, Opening
+from .corner_rest import CornerRest
 from .extraction_system import EndContact, Reach
 
 
@@ -63,6 +64,8 @@ class ExtractionPath(Tabular):
     status: ExtractionStatus
     message: str
     release_travel: float | None
+    #: The rest on the corners a path ``from_corners`` starts from (None where there is none, or not asked for).
+    corner_rest: CornerRest | None = None
 
     UNITS = {"travel": "hook displacement / R", "force": "hook pull R^2/B (both halves)",
              "normal": "the end contact's normal force R^2/B", "ratio": "tangential / normal at the end contact",
