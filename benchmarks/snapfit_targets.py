@@ -19,7 +19,8 @@
   friction (``theory.quasistatic.corner_rest``; "on the corners" beside the tilt); then the same at
   ``extraction.LEVEL_POINTS``, where the point's own snap-in turns the rest or leaves it in the mouth, pushed in at
   ``extraction.LEVEL_MU_E`` (kinetic 1; a level rest at (0.3, 0.6)) and pulled at the point's friction
-  (``Friction.pull_mu_e``).
+  (``Friction.pull_mu_e``).  A variant whose pull jammed is printed against the lock of a tip left behind at the
+  path's snap (``theory.quasistatic.lock``), not counted.
 - Part 4, post-slip accuracy where the corners slide inward (kinetic off): max / median |F/F_qs − 1| over
   ε ∈ [0.05, 0.3] against the run's own path (thin 5 / 2 %, PETG 6 / 3 %), at the shipped numerics (printed: the
   inertial start and ringing miss there) and at ``--speed 0.00375`` (counted; benchmarks/folding.py
@@ -94,8 +95,11 @@ def _extraction(point: tuple, kinetic: float | None, name: str, level: bool = Fa
     smooth = pulled.get("smoothed_peak_force")
     # a shell the indenter pushed to the plate without snapping in, as its insertion path does, has no pull-out
     never_in = record["status"] == "lodged" and record["theory"]["insertion"]["end"] == "reached"
+    # a pull that jammed, against the lock of a tip left behind at the path's snap (theory.quasistatic.lock)
+    lock = record["theory"]["extraction"]["lock"]["peak_force"]
+    jammed = smooth / lock if smooth is not None and lock and pulled.get("extracted") is False else None
     return {"peak": None if smooth is None else smooth / path["smoothed_peak_force"], "never_in": never_in,
-            "tilt": pulled.get("settled_tilt"), "status": record["status"], "rest": rest}
+            "tilt": pulled.get("settled_tilt"), "status": record["status"], "rest": rest, "lock": jammed}
 
 
 def _moved(figures: dict[str, dict], key: str = "peak") -> dict[str, float]:
@@ -193,6 +197,10 @@ def part3(pool, names, points, kinetics, level_points=()) -> list[bool]:
         moves = ", ".join(f"{n} {100 * m:+.2f} %" for n, m in moved.items())
         print(f"  {label:<60} {'none' if peak is None else f'{peak:.3f}'} {_verdict(ok_peak):<7} moved [{moves}] "
               f"{_verdict(ok_moved) if len(names) > 1 else '-'}  tilts [{_tilts(figures)}]", flush=True)
+        locks = ", ".join(f"{n} {f['lock']:.3f}" for n, f in figures.items() if f["lock"] is not None)
+        if locks:
+            print(f"  {'':<60} jammed: the smoothed peak over the lock's, a tip left behind [{locks}] (not counted)",
+                  flush=True)
     return verdicts
 
 

@@ -4,7 +4,8 @@ state dt, the speed or N re-deal); the run turns it level before the hook pulls 
 symmetric path starts.  Tested here: the levelling itself (a rigid turn's closed form), that a levelled pull-out
 converges where the kept turn did not, that a turn kept or given jams at μ_e 0.4, and, at (0.3, 0.6), μ_e 0.4, that a
 level rest too goes asymmetric and jams when pulled slowly enough: the path's snap there, the tips slipping over the
-corners together, is unstable (README, "The pull-out of a turned rest")."""
+corners together, is unstable (README, "The pull-out of a turned rest"), and the jam is the lock of the tip left
+behind (``theory.quasistatic.lock``)."""
 
 import dataclasses
 import math
@@ -122,6 +123,7 @@ def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_p
     snap = next(e.travel for e in path.events if e.kind == "snap")
     shipped, halved = (run(p) for p in (base, slow))
     assert shipped.insertion.extraction.extracted
+    assert shipped.to_dict()["insertion"]["extraction"]["free_since"] is None
     assert abs(over_path(*_records(shipped)) - 1.0) < PEAK
     pulled = halved.insertion.extraction
     tilt = pulled.vertices[:, -1, 1] - pulled.vertices[:, 0, 1]
@@ -129,6 +131,67 @@ def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_p
     assert np.max(np.abs(tilt[pulled.travel < snap + 0.05])) > 0.01
     assert not pulled.extracted and over_path(*_records(halved)) > 1.5
     _the_lock_is_a_self_locking_wedge(halved, path, snap)
+    _the_jam_follows_the_locks_theory(halved, path)
+
+
+def _the_jam_follows_the_locks_theory(result, path) -> None:
+    """The jam against ``theory.quasistatic.lock`` (the held half pinned at the hook, its tip held on the wall, its
+    end along the wall where the tip alone would cross it).  Measured: the run's smoothed peak 1.0895 at 0.750 R
+    against the lock's 1.0917 at 0.752 (the tip held at the corner, where the path's tips were at its snap): 0.998.
+    The run's tip is held 0.0073 rad below the corner (knocked down by the other half's snap, it slid back up to
+    there); with the tip held there the lock's pull is the run's smoothed one to +0.27 … +0.64 % over 0.55–1.15 R of
+    travel.  The lock's window closes at 1.383 R (the tip slips down the wall); the run's pull falls below a quarter
+    of the lock's peak at 1.396 R, the slip's own time later.  The shell then hangs free through the mouth."""
+    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, pull_out_end
+    from mjsnap.theory.quasistatic import follow_lock
+    from mjsnap.theory.quasistatic.extraction_system import Cavity
+
+    friction = Friction(0.2, 0.4, None)
+    lock = follow_lock(OPENING, friction, path=path)
+    pulled = result.insertion.extraction
+    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
+    k = int(np.nanargmax(smooth))
+    assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
+    roles = [role.name for role in result.curve.roles]
+    tip = pulled.vertices[k, 0] if pulled.normal_force[k, roles.index("wall-left")] > 0.0 else pulled.vertices[k, -1]
+    cavity = Cavity.of(OPENING, 1.0)
+    held_angle = 0.5 * math.pi + math.atan((tip[1] - cavity.wall_y) / abs(tip[0]))
+    assert -0.02 < held_angle - cavity.corner_angle < 0.0
+    at_the_runs_tip = follow_lock(OPENING, friction, path=path, held_angle=held_angle)
+    window = (pulled.travel > 0.55) & (pulled.travel < 1.15)
+    along = smooth[window] / np.interp(pulled.travel[window], at_the_runs_tip.travel, at_the_runs_tip.pull)
+    assert np.all(np.abs(along - 1.0) < 0.01)
+    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
+    assert lock.closes < let_go < lock.closes + 0.03
+    # past the let-go the shell swings free and hangs through the mouth, touching nothing from 1.732 R (measured) to
+    # the hook's limit: not lifted out, but not held either
+    record = result.to_dict()["insertion"]["extraction"]
+    assert not record["extracted"] and lock.closes < record["free_since"] < 2.0
+    assert pull_out_end(record).startswith("free of the hole")
+
+
+def test_with_kinetic_0_8_the_tip_left_behind_slides_over_its_corner_before_it_can_stop():
+    """(0.3, 0.6), μ_e 0.4, kinetic 0.8, half the speed: the snap goes asymmetric too, one tip on the wall and the
+    other's edge on its corner (measured from 0.238 R), but the tip left behind is sliding up the wall (0.0018 rad in
+    0.075 R), and a sliding tip stops only where the ratio it needs is within the kinetic cone, 0.32: from 0.551 R in
+    the lock's theory (``LockPath.stops``), where the static window opens at 0.303.  It goes over its corner at
+    0.340 R, inside the static window and before it could stop, and the shell comes out: no lock."""
+    from mjsnap.theory.quasistatic import follow_lock
+
+    friction = Friction(0.2, 0.4, 0.8)
+    base = RunParams.of(OPENING, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
+    result = run(base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed)))
+    lock = follow_lock(OPENING, friction, path=follow_extraction(OPENING, friction))
+    assert lock.opens < lock.stops
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    force = pulled.normal_force
+    column = {name: force[:, roles.index(name)] > 0.0 for name in roles}
+    left_behind = (column["wall-right"] & column["edge-left"] & ~column["wall-left"] & ~column["edge-right"]) | \
+                  (column["wall-left"] & column["edge-right"] & ~column["wall-right"] & ~column["edge-left"])
+    assert left_behind.sum() > 20
+    over = pulled.travel[np.flatnonzero(left_behind)[-1]]
+    assert lock.snap_travel < lock.opens < over < lock.stops
+    assert pulled.extracted
 
 
 def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:

@@ -24,7 +24,8 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
   energy account (the hook's work and the changes of the energy held),
   ``smoothed_peak_force`` and ``smoothed_peak_travel`` (F under a Hann window of ``EXTRACTION_SMOOTHING`` of the
   hook's travel), ``rest_height`` and ``rest_tilt`` (where the hook took hold: the middle's height, the right tip's
-  height less the left's), and ``ratio``, the extraction's smoothed peak over the insertion's.
+  height less the left's), ``ratio``, the extraction's smoothed peak over the insertion's, and ``free_since``
+  (a shell not lifted out, touching nothing from there to the hook's travel limit: ``free_since``).
 """
 
 from __future__ import annotations
@@ -160,6 +161,32 @@ def tips_tilt(vertices: np.ndarray) -> float | None:
     return None if vertices is None or not len(vertices) else _number(vertices[-1][1] - vertices[0][1])
 
 
+#: A pull-out that ends held (the hook's travel limit) with the shell touching nothing over this much of the hook's
+#: travel (R) before it ended free of the hole: hanging through the mouth, a longer pull would lift it out at no force.
+FREE_TRAVEL = 0.5
+
+
+def free_since(extraction: Extraction) -> float | None:
+    """Where a pull-out that did not lift the shell out left it touching nothing for good: the hook's travel (R)
+    after the last record in which any contact carried load, if that is ``FREE_TRAVEL`` before the end; else None."""
+    normal, travel = extraction.normal_force, extraction.travel
+    if extraction.extracted or normal is None or not len(travel):
+        return None
+    touching = np.flatnonzero(np.any(normal > 0.0, axis=1))
+    since = float(travel[0]) if not len(touching) else (
+        float(travel[touching[-1] + 1]) if touching[-1] + 1 < len(travel) else None)
+    return since if since is not None and float(travel[-1]) - since >= FREE_TRAVEL else None
+
+
+def pull_out_end(pulled: dict) -> str:
+    """How a record's pull-out (its ``extraction``) ended, in words."""
+    if pulled["extracted"]:
+        return "pulled out"
+    if pulled.get("free_since") is not None:
+        return f"free of the hole from {pulled['free_since']:.3g} R (hanging through the mouth)"
+    return "held by the hole"
+
+
 def extraction_summary(extraction: Extraction, insertion_peak: float | None, settled_tilt: float | None = None) -> dict:
     """The record's ``extraction``; ``insertion_peak`` the insertion's smoothed peak force; ``settled_tilt`` the
     rest's tilt as the snap-in left it, before any turn (``tips_tilt`` of ``Insertion.final_vertices``).  A
@@ -176,7 +203,7 @@ def extraction_summary(extraction: Extraction, insertion_peak: float | None, set
     return {"peak_force": peak, "peak_travel": where, "smoothed_peak_force": smooth_peak,
             "smoothed_peak_travel": smooth_where, "rest_height": rest, "rest_tilt": hook_rest_tilt(extraction),
             "settled_tilt": settled_tilt,
-            "work": work, "extracted": extraction.extracted,
+            "work": work, "extracted": extraction.extracted, "free_since": free_since(extraction),
             "message": extraction.message, "ratio": ratio,
             "energy": None if extraction.energy is None else {k: float(v) for k, v in extraction.energy.items()}}
 
@@ -221,7 +248,7 @@ INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "i
                      "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
                      "extraction_settled_tilt", "extraction_rest_tilt", "extraction_rest", "extraction_work", "extracted",
                      "extraction_ratio", "theory_insertion_peak_force", "theory_extraction_peak_force",
-                     "theory_extraction_ratio", "theory_rest_extraction_peak_force")
+                     "theory_extraction_ratio", "theory_rest_extraction_peak_force", "theory_lock_peak_force")
 
 
 def insertion_columns(record: dict) -> dict:
@@ -243,7 +270,8 @@ def insertion_columns(record: dict) -> dict:
             "extraction_ratio": pulled.get("ratio"), "theory_insertion_peak_force": theory_in,
             "theory_extraction_peak_force": theory_out,
             "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None,
-            "extraction_rest": rest, "theory_rest_extraction_peak_force": (reference or {}).get("smoothed_peak_force")}
+            "extraction_rest": rest, "theory_rest_extraction_peak_force": (reference or {}).get("smoothed_peak_force"),
+            "theory_lock_peak_force": ((theory.get("extraction") or {}).get("lock") or {}).get("peak_force")}
 
 
 #: Where the tips slide up the wall, as fractions of the path's travel to the vertex: past the start of the pull,

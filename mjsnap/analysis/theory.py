@@ -13,6 +13,7 @@ from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
+from ..theory.quasistatic.lock import follow_lock
 from ..theory.quasistatic.system import ContactOffsets
 from ..theory.thick import predict_thick, thick_elastica
 
@@ -178,13 +179,15 @@ RESAMPLING = 0.002
 def _extraction_theory(opening: Opening, friction: Friction, cavity_radius: float) -> dict:
     """``theory.extraction``: the pull-out's path from the natural rest in the cavity, and under ``from_corners`` the
     path from the rest on the corners (``corner_rest``: where the corners' friction can hold the squeezed shell,
-    a snap-in may leave it there), with that rest and the friction it needs."""
+    a snap-in may leave it there), with that rest and the friction it needs; under ``lock`` the lock a tip left
+    behind at the path's snap over the corners comes to (``theory.quasistatic.lock``: a slow pull-out's)."""
     pulled = follow_extraction(opening, friction, cavity_radius=cavity_radius)
     corners = follow_extraction(opening, friction, cavity_radius=cavity_radius, from_corners=True)
     rest = corners.corner_rest
     return pulled.summary(curve=True) | _filtered_peak(pulled) | {
         "from_corners": corners.summary(curve=True) | _filtered_peak(corners)
-        | {"corner_rest": None if rest is None else rest.to_dict()}}
+        | {"corner_rest": None if rest is None else rest.to_dict()},
+        "lock": follow_lock(opening, friction, path=pulled, cavity_radius=cavity_radius).summary(curve=True)}
 
 
 def _filtered_peak(path) -> dict:

@@ -73,12 +73,12 @@ def _print_run(record: dict, out: TextIO) -> None:
                   + "\n")
         pulled = inserted.get("extraction")
         if pulled is not None and pulled["peak_force"] is not None:
-            from ..analysis.insertion import pull_reference
+            from ..analysis.insertion import pull_out_end, pull_reference
 
             ratio = f" ({pulled['ratio']:.3g}× the insertion's)" if pulled["ratio"] is not None else ""
             out.write(f"  extraction: peak {pulled['smoothed_peak_force']:.4g} B/R² (smoothed; largest record "
                       f"{pulled['peak_force']:.4g}){ratio} at {pulled['smoothed_peak_travel']:.3g} R of "
-                      f"the hook's travel; {'pulled out' if pulled['extracted'] else 'held by the hole'}"
+                      f"the hook's travel; {pull_out_end(pulled)}"
                       + (" (from a rest on the corners)" if pull_reference(record)[0] == "corners" else "") + "\n")
         theory_out = record["theory"].get("extraction")
         if theory_out is not None:
@@ -92,6 +92,13 @@ def _print_run(record: dict, out: TextIO) -> None:
                           f"{rest['needed_ratio']:.3g} there: {'held' if rest['held'] else 'it slides in'}"
                           + (f"; pulled from there: peak {corners['peak_force']:.4g} B/R²" if corners["peak_force"] is not None
                              else "") + "\n")
+            lock = theory_out.get("lock") or {}
+            if lock.get("peak_force") is not None:
+                out.write(f"  a tip left behind at the path's snap ({lock['snap_travel']:.3g} R) locks from {lock['opens']:.3g} R"
+                          + ("" if lock["stops"] is None or lock["stops"] == lock["opens"] else
+                             f" ({lock['stops']:.3g} R if it is sliding)")
+                          + f": its pull peaks at {lock['peak_force']:.4g} B/R² at {lock['peak_travel']:.3g} R; "
+                          f"{lock['message']}\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

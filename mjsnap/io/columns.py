@@ -92,8 +92,11 @@ COLUMNS: dict[str, tuple[str, str]] = {
     "theory_rest_extraction_peak_force": ("B/R²", "the pull-out path's peak from that rest, under the simulated smoothed "
                                           "peak's filter (theory.extraction or its from_corners): the number the "
                                           "simulated smoothed peak compares with"),
+    "theory_lock_peak_force": ("B/R²", "the pull a tip left behind at the path's snap locks at, its peak "
+                               "(theory.extraction.lock): what a slow pull-out that jams compares with"),
     "extraction_work": ("B/R", "the hook's work on the shell over the pull-out"),
-    "extracted": ("1", "1 where the whole shell came out of the hole, 0 where the hole held it"),
+    "extracted": ("1", "1 where the whole shell came out of the hole, 0 where it did not: held by the hole, or free "
+                  "of it but hanging through the mouth at the hook's travel limit (summary.json's extraction.free_since)"),
     "extraction_ratio": ("1", "the extraction's smoothed peak force over the insertion's"),
     "hook_travel": ("R", "how far the hook at the shell's middle has risen since it took hold"),
     "hook_force": ("B/R²", "the hook's pull on the shell, up: the load cell's mean over the record interval"),

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, pull_reference
+from ..analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, pull_out_end, pull_reference
 
 
 def insertion_figure(result) -> Figure:
@@ -51,10 +51,14 @@ def insertion_figure(result) -> Figure:
             where = " from the corners" if rest == "corners" else ""
             ax.plot(path["travel"], path["hook_force"], color="k", linestyle="--", linewidth=1.0,
                     label=rf"quasi-static path{where} (peak {path['peak_force']:.3g})")
+        lock = (full["theory"].get("extraction") or {}).get("lock") or {}
+        if not out["extracted"] and lock.get("peak_force") is not None:   # a jam: the lock of a tip left behind
+            ax.plot(lock["travel"], lock["hook_force"], color="k", linestyle=":", linewidth=1.2,
+                    label=f"lock of a tip left behind (peak {lock['peak_force']:.3g})")
         ax.axhline(0.0, color="0.6", linewidth=0.6)
         ax.set_xlabel(r"hook travel / $R$")
         ax.set_ylabel(r"$F_y R^2 / B$ (up, on the shell)")
-        ax.set_title("out: " + ("pulled out" if out["extracted"] else "held by the hole"), fontsize=9)
+        ax.set_title("out: " + pull_out_end(out), fontsize=9)
         ax.legend(fontsize=7, loc="best", frameon=False)
     fig.suptitle(rf"$\Phi/\pi={p.opening.phi_over_pi:.3g}$, $\Psi/\pi={p.opening.psi_over_pi:.3g}$, "
                  rf"$\mu_i={p.friction.mu_i:g}$, $\mu_e={p.friction.mu_e:g}$, cavity $R_h={p.scenario.cavity_radius:g}R$",
@@ -86,3 +90,4 @@ def extraction_ratio_figure(rows) -> Figure:
     ax.set_yscale("log")
     fig.legend(loc="outside right upper", fontsize=7, frameon=False)
     return fig
+

@@ -99,8 +99,11 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
 
 
 def _pull_path(row: dict) -> str:
-    """The pull-out path's peak beside the simulated one: the natural rest's, or the filtered peak of the path from
-    the corners where the run rested there."""
+    """The pull-out path's peak beside the simulated one: the natural rest's, the filtered peak of the path from
+    the corners where the run rested there, or where the pull jammed the lock of a tip left behind at the path's
+    snap (``theory.quasistatic.lock``), if the path has one."""
+    if row.get("extracted") in (False, 0) and row.get("theory_lock_peak_force") is not None:
+        return f"{_cell(row['theory_lock_peak_force'])} (jammed: the lock of a tip left behind)"
     if row.get("extraction_rest") == "corners":
         return f"{_cell(row['theory_rest_extraction_peak_force'])} (from the corners)"
     return _cell(row["theory_extraction_peak_force"])

@@ -1,0 +1,126 @@
+"""The lock of a tip left behind at the pull-out's snap (issue 24, part 3; ``theory.quasistatic.lock``): the held
+half, pinned at the hook and held by the wall, checked against an independent integration of its elastica, the
+moment-free ends' closed form and virtual work; the statuses; the command line.  The slow run that locks is
+compared with this theory in tests/test_turned_rest.py."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from mjsnap.cli import main
+from mjsnap.scenario import Friction, Opening
+from mjsnap.theory.quasistatic import LockStatus, follow_extraction, follow_lock
+from mjsnap.theory.quasistatic.extraction_system import Cavity, EndContact, Reach
+from mjsnap.theory.quasistatic.lock import LockContact, PinnedHalf
+
+OPENING = Opening.from_over_pi(0.6, 0.3)
+FRICTION = Friction(0.2, 0.4, None)
+
+
+@pytest.fixture(scope="module")
+def lock():
+    return follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION))
+
+
+def _state(lock, contact: LockContact, near: float):
+    return min((s for s in lock.states if s.contact is contact), key=lambda s: abs(s.travel - near))
+
+
+def _integrated(system: PinnedHalf, z: np.ndarray):
+    """The held half's elastica integrated from the hook by scipy's RK45: ϑ'' = P_x sin ϑ − P_y cos ϑ from ϑ(0)
+    (the solver's) and ϑ'(0) = 1, the hook's moment-free end; returns the end's (x, y), tangent angle and ϑ'."""
+    theta, p_x, p_y, length, y0 = system.split(z)
+
+    def rhs(_, u):
+        return [u[1], p_x * math.sin(u[0]) - p_y * math.cos(u[0]), math.cos(u[0]), math.sin(u[0])]
+
+    end = solve_ivp(rhs, (0.0, float(length)), [float(theta[0]), 1.0, 0.0, float(y0)], rtol=1e-11, atol=1e-12).y[:, -1]
+    return end[2], end[3], end[0], end[1]
+
+
+@pytest.mark.parametrize(("contact", "near"), [(LockContact.TIP, 0.4), (LockContact.ALONG, 0.8)])
+def test_the_held_half_is_its_elastica_moment_free_at_both_ends_on_the_wall(lock, contact, near):
+    """Integrated on its own from the hook (moment-free there), the held half ends moment-free (ϑ' = 1) on the wall
+    (the circle of radius R): at the tip, held at the corner's angle, or where it leaves the wall tangent to it, the
+    rest of its arc along the wall to the tip at that angle.  And the internal force lies along the chord from the
+    hook to there: with no moment at either end, (r(L) − r(0)) × P = M(L) − M(0) = 0."""
+    state = _state(lock, contact, near)
+    assert abs(state.travel - near) < 0.02
+    cavity = Cavity.of(OPENING, 1.0)
+    system = PinnedHalf(OPENING, cavity, along=contact is LockContact.ALONG)
+    x, y, angle, curvature = _integrated(system, state.z)
+    assert curvature == pytest.approx(1.0, abs=1e-7)
+    radius = math.hypot(x, y - cavity.wall_y)
+    assert radius == pytest.approx(1.0, abs=1e-7)
+    alpha = 0.5 * math.pi + math.atan((y - cavity.wall_y) / x)
+    assert alpha + state.along == pytest.approx(cavity.corner_angle, abs=1e-7)
+    if contact is LockContact.ALONG:
+        assert state.along > 0.1
+        wall_tangent = math.atan2(x, -(y - cavity.wall_y))     # toward the corner
+        assert math.sin(angle - wall_tangent) == pytest.approx(0.0, abs=1e-7)
+    _, p_x, p_y, _, y0 = system.split(state.z)
+    chord = np.array([x, y - float(y0)])
+    assert abs(chord[0] * p_y - chord[1] * p_x) / (np.linalg.norm(chord) * math.hypot(p_x, p_y)) < 1e-7
+
+
+def test_the_locks_pull_is_the_work_it_stores():
+    """Held, nothing slides and the hook's horizontal force does no work (the hook rises straight), so the pull is
+    dU/dtravel of the held half's bending energy: by central differences of ±1e-4 R, at a tip state and along the
+    wall, to 1e-5 of the pull."""
+    for near in (0.4, 0.8):
+        lock = follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION), travel_max=near)
+        state, h = lock.states[-1], 1e-4
+        contact = state.contact
+        system = PinnedHalf(OPENING, Cavity.of(OPENING, 1.0), along=contact is LockContact.ALONG)
+        y0 = float(system.split(state.z)[4])
+        end = EndContact(Reach.WALL, 0, lock.held_angle)
+        energies = []
+        for dy in (-h, h):
+            z, _, ok = system.solve(state.z, y0 + dy, end, 0.4)
+            assert ok
+            energies.append(system.bending_energy(z))
+        assert (energies[1] - energies[0]) / (2 * h) == pytest.approx(state.pull, rel=1e-5)
+
+
+def test_the_window_and_the_peak(lock):
+    """(0.3, 0.6), μ_e 0.4: the window opens 0.051 R past the path's snap and closes at 1.383 R, where the tip needs
+    more than μ_e toward the bottom (the ratio crosses +0.4 there, −0.4 where it opens); the pull peaks inside it with
+    the end along the wall.  A held lock's pull is friction's to hold, not to set: at μ_e 0.5 the same to 1e-9."""
+    assert lock.status is LockStatus.SLIPS and "slips down the wall" in lock.message
+    assert 0.0 < lock.opens - lock.snap_travel < 0.1 and lock.closes > 1.3
+    held = lock.held()
+    ratios = np.array([s.ratio for s in lock.states])
+    assert np.all(np.abs(ratios[held]) <= 0.4) and ratios[0] < -0.4 and ratios[-1] > 0.4
+    peak, where = lock.peak
+    assert lock.opens < where < lock.closes
+    assert _state(lock, LockContact.ALONG, where).travel == pytest.approx(where, abs=1e-9)
+    grippier = follow_lock(OPENING, Friction(0.2, 0.5, None), path=follow_extraction(OPENING, FRICTION))
+    assert grippier.peak[0] == pytest.approx(peak, rel=1e-9)
+    assert grippier.opens < lock.opens and grippier.closes > lock.closes
+
+
+@pytest.mark.filterwarnings("ignore:phi = 0.5 is outside")
+def test_no_lock_without_a_snap_over_the_corners_or_on_a_wider_wall():
+    """(0.2, 0.5), μ_e 0.4 snaps by a limit point with the corner on the shell, no tip left on the wall: no lock.
+    A cavity wider than the shell: the held half's end cannot lie along its wall, which the model needs."""
+    opening = Opening.from_over_pi(0.5, 0.2)
+    path = follow_extraction(opening, FRICTION)
+    assert path.status.value == "snapped"
+    assert follow_lock(opening, FRICTION, path=path).status is LockStatus.NO_LOCK
+    wider = follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION, cavity_radius=1.1),
+                        cavity_radius=1.1)
+    assert wider.status is LockStatus.NOT_MODELLED and "cavity_radius = 1.1" in wider.message
+
+
+def test_the_command_line_gives_the_lock(lock, capsys):
+    """``mjsnap quasistatic --until extract``: the lock in the text and under ``lock`` in --json, the theory's."""
+    args = ["quasistatic", "--phi", "0.6", "--psi", "0.3", "--mu-e", "0.4", "--no-kinetic", "--until", "extract"]
+    assert main(args) == 0
+    assert f"its pull peaks at {lock.peak[0]:.4f}" in capsys.readouterr().out
+    assert main(args + ["--json"]) == 0
+    record = json.loads(capsys.readouterr().out)["lock"]
+    assert record["peak_force"] == pytest.approx(lock.peak[0], rel=1e-12)
+    assert record["closes"] == pytest.approx(lock.closes, rel=1e-12)
