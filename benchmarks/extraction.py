@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--kept]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--kept] [--lock]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -20,7 +20,9 @@ and where the hook takes hold (``rest_tilt``), after the run turned the rest lev
 state rounding sets, is what took the pull-out off its path at (0.3, 0.6), μ_e 0.4 (README, "The pull-out of a
 turned rest").  ``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``LEVEL_MU_E`` (kinetic 1) and pulled
 at its own friction: at (0.35, 0.55), μ_e 0.4 the thin shell's own snap-in lodges in the mouth.  ``--turned`` turns
-the level rest at (0.3, 0.6) by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.
+the level rest at (0.3, 0.6) by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.  ``--lock`` pulls
+``LOCK_CASES`` out at half the speed and compares each that jams with the lock of a tip left behind
+(``theory.quasistatic.lock``).
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -148,6 +150,52 @@ def turned(jobs: int) -> None:
             print(line, flush=True)
 
 
+#: The slow pull-outs of ``--lock`` ((Ψ̃, Φ̃), μ_e while pulling, kinetic 1): where the lock's window opens at the
+#: path's snap or just past it, and where it opens 0.17–0.46 R past it.
+LOCK_CASES = (((0.3, 0.6), 0.4), ((0.25, 0.6), 0.4), ((0.3, 0.55), 0.4), ((0.3, 0.6), 0.5), ((0.3, 0.6), 0.3),
+              ((0.35, 0.55), 0.4), ((0.35, 0.6), 0.4))
+
+
+def _locked(case: tuple) -> str:
+    import numpy as np
+
+    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
+    from mjsnap.theory.quasistatic.extraction_system import Cavity
+    from mjsnap.theory.quasistatic.lock import follow_lock
+
+    (psi, phi), mu_e = case
+    params = params_at(psi, phi, mu_e, None, THIN, level=True)
+    result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed)))
+    opening, friction = params.opening, Friction(0.2, mu_e, None)
+    path = follow_extraction(opening, friction)
+    lock = follow_lock(opening, friction, path=path)
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    head = (f"  ({psi:g}, {phi:g}) mu_e {mu_e:g}: snap {lock.snap_travel:.3f}, window {lock.opens:.3f}-{lock.closes:.3f} R "
+            f"({lock.opens - lock.snap_travel:.3f} past the snap), lock's peak {lock.peak[0]:.4f};")
+    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
+    k = int(np.nanargmax(smooth))
+    held = held_tip_angle(pulled, roles, k, opening)
+    if pulled.extracted or held is None:
+        return f"{head} pulled out, no lock: smoothed peak {smooth[k] / path.peak[0]:.3f} of the path's peak"
+    cavity = Cavity.of(opening, 1.0)
+    at_tip = follow_lock(opening, friction, path=path, held_angle=held)
+    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
+    return (f"{head} jammed: smoothed peak {smooth[k]:.4f} at {pulled.travel[k]:.3f} R, {smooth[k] / lock.peak[0]:.3f} of "
+            f"the lock's; its tip held {held - cavity.corner_angle:+.4f} rad from the corner, and the lock held there "
+            f"{smooth[k] / at_tip.peak[0]:.3f}; let go at {let_go:.3f} R (the window closes at {at_tip.closes:.3f})")
+
+
+def locked(jobs: int) -> None:
+    """The slow pull-outs of LOCK_CASES (thin, half the speed, pushed in level at LEVEL_MU_E, kinetic 1) against the
+    lock of a tip left behind (``theory.quasistatic.lock``)."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    print("slow pull-outs (thin, half the speed, pushed in at mu_e 0.2, kinetic 1) against the lock of a tip left behind")
+    with ProcessPoolExecutor(jobs) as pool:
+        for line in pool.map(_locked, LOCK_CASES):
+            print(line, flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="the first point, kinetic 1, shipped numerics only")
@@ -160,7 +208,12 @@ def main() -> None:
                                                             "(level_rest False)")
     parser.add_argument("--level", action="store_true", help="LEVEL_POINTS pushed in at LEVEL_MU_E (kinetic 1), pulled at "
                                                              "their own friction, instead")
+    parser.add_argument("--lock", action="store_true", help="slow pull-outs of LOCK_CASES against the lock of a tip left "
+                                                            "behind, instead (two processes)")
     args = parser.parse_args()
+    if args.lock:
+        locked(2)
+        return
     if args.turned:
         turned(2)
         return

@@ -142,7 +142,7 @@ def _the_jam_follows_the_locks_theory(result, path) -> None:
     there); with the tip held there the lock's pull is the run's smoothed one to +0.27 … +0.64 % over 0.55–1.15 R of
     travel.  The lock's window closes at 1.383 R (the tip slips down the wall); the run's pull falls below a quarter
     of the lock's peak at 1.396 R, the slip's own time later.  The shell then hangs free through the mouth."""
-    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, pull_out_end
+    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle, pull_out_end
     from mjsnap.theory.quasistatic import follow_lock
     from mjsnap.theory.quasistatic.extraction_system import Cavity
 
@@ -152,11 +152,8 @@ def _the_jam_follows_the_locks_theory(result, path) -> None:
     smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
     k = int(np.nanargmax(smooth))
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
-    roles = [role.name for role in result.curve.roles]
-    tip = pulled.vertices[k, 0] if pulled.normal_force[k, roles.index("wall-left")] > 0.0 else pulled.vertices[k, -1]
-    cavity = Cavity.of(OPENING, 1.0)
-    held_angle = 0.5 * math.pi + math.atan((tip[1] - cavity.wall_y) / abs(tip[0]))
-    assert -0.02 < held_angle - cavity.corner_angle < 0.0
+    held_angle = held_tip_angle(pulled, [role.name for role in result.curve.roles], k, OPENING)
+    assert -0.02 < held_angle - Cavity.of(OPENING, 1.0).corner_angle < 0.0
     at_the_runs_tip = follow_lock(OPENING, friction, path=path, held_angle=held_angle)
     window = (pulled.travel > 0.55) & (pulled.travel < 1.15)
     along = smooth[window] / np.interp(pulled.travel[window], at_the_runs_tip.travel, at_the_runs_tip.pull)
@@ -192,6 +189,37 @@ def test_with_kinetic_0_8_the_tip_left_behind_slides_over_its_corner_before_it_c
     over = pulled.travel[np.flatnonzero(left_behind)[-1]]
     assert lock.snap_travel < lock.opens < over < lock.stops
     assert pulled.extracted
+
+
+def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
+    """A second point: (0.25, 0.6), pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed.
+    The lock's window opens at the path's snap (0.381 R), and the run jams, one tip held 0.020 rad below its corner
+    (measured); the lock with its tip held there peaks at 1.2479 against the run's smoothed 1.2547 (1.005), follows it
+    to within 1 % over 0.6–1.25 R (measured +0.2 … +0.9 %), and its window closes at 1.401 R where the run lets go at
+    1.424 (benchmarks/extraction.py --lock has five more points: where the window opens 0.05–0.46 R past the snap,
+    these runs pull out)."""
+    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
+    from mjsnap.theory.quasistatic import follow_lock
+
+    opening = Opening.from_over_pi(0.6, 0.25)
+    base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
+                        cavity_radius=1.0).to_plate()
+    result = run(base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed)))
+    friction = Friction(0.2, 0.4, None)
+    path = follow_extraction(opening, friction)
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    assert not pulled.extracted
+    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
+    k = int(np.nanargmax(smooth))
+    held = held_tip_angle(pulled, roles, k, opening)
+    assert held is not None
+    lock = follow_lock(opening, friction, path=path, held_angle=held)
+    assert lock.opens - lock.snap_travel < 0.01
+    assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
+    window = (pulled.travel > 0.6) & (pulled.travel < 1.25)
+    assert np.all(np.abs(smooth[window] / np.interp(pulled.travel[window], lock.travel, lock.pull) - 1.0) < 0.01)
+    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
+    assert lock.closes < let_go < lock.closes + 0.03
 
 
 def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:

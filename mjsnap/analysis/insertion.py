@@ -178,6 +178,20 @@ def free_since(extraction: Extraction) -> float | None:
     return since if since is not None and float(travel[-1]) - since >= FREE_TRAVEL else None
 
 
+def held_tip_angle(extraction: Extraction, roles: list[str], record: int, opening, cavity_radius: float = 1.0) -> float | None:
+    """In a pull-out that jammed, where its tip is held at ``record``: the angle about the cavity wall's centre
+    (rad, from its bottom, as ``theory.quasistatic.lock``'s ``held_angle``) of the tip on the side whose wall contact
+    alone carries load (``roles`` the run's contact roles), or None if not exactly one does."""
+    from ..theory.quasistatic.extraction_system import Cavity
+
+    walls = [k for k, name in enumerate(("wall-left", "wall-right")) if extraction.normal_force[record, roles.index(name)] > 0.0]
+    if len(walls) != 1:
+        return None
+    x, y = extraction.vertices[record, 0 if walls[0] == 0 else -1]
+    cavity = Cavity.of(opening, cavity_radius)
+    return float(0.5 * math.pi + math.atan((y - cavity.wall_y) / abs(x)))
+
+
 def pull_out_end(pulled: dict) -> str:
     """How a record's pull-out (its ``extraction``) ended, in words."""
     if pulled["extracted"]:
