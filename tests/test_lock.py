@@ -124,3 +124,15 @@ def test_the_command_line_gives_the_lock(lock, capsys):
     record = json.loads(capsys.readouterr().out)["lock"]
     assert record["peak_force"] == pytest.approx(lock.peak[0], rel=1e-12)
     assert record["closes"] == pytest.approx(lock.closes, rel=1e-12)
+
+
+def test_the_locks_step_and_nodes_are_converged(lock):
+    """The shipped travel step (0.01 R) against a tenth of it, with twice the Chebyshev nodes: the peak to 1e-4 of
+    itself, the window's ends to 1e-4 R (measured 4.2e-5, 4.9e-6 and 9.2e-6 R); the nodes alone to 1e-8."""
+    from mjsnap.theory.quasistatic.lock import TRAVEL_STEP
+
+    finer = follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION, nodes=48), step=0.1 * TRAVEL_STEP)
+    assert lock.peak[0] == pytest.approx(finer.peak[0], rel=1e-4)
+    assert lock.opens == pytest.approx(finer.opens, abs=1e-4) and lock.closes == pytest.approx(finer.closes, abs=1e-4)
+    noded = follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION, nodes=48))
+    assert noded.peak[0] == pytest.approx(lock.peak[0], rel=1e-8)

@@ -44,7 +44,7 @@ from .extraction_system import Cavity, EndContact, HangingHalf, Reach
 from .newton import newton
 
 #: The hook's travel between states (R): the pull's peak to 1e-4 of itself, the window's ends to 1e-4 R (linear
-#: interpolation of the friction ratio, which is smooth in the travel).
+#: interpolation of the friction ratio, which is smooth in the travel; tests/test_lock.py halves it).
 TRAVEL_STEP = 0.01
 NEWTON_MAX_ITERATIONS = 60
 
@@ -144,17 +144,17 @@ class LockPath:
         arrays = {"travel": self.travel.tolist(), "hook_force": self.pull.tolist()} if curve else {}
         return arrays | {"status": self.status.value, "message": self.message, "held_angle": self.held_angle,
                 "snap_travel": self.snap_travel, "opens": self.opens, "stops": self.stops, "closes": self.closes,
-                "peak_force": peak,
-                "peak_travel": where,
+                "peak_force": peak, "peak_travel": where,
                 "units": {"force": "F_y R^2/B, the hook's pull", "travel": "hook displacement / R",
                           "held_angle": "rad about the wall's centre, from its bottom"}}
 
 
 def follow_lock(opening: Opening, friction: Friction, *, path: ExtractionPath, cavity_radius: float = 1.0,
-                nodes: int = 24, travel_max: float = TRAVEL_LIMIT, held_angle: float | None = None) -> LockPath:
+                travel_max: float = TRAVEL_LIMIT, held_angle: float | None = None, step: float = TRAVEL_STEP) -> LockPath:
     """The lock a tip left behind at the symmetric pull-out ``path``'s snap comes to (the module's model), from
     the snap up to ``travel_max`` (R, the path's own limit by default) or where the window closes; the tip held at
-    ``held_angle`` (rad about the wall's centre from its bottom; by default the corner's, where it was at the snap)."""
+    ``held_angle`` (rad about the wall's centre from its bottom; by default the corner's, where it was at the snap),
+    on steps of ``step`` (R) of the hook's travel, with the path's Chebyshev nodes."""
     if abs(cavity_radius - 1.0) > 1e-9:
         return LockPath(LockStatus.NOT_MODELLED, f"cavity_radius = {cavity_radius:g} R: the lock's model needs a wall "
                         "of the shell's own radius, along which its end lies unloaded")
@@ -163,10 +163,11 @@ def follow_lock(opening: Opening, friction: Friction, *, path: ExtractionPath, c
         return LockPath(LockStatus.NO_LOCK, "the symmetric path does not snap with the tips over the corners: "
                         "no tip is left behind")
     cavity = Cavity.of(opening, cavity_radius)
+    nodes = len(snap.z) - 5      # the path's: z = (ϑ at nodes + 1 points, P_x, P_y, L, y₀)
     systems = {contact: PinnedHalf(opening, cavity, nodes, along=contact is LockContact.ALONG) for contact in LockContact}
     end = EndContact(Reach.WALL, 0, cavity.corner_angle if held_angle is None else held_angle)
     states, guesses = [], {LockContact.TIP: snap.z.copy(), LockContact.ALONG: None}
-    for travel in np.arange(snap.travel, travel_max, TRAVEL_STEP):
+    for travel in np.arange(snap.travel, travel_max, step):
         state = _held_half(systems, guesses, snap.y0 - snap.travel + float(travel), float(travel), end, friction.mu_e)
         if state is None:
             return _finish(states, friction, end, snap, LockStatus.FAILED, f"no held half at a travel of {travel:.3f} R")
