@@ -136,3 +136,18 @@ def test_the_locks_step_and_nodes_are_converged(lock):
     assert lock.opens == pytest.approx(finer.opens, abs=1e-4) and lock.closes == pytest.approx(finer.closes, abs=1e-4)
     noded = follow_lock(OPENING, FRICTION, path=follow_extraction(OPENING, FRICTION, nodes=48))
     assert noded.peak[0] == pytest.approx(lock.peak[0], rel=1e-8)
+
+
+def test_the_api_gives_the_lock_as_a_result(lock):
+    """``mjsnap.quasistatic(until="extract").lock()``: the same lock, with the results' pattern (``success``,
+    ``to_dict()`` that JSON takes, ``columns()``); a wider cavity is not modelled and says so (``success`` False)."""
+    import mjsnap
+
+    path = mjsnap.quasistatic(phi=0.6, psi=0.3, mu_e=0.4, kinetic_ratio=None, until="extract")
+    again = path.lock()
+    assert again.success and again.peak == lock.peak and again.closes == lock.closes
+    record = json.loads(json.dumps(again.to_dict()))
+    assert record["peak_force"] == lock.peak[0] and len(record["hook_force"]) == len(lock.states)
+    assert np.array_equal(again.columns()["force"], lock.pull)
+    wider = mjsnap.quasistatic(phi=0.6, psi=0.3, mu_e=0.4, until="extract", cavity_radius=1.2).lock()
+    assert not wider.success and "cavity_radius" in wider.message

@@ -158,6 +158,14 @@ class ExtractionPath(Tabular):
                           "rest_height": "R, the middle below the corners where the hook takes hold",
                           "work": "B/R"}}
 
+    def lock(self, **options):
+        """The lock a tip left behind at this path's snap comes to (``lock.follow_lock``: ``held_angle``,
+        ``travel_max``, ``step``)."""
+        # here: the lock builds on this module
+        from .lock import follow_lock
+
+        return follow_lock(self.opening, self.friction, path=self, cavity_radius=self.cavity_radius, **options)
+
     def to_dict(self) -> dict:
         s = self.states
         return self.summary() | {

@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...results import Tabular
 from ...scenario import Friction, Opening
 from .extraction import TRAVEL_LIMIT
 from .extraction_result import ExtractionPath
@@ -103,7 +104,9 @@ class LockState:
 
 
 @dataclass(frozen=True)
-class LockPath:
+class LockPath(Tabular):
+    """The held half's states from the path's snap (or none, with a status that says why) and its window."""
+
     status: LockStatus
     message: str
     held_angle: float | None = None
@@ -113,6 +116,34 @@ class LockPath:
     closes: float | None = None
     mu_static: float = 0.0
     stops: float | None = None
+
+    UNITS = {"travel": "hook displacement / R", "force": "hook pull R^2/B (the held half: the other carries none)",
+             "horizontal": "the hook's horizontal force R^2/B", "normal": "the wall's normal force R^2/B",
+             "ratio": "tangential / normal at the wall, + toward the corner", "along": "R of the end along the wall",
+             "energy": "bending energy of the held half, B/R"}
+
+    @property
+    def success(self) -> bool:
+        """False where the model does not apply or the solver lost the held half; no lock, no window, a slip or a
+        lock still held at the travel limit are results."""
+        return self.status not in (LockStatus.NOT_MODELLED, LockStatus.FAILED)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        s = self.states
+        return {"travel": self.travel, "force": self.pull, "horizontal": np.array([x.horizontal for x in s]),
+                "normal": np.array([x.normal for x in s]), "ratio": np.array([x.ratio for x in s]),
+                "along": np.array([x.along for x in s]), "energy": np.array([x.energy for x in s])}
+
+    def to_dict(self) -> dict:
+        return self.summary(curve=True) | {"contact": [s.contact.value for s in self.states],
+                                           "ratio": [s.ratio for s in self.states]}
+
+    def __repr__(self) -> str:
+        peak, where = self.peak
+        text = "no peak" if peak is None else f"peak {peak:.4g} B/R² at travel {where:.4g} R"
+        window = "no window" if self.opens is None else (
+            f"window from {self.opens:.4g} R" + ("" if self.closes is None else f" to {self.closes:.4g} R"))
+        return f"LockPath(status={self.status.value!r}, {text}, {window}, {len(self.states)} states)"
 
     @property
     def travel(self) -> np.ndarray:
