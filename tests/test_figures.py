@@ -55,7 +55,8 @@ def _figures(results):
                                                     (0.05, -0.2, "outward", "held", True), (0.0, 0.0, "held", "held", False)],
                                                    title=r"$\Phi/\pi=0.6$", axes=OFFSET_AXES),
         "extraction_ratio": plots.extraction_ratio_figure([(0.3, 0.1, 0.17, True, 0.13), (0.3, 0.3, 0.07, True, 0.09),
-                                                           (0.35, 0.1, 0.49, True, 0.52), (0.35, 0.3, 2.5, False, None)]),
+                                                           (0.35, 0.1, 0.49, True, 0.52), (0.35, 0.3, 2.5, False, None),
+                                                           (0.3, 0.4, 0.15, True, 0.12, 0.36)]),
         "arch": arch_figure([(0.7, 0.05, "outward"), (0.9, 0.1, "inward"), (0.9, 0.5, "held")]),
     }
 

@@ -151,3 +151,14 @@ def test_the_api_gives_the_lock_as_a_result(lock):
     assert np.array_equal(again.columns()["force"], lock.pull)
     wider = mjsnap.quasistatic(phi=0.6, psi=0.3, mu_e=0.4, until="extract", cavity_radius=1.2).lock()
     assert not wider.success and "cavity_radius" in wider.message
+
+
+def test_a_slow_pull_may_lock_where_a_sliding_tip_can_stop_soon_after_the_snap(lock):
+    """``may_lock``: where a sliding tip left behind can stop within ``MAY_LOCK_WITHIN`` of the snap.  At (0.3, 0.6),
+    μ_e 0.4 that is 0.051 R past it with kinetic 1 (the slow run jams) and 0.304 R with kinetic 0.8 (the tip goes
+    over its corner first and the shell comes out): both runs are in tests/test_turned_rest.py."""
+    assert lock.may_lock and lock.delay == pytest.approx(0.051, abs=0.001)
+    kinetic = Friction(0.2, 0.4, 0.8)
+    sliding = follow_lock(OPENING, kinetic, path=follow_extraction(OPENING, kinetic))
+    assert not sliding.may_lock and sliding.delay == pytest.approx(0.304, abs=0.001)
+    assert sliding.summary()["may_lock"] is False and lock.summary()["delay"] == lock.delay

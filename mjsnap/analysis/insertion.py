@@ -262,7 +262,8 @@ INSERTION_COLUMNS = ("insertion_peak_force", "insertion_smoothed_peak_force", "i
                      "snap_eps", "extraction_peak_force", "extraction_smoothed_peak_force", "extraction_peak_travel",
                      "extraction_settled_tilt", "extraction_rest_tilt", "extraction_rest", "extraction_work", "extracted",
                      "extraction_ratio", "theory_insertion_peak_force", "theory_extraction_peak_force",
-                     "theory_extraction_ratio", "theory_rest_extraction_peak_force", "theory_lock_peak_force")
+                     "theory_extraction_ratio", "theory_rest_extraction_peak_force", "theory_lock_peak_force",
+                     "theory_lock_delay")
 
 
 def insertion_columns(record: dict) -> dict:
@@ -273,6 +274,7 @@ def insertion_columns(record: dict) -> dict:
     theory_in = (theory.get("insertion") or {}).get("peak_force")
     theory_out = (theory.get("extraction") or {}).get("peak_force")
     rest, reference = pull_reference(record)
+    lock = (theory.get("extraction") or {}).get("lock") or {}
     return {"insertion_peak_force": inserted.get("peak_force"),
             "insertion_smoothed_peak_force": inserted.get("smoothed_peak_force"),
             "insertion_peak_eps": inserted.get("peak_eps"), "insertion_work": inserted.get("work"),
@@ -285,7 +287,7 @@ def insertion_columns(record: dict) -> dict:
             "theory_extraction_peak_force": theory_out,
             "theory_extraction_ratio": theory_out / theory_in if theory_in and theory_out is not None else None,
             "extraction_rest": rest, "theory_rest_extraction_peak_force": (reference or {}).get("smoothed_peak_force"),
-            "theory_lock_peak_force": ((theory.get("extraction") or {}).get("lock") or {}).get("peak_force")}
+            "theory_lock_peak_force": lock.get("peak_force"), "theory_lock_delay": lock.get("delay")}
 
 
 #: Where the tips slide up the wall, as fractions of the path's travel to the vertex: past the start of the pull,

@@ -94,6 +94,8 @@ COLUMNS: dict[str, tuple[str, str]] = {
                                           "simulated smoothed peak compares with"),
     "theory_lock_peak_force": ("B/R²", "the pull a tip left behind at the path's snap locks at, its peak "
                                "(theory.extraction.lock): what a slow pull-out that jams compares with"),
+    "theory_lock_delay": ("R", "the hook's travel from the pull-out path's snap to where a sliding tip left behind can "
+                          "stop (theory.extraction.lock): a slow pull may lock where it is 0.1 R or less"),
     "extraction_work": ("B/R", "the hook's work on the shell over the pull-out"),
     "extracted": ("1", "1 where the whole shell came out of the hole, 0 where it did not: held by the hole, or free "
                   "of it but hanging through the mouth at the hook's travel limit (summary.json's extraction.free_since)"),

@@ -67,14 +67,21 @@ def insertion_figure(result) -> Figure:
 
 
 def extraction_ratio_figure(rows) -> Figure:
-    """``rows``: (Ψ/π, μ_e, ratio, extracted, the quasi-static paths' ratio) per run: the extraction's peak over
-    the insertion's against μ_e, one line per Ψ, the paths' ratio dashed beside it; runs whose shell was held by
-    the hole are hollow (their ratio is a lower bound)."""
+    """``rows``: (Ψ/π, μ_e, ratio, extracted, the quasi-static paths' ratio[, the lock's ratio]) per run: the
+    extraction's peak over the insertion's against μ_e, one line per Ψ, the paths' ratio dashed beside it, and a
+    star where a slow pull may lock (the lock's peak over the insertion path's); runs whose shell was held by the
+    hole are hollow (their ratio is a lower bound)."""
     fig = Figure(figsize=(6.4, 4.4), layout="constrained")
     ax = fig.add_subplot()
+    rows = [tuple(r) + (None,) * (6 - len(r)) for r in rows]
+    locks = False
     for k, psi in enumerate(sorted({r[0] for r in rows})):
-        points = sorted((mu, ratio, out) for p, mu, ratio, out, _ in rows if p == psi and ratio is not None)
-        paths = sorted((mu, theory) for p, mu, _, _, theory in rows if p == psi and theory is not None)
+        points = sorted((mu, ratio, out) for p, mu, ratio, out, _, _ in rows if p == psi and ratio is not None)
+        paths = sorted((mu, theory) for p, mu, _, _, theory, _ in rows if p == psi and theory is not None)
+        locked = sorted((mu, lock) for p, mu, _, _, _, lock in rows if p == psi and lock is not None)
+        if locked:
+            locks = True
+            ax.scatter(*zip(*locked), color=f"C{k}", marker="*", s=90, zorder=4)
         if paths:
             ax.plot(*zip(*paths), color=f"C{k}", linewidth=1.0, linestyle="--", marker="x", markersize=5,
                     label=rf"$\Psi/\pi$ = {psi:g}, quasi-static paths")
@@ -85,6 +92,8 @@ def extraction_ratio_figure(rows) -> Figure:
         ax.scatter(mu, ratio, color=[f"C{k}" if o else "white" for o in out], edgecolors=f"C{k}", zorder=3, s=36)
     ax.axhline(1.0, color="0.5", linestyle="--", linewidth=0.8, label="out as hard as in")
     ax.scatter([], [], color="white", edgecolors="k", label="held by the hole (ratio at least this)")
+    if locks:
+        ax.scatter([], [], color="k", marker="*", s=90, label="a slow pull may lock: the lock's peak")
     ax.set_xlabel(r"$\mu_e$ at the hole")
     ax.set_ylabel("extraction peak / insertion peak")
     ax.set_yscale("log")

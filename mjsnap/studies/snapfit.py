@@ -82,7 +82,9 @@ def report_text(rows: list[dict], figures: list[str], ratio_figure: str) -> str:
              "height less the left's as the snap-in left the shell (R); the run turns it level before the hook takes "
              "hold, as the pull-out's path starts (README, \"The pull-out of a turned rest\"). A shell that came to "
              "rest on the corners (squeezed between them, its tips caught on them: `theory.extraction.from_corners`) "
-             "is compared with the path from there, filtered as the record is.", "",
+             "is compared with the path from there, filtered as the record is. Where a tip left behind at the "
+             "pull-out path's snap can stop soon after it, a slow pull may lock (`theory.extraction.lock`; "
+             "README, \"The lock in theory\"): its peak is given beside the path's.", "",
              "| Ψ/π | μ_e | status | insertion sim (largest, smoothed) / path | rest's tilt | extraction sim / path | "
              "ratio sim / paths |",
              "|---|---|---|---|---|---|---|"]
@@ -104,12 +106,22 @@ def _pull_path(row: dict) -> str:
     snap (``theory.quasistatic.lock``), if the path has one."""
     if row.get("extracted") in (False, 0) and row.get("theory_lock_peak_force") is not None:
         return f"{_cell(row['theory_lock_peak_force'])} (jammed: the lock of a tip left behind)"
-    if row.get("extraction_rest") == "corners":
-        return f"{_cell(row['theory_rest_extraction_peak_force'])} (from the corners)"
-    return _cell(row["theory_extraction_peak_force"])
+    path = (f"{_cell(row['theory_rest_extraction_peak_force'])} (from the corners)"
+            if row.get("extraction_rest") == "corners" else _cell(row["theory_extraction_peak_force"]))
+    return path + (f"; a slow pull may lock: {_cell(row['theory_lock_peak_force'])}" if _may_lock(row) else "")
+
+
+def _may_lock(row: dict) -> bool:
+    """Where a slow pull-out may lock (``theory.quasistatic.lock.MAY_LOCK_WITHIN``)."""
+    from ..theory.quasistatic.lock import MAY_LOCK_WITHIN
+
+    delay = row.get("theory_lock_delay")
+    return delay is not None and row.get("theory_lock_peak_force") is not None and delay <= MAY_LOCK_WITHIN
 
 
 def ratio_points(rows) -> list[tuple]:
-    """(Ψ/π, μ_e, ratio, pulled out, the paths' ratio) for the extraction-ratio figure."""
-    return [(r["psi"], r["mu_e"], r["extraction_ratio"], bool(r["extracted"]), r.get("theory_extraction_ratio"))
-            for r in rows]
+    """(Ψ/π, μ_e, ratio, pulled out, the paths' ratio, the lock's over the insertion path's where a slow pull may
+    lock, else None) for the extraction-ratio figure."""
+    return [(r["psi"], r["mu_e"], r["extraction_ratio"], bool(r["extracted"]), r.get("theory_extraction_ratio"),
+             r["theory_lock_peak_force"] / r["theory_insertion_peak_force"]
+             if _may_lock(r) and r.get("theory_insertion_peak_force") else None) for r in rows]

@@ -48,6 +48,11 @@ from .newton import newton
 #: interpolation of the friction ratio, which is smooth in the travel; tests/test_lock.py halves it).
 TRAVEL_STEP = 0.01
 NEWTON_MAX_ITERATIONS = 60
+#: A slow pull-out may lock where a sliding tip left behind can stop (``LockPath.stops``) within this much of the hook's
+#: travel (R) past the path's snap.  Observed, not derived (benchmarks/extraction.py --lock, README): slow pulls
+#: jammed where that was 0–0.051 R (three of five runs), none where it was 0.17 R or more (four runs, one with
+#: kinetic 0.8).  Whether a tip is left behind at all is the snap's dynamics.
+MAY_LOCK_WITHIN = 0.1
 
 
 class LockContact(enum.StrEnum):
@@ -150,6 +155,16 @@ class LockPath(Tabular):
         return np.array([s.travel for s in self.states])
 
     @property
+    def delay(self) -> float | None:
+        """How far past the path's snap (R of the hook's travel) a sliding tip left behind can first stop."""
+        return None if self.stops is None else self.stops - self.snap_travel
+
+    @property
+    def may_lock(self) -> bool:
+        """A slow pull-out may lock here (``MAY_LOCK_WITHIN``)."""
+        return self.delay is not None and self.delay <= MAY_LOCK_WITHIN
+
+    @property
     def pull(self) -> np.ndarray:
         return np.array([s.pull for s in self.states])
 
@@ -175,7 +190,7 @@ class LockPath(Tabular):
         arrays = {"travel": self.travel.tolist(), "hook_force": self.pull.tolist()} if curve else {}
         return arrays | {"status": self.status.value, "message": self.message, "held_angle": self.held_angle,
                 "snap_travel": self.snap_travel, "opens": self.opens, "stops": self.stops, "closes": self.closes,
-                "peak_force": peak, "peak_travel": where,
+                "peak_force": peak, "peak_travel": where, "delay": self.delay, "may_lock": self.may_lock,
                 "units": {"force": "F_y R^2/B, the hook's pull", "travel": "hook displacement / R",
                           "held_angle": "rad about the wall's centre, from its bottom"}}
 
