@@ -156,7 +156,7 @@ LOCK_CASES = (((0.3, 0.6), 0.4), ((0.25, 0.6), 0.4), ((0.3, 0.55), 0.4), ((0.3, 
               ((0.35, 0.55), 0.4), ((0.35, 0.6), 0.4))
 
 
-def _locked(case: tuple) -> str:
+def _locked(case: tuple, speed: float = 0.5) -> str:
     import numpy as np
 
     from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
@@ -165,7 +165,7 @@ def _locked(case: tuple) -> str:
 
     (psi, phi), mu_e = case
     params = params_at(psi, phi, mu_e, None, THIN, level=True)
-    result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed)))
+    result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=speed * params.loading.speed)))
     opening, friction = params.opening, Friction(0.2, mu_e, None)
     path = follow_extraction(opening, friction)
     lock = follow_lock(opening, friction, path=path)
@@ -185,14 +185,15 @@ def _locked(case: tuple) -> str:
             f"{smooth[k] / at_tip.peak[0]:.3f}; let go at {let_go:.3f} R (the window closes at {at_tip.closes:.3f})")
 
 
-def locked(jobs: int) -> None:
-    """The slow pull-outs of LOCK_CASES (thin, half the speed, pushed in level at LEVEL_MU_E, kinetic 1) against the
-    lock of a tip left behind (``theory.quasistatic.lock``)."""
+def locked(jobs: int, speed: float = 0.5) -> None:
+    """The slow pull-outs of LOCK_CASES (thin, ``speed`` times the shipped speed, pushed in level at LEVEL_MU_E, kinetic
+    1) against the lock of a tip left behind (``theory.quasistatic.lock``)."""
     from concurrent.futures import ProcessPoolExecutor
 
-    print("slow pull-outs (thin, half the speed, pushed in at mu_e 0.2, kinetic 1) against the lock of a tip left behind")
+    print(f"slow pull-outs (thin, {speed:g} of the speed, pushed in at mu_e 0.2, kinetic 1) against the lock of a tip "
+          "left behind")
     with ProcessPoolExecutor(jobs) as pool:
-        for line in pool.map(_locked, LOCK_CASES):
+        for line in pool.map(functools.partial(_locked, speed=speed), LOCK_CASES):
             print(line, flush=True)
 
 
@@ -210,9 +211,11 @@ def main() -> None:
                                                              "their own friction, instead")
     parser.add_argument("--lock", action="store_true", help="slow pull-outs of LOCK_CASES against the lock of a tip left "
                                                             "behind, instead (two processes)")
+    parser.add_argument("--lock-speed", type=float, default=0.5, help="with --lock: the speed over the shipped one "
+                                                                        "(default 0.5)")
     args = parser.parse_args()
     if args.lock:
-        locked(2)
+        locked(2, args.lock_speed)
         return
     if args.turned:
         turned(2)
