@@ -119,7 +119,8 @@ def test_the_command_line_gives_the_lock(lock, capsys):
     """``mjsnap quasistatic --until extract``: the lock in the text and under ``lock`` in --json, the theory's."""
     args = ["quasistatic", "--phi", "0.6", "--psi", "0.3", "--mu-e", "0.4", "--no-kinetic", "--until", "extract"]
     assert main(args) == 0
-    assert f"its pull peaks at {lock.peak[0]:.4f}" in capsys.readouterr().out
+    text = capsys.readouterr().out
+    assert f"its pull peaks at {lock.peak[0]:.4g} B/R²" in text and "a slow pull may lock here" in text
     assert main(args + ["--json"]) == 0
     record = json.loads(capsys.readouterr().out)["lock"]
     assert record["peak_force"] == pytest.approx(lock.peak[0], rel=1e-12)

@@ -92,13 +92,11 @@ def _print_run(record: dict, out: TextIO) -> None:
                           f"{rest['needed_ratio']:.3g} there: {'held' if rest['held'] else 'it slides in'}"
                           + (f"; pulled from there: peak {corners['peak_force']:.4g} B/R²" if corners["peak_force"] is not None
                              else "") + "\n")
-            lock = theory_out.get("lock") or {}
-            if lock.get("peak_force") is not None:
-                out.write(f"  a tip left behind at the path's snap ({lock['snap_travel']:.3g} R) locks from {lock['opens']:.3g} R"
-                          + ("" if lock["stops"] is None or lock["stops"] == lock["opens"] else
-                             f" ({lock['stops']:.3g} R if it is sliding)")
-                          + f": its pull peaks at {lock['peak_force']:.4g} B/R² at {lock['peak_travel']:.3g} R; "
-                          f"{lock['message']}\n")
+            from ..theory.quasistatic.lock import lock_text
+
+            line = lock_text(theory_out.get("lock") or {})
+            if line is not None:
+                out.write(f"  {line}\n")
     theory = record["theory"]
     out.write(f"  theory: linear {theory['linear_mode']} (slip {theory['linear_slip'] or 'none'}); "
               f"elastica first slip {theory['elastica_slip'] or 'none'}"

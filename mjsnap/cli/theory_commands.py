@@ -221,7 +221,7 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
     """``quasistatic --until extract``: the pull-out's path from the shell at rest in the cavity."""
     from ..api import quasistatic
     from ..theory.quasistatic.corner_rest import rest_on_corners
-    from ..theory.quasistatic.lock import follow_lock
+    from ..theory.quasistatic.lock import follow_lock, lock_text
 
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=a.kinetic(args), points=args.points, sides=sides, from_corners=args.from_corners,
@@ -252,10 +252,8 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
                   f"{s.end.name}\n")
     for e in path.events:
         out.write(f"  {e.kind} at a travel of {e.travel:.4f} R: {e.detail}\n")
-    if lock["peak_force"] is not None:
-        out.write(f"  a tip left behind at the snap locks from {lock['opens']:.4f} R ({lock['stops'] or math.nan:.4f} R if it "
-                  f"is sliding): its pull peaks at {lock['peak_force']:.4f} B/R² at {lock['peak_travel']:.4f} R; "
-                  f"{lock['message']}\n")
+    if lock_text(lock) is not None:
+        out.write(f"  {lock_text(lock)}\n")
     if peak is None:
         return 0
     out.write(f"  extraction: peak F = {peak:.4f} B/R² at a travel of {where:.4f} R; work {path.work:.4g} B/R "

@@ -223,6 +223,18 @@ def follow_lock(opening: Opening, friction: Friction, *, path: ExtractionPath, c
     return _finish(states, friction, end, snap, LockStatus.HELD, f"still held at a travel of {travel_max:g} R")
 
 
+def lock_text(summary: dict) -> str | None:
+    """One line on a lock's ``summary()`` for the command line (None where it has no peak)."""
+    if summary.get("peak_force") is None:
+        return None
+    sliding = ("" if summary["stops"] is None or summary["stops"] == summary["opens"]
+               else f" ({summary['stops']:.3g} R if it is sliding)")
+    verdict = "a slow pull may lock here" if summary["may_lock"] else "it would have to stay long after the snap"
+    return (f"a tip left behind at the path's snap ({summary['snap_travel']:.3g} R) locks from {summary['opens']:.3g} R"
+            f"{sliding}: its pull peaks at {summary['peak_force']:.4g} B/R² at {summary['peak_travel']:.3g} R "
+            f"({verdict}); {summary['message']}")
+
+
 def _snap_state(path: ExtractionPath):
     """The path's state where it snaps with the tips on the corners, slipping over them (the vertex's state at its
     first ``snap`` event), or None where it does not."""
@@ -307,4 +319,4 @@ def _entry(states: list[LockState], mu: float) -> float | None:
     return states[0].travel if first == 0 else _crossing(states[first - 1], states[first], mu)
 
 
-__all__ = ["LockContact", "LockPath", "LockState", "LockStatus", "PinnedHalf", "follow_lock"]
+__all__ = ["LockContact", "LockPath", "LockState", "LockStatus", "PinnedHalf", "follow_lock", "lock_text"]
