@@ -25,7 +25,7 @@ Units: forces F R²/B, indentation ε and travels in R, work and energies in B/R
   ``smoothed_peak_force`` and ``smoothed_peak_travel`` (F under a Hann window of ``EXTRACTION_SMOOTHING`` of the
   hook's travel), ``rest_height`` and ``rest_tilt`` (where the hook took hold: the middle's height, the right tip's
   height less the left's), ``ratio``, the extraction's smoothed peak over the insertion's, and ``free_since``
-  (a shell not lifted out, touching nothing from there to the hook's travel limit: ``free_since``).
+  (the hook's travel from which a shell it did not lift out touched nothing, up to its travel limit).
 """
 
 from __future__ import annotations
