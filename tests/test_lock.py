@@ -102,6 +102,37 @@ def test_the_window_and_the_peak(lock):
     assert grippier.opens < lock.opens and grippier.closes > lock.closes
 
 
+def _over_the_walls_centre(lock, opening: Opening) -> tuple[np.ndarray, np.ndarray]:
+    """Each state's hook height above the wall's centre (R), and whether its end lies along the wall."""
+    centre = Cavity.of(opening, 1.0).wall_y
+    return (np.array([s.z[-1] for s in lock.states]) - centre,
+            np.array([s.contact is LockContact.ALONG for s in lock.states]))
+
+
+def test_with_its_end_along_the_wall_the_held_half_depends_on_phi_plus_psi_alone(lock):
+    """Where the held half's end lies along the wall, that part fits the wall unloaded, so only the loaded part
+    counts: its length L and the angle β where it leaves the wall, tangent to it, with the tip at the corner,
+    α_h = π − Ψ from the wall's bottom: β = α_h − (Φ − L), so L − β = Φ + Ψ − π.  At a given hook height above the
+    wall's centre the state is then the same for every opening with the same Φ + Ψ: the pull of (0.35, 0.55) and
+    (0.25, 0.65) is (0.3, 0.6)'s there (measured within 1.2e-4, the interpolation's error at the travel step), and
+    so is the lock's peak, which lies along the wall (1.09173, 1.09176, 1.09175).  With the tip alone on the wall
+    the openings differ (by up to 53 and 60 % here)."""
+    height, along = _over_the_walls_centre(lock, OPENING)
+    assert along.sum() > 20
+    for phi, psi in ((0.55, 0.35), (0.65, 0.25)):
+        opening = Opening.from_over_pi(phi, psi)
+        other = follow_lock(opening, FRICTION, path=follow_extraction(opening, FRICTION))
+        their_height, their_along = _over_the_walls_centre(other, opening)
+        assert Cavity.of(opening, 1.0).corner_angle == pytest.approx(math.pi - opening.psi, abs=1e-12)
+        shared = their_along & (their_height > height[along].min()) & (their_height < height[along].max())
+        assert shared.sum() > 20
+        theirs = np.interp(their_height[shared], height, lock.pull)
+        assert np.max(np.abs(other.pull[shared] / theirs - 1.0)) < 1e-3
+        assert other.peak[0] == pytest.approx(lock.peak[0], rel=1e-3)
+        tip = ~their_along & (their_height > height.min()) & (their_height < height.max())
+        assert np.max(np.abs(other.pull[tip] / np.interp(their_height[tip], height, lock.pull) - 1.0)) > 0.05
+
+
 @pytest.mark.filterwarnings("ignore:phi = 0.5 is outside")
 def test_no_lock_without_a_snap_over_the_corners_or_on_a_wider_wall():
     """(0.2, 0.5), μ_e 0.4 snaps by a limit point with the corner on the shell, no tip left on the wall: no lock.

@@ -11,7 +11,9 @@ meets the wall (the cavity's radius the shell's, R_h = R, the simulator's defaul
   the half meets the wall there from inside (its tangent at the tip pointing out of the wall's circle);
 - ``along the wall``: where the tip alone would put the half through the wall, its end lies along the wall (the
   natural shape fits a wall of its own radius, unloaded), the loaded part ending where it leaves the wall, tangent
-  to it, at α_h − (Φ − L).
+  to it, at α_h − (Φ − L).  Only the loaded part counts then, and with α_h = π − Ψ (the corner) its length less
+  the angle where it leaves the wall is Φ + Ψ − π: at a given hook height above the wall's centre the state depends
+  on Φ + Ψ alone (tests/test_lock.py).
 
 The wall's force on the half is −P at L, and friction holds it while |P·t| ≤ μ_e P·n (the static μ_e): the lock's
 **window**.  P presses the tip into the overhanging wall, so inside the window it holds whatever the pull: a
