@@ -1,6 +1,6 @@
 """The simulated pull-out against its quasi-static theory (issue 24, part 3).
 
-    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--kept] [--lock]
+    python benchmarks/extraction.py [--quick] [--thin] [--variants] [--level] [--turned] [--kept] [--lock] [--creep]
 
 For each point (Ψ̃, Φ̃, μ_e; μ_i = 0.2) and kinetic ratio (1, the paper's 0.8), pushes the shell into the cavity,
 pulls it out by the hook at its middle and prints, beside the pull-out's quasi-static path
@@ -22,7 +22,9 @@ turned rest").  ``--level`` runs ``LEVEL_POINTS`` instead, each pushed in at ``L
 at its own friction: at (0.35, 0.55), μ_e 0.4 the thin shell's own snap-in lodges in the mouth.  ``--turned`` turns
 the level rest at (0.3, 0.6) by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.  ``--lock`` pulls
 ``LOCK_CASES`` out at half the speed and compares each that jams with the lock of a tip left behind
-(``theory.quasistatic.lock``).
+(``theory.quasistatic.lock``).  ``--creep`` pulls ``CREEP_CASES`` so, with the wall's pairs' friction reference as shipped
+and at 2 dt, and prints how fast the tip left behind creeps while the lock holds it by its tip, against MuJoCo's
+regularised friction's steady creep −R f / B (``engines.mujoco.contacts.friction_rows``).
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -33,6 +35,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import functools
+import math
 
 from mjsnap.analysis.insertion import hook_rest_height, wall_phase_over_path
 from mjsnap.engines.mujoco.layout import ModelLayout
@@ -157,16 +160,22 @@ LOCK_CASES = (((0.3, 0.6), 0.4), ((0.25, 0.6), 0.4), ((0.3, 0.55), 0.4), ((0.3, 
 
 
 def _locked(case: tuple, speed: float = 0.5) -> str:
+    (psi, phi), mu_e = case
+    params = params_at(psi, phi, mu_e, None, THIN, level=True)
+    result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=speed * params.loading.speed)))
+    return _against_the_lock(result, psi, phi, mu_e)
+
+
+def _against_the_lock(result, psi: float, phi: float, mu_e: float) -> str:
+    """A slow pull-out's result against the lock: its smoothed peak over the lock's, with the tip at the corner and
+    where the run's is held, and where it lets go."""
     import numpy as np
 
     from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
     from mjsnap.theory.quasistatic.extraction_system import Cavity
     from mjsnap.theory.quasistatic.lock import follow_lock
 
-    (psi, phi), mu_e = case
-    params = params_at(psi, phi, mu_e, None, THIN, level=True)
-    result = run(params.with_changes(loading=dataclasses.replace(params.loading, speed=speed * params.loading.speed)))
-    opening, friction = params.opening, Friction(0.2, mu_e, None)
+    opening, friction = Opening.from_over_pi(phi, psi), Friction(0.2, mu_e, None)
     path = follow_extraction(opening, friction)
     lock = follow_lock(opening, friction, path=path)
     pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
@@ -175,14 +184,17 @@ def _locked(case: tuple, speed: float = 0.5) -> str:
     smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
     k = int(np.nanargmax(smooth))
     held = held_tip_angle(pulled, roles, k, opening)
-    if pulled.extracted or held is None:
-        return f"{head} pulled out, no lock: smoothed peak {smooth[k] / path.peak[0]:.3f} of the path's peak"
+    ended = "pulled out" if pulled.extracted else "jammed"
+    # locked: the pull peaks inside the lock's window with one tip alone on the wall, however the pull-out ended
+    if held is None or not lock.opens < pulled.travel[k] < (lock.closes or math.inf):
+        return f"{head} {ended}, no lock: smoothed peak {smooth[k] / path.peak[0]:.3f} of the path's peak"
     cavity = Cavity.of(opening, 1.0)
     at_tip = follow_lock(opening, friction, path=path, held_angle=held)
     let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
-    return (f"{head} jammed: smoothed peak {smooth[k]:.4f} at {pulled.travel[k]:.3f} R, {smooth[k] / lock.peak[0]:.3f} of "
-            f"the lock's; its tip held {held - cavity.corner_angle:+.4f} rad from the corner, and the lock held there "
-            f"{smooth[k] / at_tip.peak[0]:.3f}; let go at {let_go:.3f} R (the window closes at {at_tip.closes:.3f})")
+    return (f"{head} locked ({ended}): smoothed peak {smooth[k]:.4f} at {pulled.travel[k]:.3f} R, "
+            f"{smooth[k] / lock.peak[0]:.3f} of the lock's; its tip held {held - cavity.corner_angle:+.4f} rad from the "
+            f"corner, and the lock held there {smooth[k] / at_tip.peak[0]:.3f}; let go at {let_go:.3f} R (the window "
+            f"closes at {at_tip.closes:.3f})")
 
 
 def locked(jobs: int, speed: float = 0.5) -> None:
@@ -194,6 +206,57 @@ def locked(jobs: int, speed: float = 0.5) -> None:
           "left behind")
     with ProcessPoolExecutor(jobs) as pool:
         for line in pool.map(functools.partial(_locked, speed=speed), LOCK_CASES):
+            print(line, flush=True)
+
+
+#: The tip left behind held (0.25, 0.6) and crept back over its corner (0.3, 0.55) at half the speed.
+CREEP_CASES = (((0.25, 0.6), None), ((0.25, 0.6), "2dt"), ((0.3, 0.55), None), ((0.3, 0.55), "2dt"))
+
+
+def _crept(case: tuple) -> str:
+    """One slow pull of CREEP_CASES: the held tip's creep (``contacts.WallFrictionProbe``), with the wall's pairs'
+    friction time constant as shipped (None) or, from the pull's start, at 2 dt."""
+    import numpy as np
+
+    from mjsnap.engines.mujoco.contacts import WallFrictionProbe
+    from mjsnap.engines.mujoco.loop import simulate
+    from mjsnap.pipeline import analyse
+    from mjsnap.theory.quasistatic.lock import follow_lock
+
+    (psi, phi), reference = case
+    params = params_at(psi, phi, 0.4, None, THIN, level=True)
+    params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed))
+    probe, changed = WallFrictionProbe(ModelLayout.of(params)), []
+
+    def on_pull(model, data, travel):
+        if reference and not changed:     # the pull's first control step: the push and the rest are as shipped
+            wall = {model.geom(name).id for name in probe.rods}
+            for k in range(model.npair):
+                if model.pair_geom1[k] in wall or model.pair_geom2[k] in wall:
+                    model.pair_solreffriction[k, 0] = 2.0 * params.numerics.timestep
+            changed.append(travel)
+        probe(model, data, travel)
+
+    result = analyse(params, simulate(params, on_pull=on_pull))
+    friction = Friction(0.2, 0.4, None)
+    lock = follow_lock(params.opening, friction, path=follow_extraction(params.opening, friction))
+    along_from = min((s.travel for s in lock.states if s.contact.value != "tip"), default=lock.states[-1].travel)
+    travel, _, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
+    head = f"  ({psi:g}, {phi:g}), wall reference {'2 dt from the pull' if reference else 'shipped'}:"
+    if len(travel) < 10:
+        return f"{head} the tip left behind was not held on the wall past the window's opening"
+    return (f"{head} held by its tip over {travel[0]:.3f}-{travel[-1]:.3f} R ({len(travel)} samples): creep "
+            f"{np.median(np.abs(velocity)) / params.loading.speed:.2e} of the pull's speed (median), against -R f / B "
+            f"within {np.median(np.abs(velocity / creep - 1.0)):.3f} (median)\n  "
+            f"{_against_the_lock(result, psi, phi, 0.4)}")
+
+
+def creeps(jobs: int) -> None:
+    from concurrent.futures import ProcessPoolExecutor
+
+    print("the tip left behind, held on the wall (thin, half the speed, pushed in at mu_e 0.2, pulled at 0.4, kinetic 1)")
+    with ProcessPoolExecutor(jobs) as pool:
+        for line in pool.map(_crept, CREEP_CASES):
             print(line, flush=True)
 
 
@@ -213,7 +276,12 @@ def main() -> None:
                                                             "behind, instead (two processes)")
     parser.add_argument("--lock-speed", type=float, default=0.5, help="with --lock: the speed over the shipped one "
                                                                         "(default 0.5)")
+    parser.add_argument("--creep", action="store_true", help="the tip left behind's creep against MuJoCo's regularised "
+                                                             "friction, instead (two processes)")
     args = parser.parse_args()
+    if args.creep:
+        creeps(2)
+        return
     if args.lock:
         locked(2, args.lock_speed)
         return

@@ -84,6 +84,38 @@ def test_the_shipped_lift_is_well_below_a_loaded_corners_penetration():
     assert lift < 0.1 * 2e-6
 
 
+def _creep(push: float, friction_timeconst: float, noslip_iterations: int) -> tuple[float, float]:
+    """(mean velocity, friction force) of the ball held by friction against ``push`` inside its cone."""
+    xml = _ball(0.4, friction_timeconst, SHIPPED.impratio).replace(
+        f'noslip_iterations="{SHIPPED.noslip_iterations}"', f'noslip_iterations="{noslip_iterations}"')
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    data.ctrl[0] = push / PUSH_GAIN      # the servo pushes with PUSH_GAIN (ctrl - v): push, less its creep's share
+    velocity = []
+    for step in range(4000):
+        mujoco.mj_step(model, data)
+        if step >= 2000:
+            velocity.append(data.qvel[0])
+    v = float(np.mean(velocity))
+    return v, PUSH_GAIN * (data.ctrl[0] - v)
+
+
+@pytest.mark.parametrize("friction_timeconst", [SHIPPED.friction_timeconst, 0.1 * SHIPPED.friction_timeconst])
+@pytest.mark.parametrize("noslip_iterations", [0, SHIPPED.noslip_iterations])
+def test_a_contact_held_inside_its_cone_creeps_at_the_regularised_frictions_rate(friction_timeconst, noslip_iterations):
+    """Why a tip held on the wall creeps (README, "Why a held tip creeps"): a friction row solves
+    a + R f = −B v, so under a steady tangential force f inside the cone the contact moves at v = R f / B, with
+    R = (1 − d)/d Â / impratio (Â = 1/m for the ball) and B = 2/(d t_f): v = (1 − d) t_f f / (2 m impratio).
+    The noslip pass does not remove it with elliptic cones (measured: the same to 4 digits with 0, 10 or 100
+    iterations, and with the PGS and CG solvers; with pyramidal cones 10 iterations cut it 86-fold)."""
+    push = 0.5 * 0.4 * LOAD                  # half the cone
+    v, f = _creep(push, friction_timeconst, noslip_iterations)
+    d = SHIPPED.contact_impedance
+    closed_form = (1.0 - d) * friction_timeconst * f / (2.0 * SHIPPED.impratio)
+    assert v == pytest.approx(closed_form, rel=0.01)
+    assert 0.0 < f < 0.4 * LOAD              # inside the cone: held by friction, not sliding
+
+
 @pytest.fixture(scope="module")
 def folding_run():
     """(0.25, 0.85), μ = 0.3, kinetic friction off, thin strip: the corners slide inward from ε ≈ 0.107 on

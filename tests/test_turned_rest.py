@@ -197,14 +197,20 @@ def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     (measured); the lock with its tip held there peaks at 1.2479 against the run's smoothed 1.2547 (1.005), follows it
     to within 1 % over 0.6–1.25 R (measured +0.2 … +0.9 %), and its window closes at 1.401 R where the run lets go at
     1.424 (benchmarks/extraction.py --lock has five more points: where the window opens 0.05–0.46 R past the snap,
-    these runs pull out)."""
+    these runs pull out).  While the tip itself is held it creeps, as MuJoCo's regularised friction lets it (below)."""
     from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
+    from mjsnap.engines.mujoco.contacts import WallFrictionProbe
+    from mjsnap.engines.mujoco.layout import ModelLayout
+    from mjsnap.engines.mujoco.loop import simulate
+    from mjsnap.pipeline import analyse
     from mjsnap.theory.quasistatic import follow_lock
 
     opening = Opening.from_over_pi(0.6, 0.25)
     base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
                         cavity_radius=1.0).to_plate()
-    result = run(base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed)))
+    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
+    probe = WallFrictionProbe(ModelLayout.of(slow))
+    result = analyse(slow, simulate(slow, on_pull=probe))      # pipeline.run, with the probe in the pull-out
     friction = Friction(0.2, 0.4, None)
     path = follow_extraction(opening, friction)
     pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
@@ -220,6 +226,22 @@ def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     assert np.all(np.abs(smooth[window] / np.interp(pulled.travel[window], lock.travel, lock.pull) - 1.0) < 0.01)
     let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
     assert lock.closes < let_go < lock.closes + 0.03
+    _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, slow.loading.speed)
+
+
+def _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, speed: float) -> None:
+    """Why the tip left behind creeps up the wall although its friction ratio is well inside the cone: MuJoCo's
+    regularised friction (``engines.mujoco.contacts.friction_rows``).  While the lock holds the tip itself on the
+    wall (its ``tip`` states past the window's opening, 0.40-0.64 R), the tip's single wall contact needs 0.17-0.25
+    of its normal force against μ_e 0.4, and moves at the rows' steady creep −R f / B (measured: the median sample
+    within 1.4 %, nine in ten within 4.2 %), 2.3-4.8 % of the pull's speed (median 4.1 %).  With the wall's pairs at
+    a friction time constant of 2 dt it creeps 100 times slower (benchmarks/extraction.py --creep)."""
+    along_from = min(s.travel for s in lock.states if s.contact.value != "tip")   # where its end comes along the wall
+    _, ratio, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
+    assert len(ratio) > 50
+    assert np.all(ratio < 0.8 * 0.4)                       # inside the cone: held by Coulomb's law
+    assert np.percentile(np.abs(velocity / creep - 1.0), 90) < 0.1
+    assert np.median(np.abs(velocity)) > 0.01 * speed      # a creep that moves the tip, not noise
 
 
 def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:

@@ -16,7 +16,7 @@ from typing import NamedTuple
 import mujoco
 import numpy as np
 
-from ...scenario import ContactRole, Tangent
+from ...scenario import ContactRole, Rod, Tangent
 from ...scenario.obstacles import CROWN_GEOM
 from .layout import ModelLayout
 
@@ -217,6 +217,66 @@ def measure(model: mujoco.MjModel, data: mujoco.MjData, index: ContactIndex, ind
         tangent=table[:, 8:10],
         indenter_force=indenter_force,
     )
+
+
+class FrictionRows(NamedTuple):
+    """One contact's friction rows (elliptic cone, condim 3), as MuJoCo's solver left them at this step."""
+
+    point: np.ndarray            # the contact's point (R)
+    normal_force: float          # B/R²
+    force: np.ndarray            # the two friction rows' forces (B/R²)
+    velocity: np.ndarray         # their velocities, J q̇ (R per time unit)
+    steady_creep: np.ndarray     # −R f / B: the velocity at which a contact held inside its cone creeps
+
+
+def friction_rows(data: mujoco.MjData, geoms: frozenset[int]) -> list[FrictionRows]:
+    """The friction rows of every contact that touches one of ``geoms``.
+
+    MuJoCo's friction is regularised. A friction row's constraint solves a + R f = a_ref = −B v (the reference
+    has no stiffness: B = 2/(d_max t_f), t_f the pair's ``solreffriction``), so a contact held inside its cone
+    under a steady tangential force does not stop. It creeps at v = −R f / B. The noslip pass does not remove
+    this for elliptic cones (MuJoCo 4.2; tests/test_contact_hover.py measures both). This is a diagnostic for
+    benchmarks and tests; the loop does not use it."""
+    rows = []
+    for c in data.contact[:data.ncon]:
+        if c.efc_address < 0 or not (c.geom1 in geoms or c.geom2 in geoms):
+            continue
+        friction = slice(c.efc_address + 1, c.efc_address + c.dim)
+        force = data.efc_force[friction].copy()
+        creep = -data.efc_R[friction] * force / data.efc_KBIP[friction, 1]
+        rows.append(FrictionRows(c.pos[:2].copy(), float(data.efc_force[c.efc_address]), force,
+                                 data.efc_vel[friction].copy(), creep))
+    return rows
+
+
+class WallFrictionProbe:
+    """The cavity wall's contacts' friction rows (``friction_rows``) every ``every`` control steps of a pull-out:
+    pass it as ``simulate(on_pull=...)``.  ``samples`` holds (the hook's travel, the rows) in order."""
+
+    def __init__(self, layout: ModelLayout, every: int = 10) -> None:
+        self.rods = [p.name for p in layout.primitives if isinstance(p, Rod)]
+        self.every, self.samples, self._calls = every, [], 0
+        self._geoms: frozenset[int] | None = None      # the rods' geom ids, looked up in the first model it sees
+
+    def __call__(self, model: mujoco.MjModel, data: mujoco.MjData, travel: float) -> None:
+        self._calls += 1
+        if self._geoms is None:
+            self._geoms = frozenset(model.geom(name).id for name in self.rods)
+        if self._calls % self.every == 0:
+            self.samples.append((travel, friction_rows(data, self._geoms)))
+
+    def held_alone(self, after: float, before: float, below: float = -0.3) -> np.ndarray:
+        """Where one contact alone touches the wall below the height ``below`` (R; the cavity's bottom is
+        further down) between the travels ``after`` and ``before``: per sample the travel, that contact's
+        friction ratio |f_t|/f_n, and its in-plane row's velocity and steady creep (−R f / B), as columns."""
+        rows = []
+        for travel, contacts in self.samples:
+            near = [c for c in contacts if c.point[1] > below]
+            if after < travel < before and len(near) == 1:
+                c = near[0]
+                k = int(np.argmax(np.abs(c.force)))        # the row in the plane (the other carries nothing)
+                rows.append((travel, abs(c.force[k]) / c.normal_force, c.velocity[k], c.steady_creep[k]))
+        return np.array(rows).reshape(-1, 4)
 
 
 def _unit(x: float, y: float) -> tuple[float, float]:

@@ -228,6 +228,8 @@ def _pull(session) -> Extraction:
                 return _extraction(travels, shapes, normals, forces, False,
                                    f"diverged while pulling out, at {rise:.3g} R: {reason}")
             force = hook_force(model, data, equality)
+            if session.on_pull is not None:
+                session.on_pull(model, data, rise)
             if rise >= next_record - 1e-12:
                 cell.expect(len(travels), rise)
                 travels.append(rise)

@@ -121,16 +121,19 @@ class _Model:
 
 
 def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
-             on_frame: Callable[[Frame], None] | None = None, frame_interval: float = 0.1) -> EngineRun:
+             on_frame: Callable[[Frame], None] | None = None, frame_interval: float = 0.1,
+             on_pull: Callable[[mujoco.MjModel, mujoco.MjData, float], None] | None = None) -> EngineRun:
     """Follow the scenario's loading from ε = 0 to eps_max and record the response.
 
     ``progress`` is called with the current ε at each record; ``on_frame`` with a
     Frame every ``frame_interval`` of simulated time (at the first control step
-    after it).  Divergence and snapping in end the run early with a status; they never raise.
+    after it).  ``on_pull`` is called with the model, the data and the hook's travel (R) at each control step of a
+    pull-out, before the step: a probe that reads the solver's state there (``contacts.WallFrictionProbe``).
+    Divergence and snapping in end the run early with a status; they never raise.
     MuJoCo's own warnings end up in the run's message, not on the terminal.
     """
     with caught_warnings() as caught:
-        run = _simulate(params, progress, on_frame, frame_interval)
+        run = _simulate(params, progress, on_frame, frame_interval, on_pull)
     if caught:
         run = dataclasses.replace(run, message=f"{run.message}; MuJoCo: {caught[0]}"
                                   + (f" (and {len(caught) - 1} more)" if len(caught) > 1 else ""))
@@ -141,7 +144,7 @@ class _Session:
     """One run's model and what its control steps keep between them: the friction state, the recorder,
     the load cell and the energy account.  The phases (push, settle, extract) drive it."""
 
-    def __init__(self, params: RunParams, progress, on_frame, frame_interval: float) -> None:
+    def __init__(self, params: RunParams, progress, on_frame, frame_interval: float, on_pull=None) -> None:
         self.params = params
         self.m = _Model(params)
         num, load = params.numerics, params.loading
@@ -154,7 +157,7 @@ class _Session:
         self.penetration_limit = PENETRATION_FRACTION * self.m.layout.capsule_radius
         # the scenario's μ per slot: MuJoCo stores μ = 0 as its floor 1e-5, which is no cone to measure against
         self.declared_mu = np.array([params.friction.static(role) for role in self.m.index.roles])
-        self.progress, self.on_frame, self.frame_interval = progress, on_frame, frame_interval
+        self.progress, self.on_frame, self.frame_interval, self.on_pull = progress, on_frame, frame_interval, on_pull
         self.snapshot: ContactSnapshot | None = None
         self.slipping = np.zeros(len(self.m.roles), dtype=bool)
         self.mu_in_force = self.m.index.slot_mu.copy()   # per slot, as the model holds it: static until a slide
@@ -329,9 +332,9 @@ def _push(session: _Session) -> tuple[RunStatus, str]:
     return status, message
 
 
-def _simulate(params: RunParams, progress, on_frame, frame_interval: float) -> EngineRun:
+def _simulate(params: RunParams, progress, on_frame, frame_interval: float, on_pull) -> EngineRun:
     started = time.perf_counter()
-    session = _Session(params, progress, on_frame, frame_interval)
+    session = _Session(params, progress, on_frame, frame_interval, on_pull)
     try:
         mujoco.mj_forward(session.m.model, session.m.data)   # inside: MuJoCo can give up on the first pass too
         status, message = _push(session)
