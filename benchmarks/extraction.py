@@ -226,15 +226,11 @@ def _crept(case: tuple) -> str:
     (psi, phi), reference = case
     params = params_at(psi, phi, 0.4, None, THIN, level=True)
     params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed))
-    probe, changed = WallFrictionProbe(ModelLayout.of(params)), []
+    probe = WallFrictionProbe(ModelLayout.of(params))
 
     def on_pull(model, data, travel):
-        if reference and not changed:     # the pull's first control step: the push and the rest are as shipped
-            wall = {model.geom(name).id for name in probe.rods}
-            for k in range(model.npair):
-                if model.pair_geom1[k] in wall or model.pair_geom2[k] in wall:
-                    model.pair_solreffriction[k, 0] = 2.0 * params.numerics.timestep
-            changed.append(travel)
+        if reference and not probe.samples:     # from the pull's start: the push and the rest are as shipped
+            model.pair_solreffriction[probe.pairs(model), 0] = 2.0 * params.numerics.timestep
         probe(model, data, travel)
 
     result = analyse(params, simulate(params, on_pull=on_pull))

@@ -15,6 +15,7 @@ import pytest
 
 import mjsnap
 from mjsnap.engines.mujoco.insertion import levelling_turn
+from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
 from mjsnap.scenario import Friction, Material, Opening
@@ -191,6 +192,46 @@ def test_with_kinetic_0_8_the_tip_left_behind_slides_over_its_corner_before_it_c
     assert pulled.extracted
 
 
+def _slow_pull(opening: Opening, wall_timeconst: float | None = None):
+    """Pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed, with the wall's friction
+    rows probed (``contacts.WallFrictionProbe``); ``wall_timeconst``: the wall's pairs' friction time constant from
+    the pull's start (an experiment, not a shipped setting).  The params, the result (as ``pipeline.run`` makes it)
+    and the probe."""
+    from mjsnap.engines.mujoco.contacts import WallFrictionProbe
+    from mjsnap.engines.mujoco.layout import ModelLayout
+    from mjsnap.engines.mujoco.loop import simulate
+    from mjsnap.pipeline import analyse
+
+    base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
+                        cavity_radius=1.0).to_plate()
+    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
+    probe = WallFrictionProbe(ModelLayout.of(slow))
+
+    def on_pull(model, data, travel):
+        if wall_timeconst is not None and not probe.samples:
+            model.pair_solreffriction[probe.pairs(model), 0] = wall_timeconst
+        probe(model, data, travel)
+
+    return slow, analyse(slow, simulate(slow, on_pull=on_pull)), probe
+
+
+def _against_the_lock_held_where_the_run_holds(result, opening: Opening):
+    """The run's smoothed pull, the record where it peaks, the lock with its tip held where the run's is there
+    (μ_e 0.4), and where the run lets go (its pull below a quarter of the lock's peak)."""
+    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
+    from mjsnap.theory.quasistatic import follow_lock
+
+    friction = Friction(0.2, 0.4, None)
+    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
+    k = int(np.nanargmax(smooth))
+    held = held_tip_angle(pulled, roles, k, opening)
+    assert held is not None
+    lock = follow_lock(opening, friction, path=follow_extraction(opening, friction), held_angle=held)
+    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
+    return smooth, k, lock, let_go
+
+
 def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     """A second point: (0.25, 0.6), pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed.
     The lock's window opens at the path's snap (0.381 R), and the run jams, one tip held 0.020 rad below its corner
@@ -198,35 +239,35 @@ def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     to within 1 % over 0.6–1.25 R (measured +0.2 … +0.9 %), and its window closes at 1.401 R where the run lets go at
     1.424 (benchmarks/extraction.py --lock has five more points: where the window opens 0.05–0.46 R past the snap,
     these runs pull out).  While the tip itself is held it creeps, as MuJoCo's regularised friction lets it (below)."""
-    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
-    from mjsnap.engines.mujoco.contacts import WallFrictionProbe
-    from mjsnap.engines.mujoco.layout import ModelLayout
-    from mjsnap.engines.mujoco.loop import simulate
-    from mjsnap.pipeline import analyse
-    from mjsnap.theory.quasistatic import follow_lock
-
     opening = Opening.from_over_pi(0.6, 0.25)
-    base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
-                        cavity_radius=1.0).to_plate()
-    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
-    probe = WallFrictionProbe(ModelLayout.of(slow))
-    result = analyse(slow, simulate(slow, on_pull=probe))      # pipeline.run, with the probe in the pull-out
-    friction = Friction(0.2, 0.4, None)
-    path = follow_extraction(opening, friction)
-    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
+    slow, result, probe = _slow_pull(opening)
+    pulled = result.insertion.extraction
     assert not pulled.extracted
-    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
-    k = int(np.nanargmax(smooth))
-    held = held_tip_angle(pulled, roles, k, opening)
-    assert held is not None
-    lock = follow_lock(opening, friction, path=path, held_angle=held)
+    smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
     assert lock.opens - lock.snap_travel < 0.01
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
     window = (pulled.travel > 0.6) & (pulled.travel < 1.25)
     assert np.all(np.abs(smooth[window] / np.interp(pulled.travel[window], lock.travel, lock.pull) - 1.0) < 0.01)
-    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
     assert lock.closes < let_go < lock.closes + 0.03
     _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, slow.loading.speed)
+
+
+def test_without_the_creep_0_3_0_55_locks_as_the_theory_says():
+    """(0.3, 0.55), pulled as above, never locked although the lock's window opens at the path's snap: the snap knocks
+    the tip left behind only 0.012 rad below its corner, and it creeps back over it by 0.49 R (benchmarks/README).
+    With the wall's pairs' friction time constant at 2 dt from the pull's start the creep is a hundredth (measured
+    6.4e-4 of the pull's speed against 4.7e-2), and the pull locks as the theory says: its smoothed peak is 1.005 of
+    the lock held where its tip is (measured; −0.019 rad from the corner), and it lets go 0.005 R past the window's
+    close (then the shell comes out).  So where the run pulls out here, MuJoCo's regularised friction, not the
+    shell, let it go."""
+    opening = Opening.from_over_pi(0.55, 0.3)
+    slow, result, probe = _slow_pull(opening, wall_timeconst=2.0 * Numerics().timestep)
+    smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
+    assert lock.opens < result.insertion.extraction.travel[k] < lock.closes
+    assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
+    assert lock.closes < let_go < lock.closes + 0.03
+    _, _, velocity, _ = probe.held_alone(lock.opens + 0.02, lock.closes - 0.02).T
+    assert np.median(np.abs(velocity)) < 1e-3 * slow.loading.speed
 
 
 def _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, speed: float) -> None:

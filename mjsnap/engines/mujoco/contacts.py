@@ -260,10 +260,18 @@ class WallFrictionProbe:
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData, travel: float) -> None:
         self._calls += 1
+        if self._calls % self.every == 0:
+            self.samples.append((travel, friction_rows(data, self._wall(model))))
+
+    def pairs(self, model: mujoco.MjModel) -> np.ndarray:
+        """The indices of the model's pairs that meet the wall (the tips', ``build._wall_pairs``)."""
+        wall = list(self._wall(model))
+        return np.flatnonzero(np.isin(model.pair_geom1, wall) | np.isin(model.pair_geom2, wall))
+
+    def _wall(self, model: mujoco.MjModel) -> frozenset[int]:
         if self._geoms is None:
             self._geoms = frozenset(model.geom(name).id for name in self.rods)
-        if self._calls % self.every == 0:
-            self.samples.append((travel, friction_rows(data, self._geoms)))
+        return self._geoms
 
     def held_alone(self, after: float, before: float, below: float = -0.3) -> np.ndarray:
         """Where one contact alone touches the wall below the height ``below`` (R; the cavity's bottom is
