@@ -13,7 +13,6 @@ from ..theory.onset import SlipOnset, find_slip_onset
 from ..theory.quasistatic import QuasiStaticPath, QuasiStaticStatus, follow_quasistatic
 from ..theory.quasistatic.extraction import follow_extraction
 from ..theory.quasistatic.insertion import insertion_theory
-from ..theory.quasistatic.lock import follow_lock
 from ..theory.quasistatic.system import ContactOffsets
 from ..theory.thick import predict_thick, thick_elastica
 
@@ -187,7 +186,7 @@ def _extraction_theory(opening: Opening, friction: Friction, cavity_radius: floa
     return pulled.summary(curve=True) | _filtered_peak(pulled) | {
         "from_corners": corners.summary(curve=True) | _filtered_peak(corners)
         | {"corner_rest": None if rest is None else rest.to_dict()},
-        "lock": follow_lock(opening, friction, path=pulled, cavity_radius=cavity_radius).summary(curve=True)}
+        "lock": pulled.lock().summary(curve=True)}
 
 
 def _filtered_peak(path) -> dict:

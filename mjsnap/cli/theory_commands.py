@@ -221,14 +221,14 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
     """``quasistatic --until extract``: the pull-out's path from the shell at rest in the cavity."""
     from ..api import quasistatic
     from ..theory.quasistatic.corner_rest import rest_on_corners
-    from ..theory.quasistatic.lock import follow_lock, lock_text
+    from ..theory.quasistatic.lock import lock_text
 
     path = quasistatic(phi=args.phi, psi=args.psi, mu_i=args.mu_i, mu_e=args.mu_e,
                        kinetic_ratio=a.kinetic(args), points=args.points, sides=sides, from_corners=args.from_corners,
                        until="extract", cavity_radius=1.0 if args.cavity_radius is None else args.cavity_radius)
     op = path.opening
     rest = path.corner_rest if args.from_corners else rest_on_corners(op, path.friction.mu_e, path.cavity_radius)
-    lock = follow_lock(op, path.friction, path=path, cavity_radius=path.cavity_radius).summary(curve=True)
+    lock = path.lock().summary(curve=True)
     record = {"phi": op.phi_over_pi, "psi": op.psi_over_pi, "mu_i": path.friction.mu_i, "mu_e": path.friction.mu_e,
               "kinetic_ratio": path.friction.kinetic_ratio, "cavity_radius": path.cavity_radius,
               "from_corners": args.from_corners, "extraction": path.to_dict(),
@@ -252,8 +252,9 @@ def _extraction(args: argparse.Namespace, sides: dict, out: TextIO) -> int:
                   f"{s.end.name}\n")
     for e in path.events:
         out.write(f"  {e.kind} at a travel of {e.travel:.4f} R: {e.detail}\n")
-    if lock_text(lock) is not None:
-        out.write(f"  {lock_text(lock)}\n")
+    lock_line = lock_text(lock)
+    if lock_line is not None:
+        out.write(f"  {lock_line}\n")
     if peak is None:
         return 0
     out.write(f"  extraction: peak F = {peak:.4f} B/R² at a travel of {where:.4f} R; work {path.work:.4g} B/R "

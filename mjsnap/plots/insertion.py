@@ -99,4 +99,3 @@ def extraction_ratio_figure(rows) -> Figure:
     ax.set_yscale("log")
     fig.legend(loc="outside right upper", fontsize=7, frameon=False)
     return fig
-

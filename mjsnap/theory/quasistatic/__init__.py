@@ -9,5 +9,4 @@ from .system import ContactState, HalfShell
 
 __all__ = ["ContactState", "EventKind", "ExtractionPath", "ExtractionStatus", "HalfShell", "InsertionEnd",
            "InsertionTheory", "LockPath", "LockStatus", "QuasiStaticEvent", "QuasiStaticPath", "QuasiStaticState",
-           "QuasiStaticStatus",
-           "follow_extraction", "follow_lock", "follow_quasistatic", "insertion_theory"]
+           "QuasiStaticStatus", "follow_extraction", "follow_lock", "follow_quasistatic", "insertion_theory"]

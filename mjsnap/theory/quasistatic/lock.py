@@ -175,7 +175,7 @@ class LockPath(Tabular):
 
     def held(self) -> np.ndarray:
         """Which states the wall's friction holds."""
-        return np.array([s.normal > 0.0 and abs(s.ratio) <= self.mu_static for s in self.states], bool)
+        return np.array([_margin(s, self.mu_static) <= 0.0 for s in self.states], bool)
 
     @property
     def peak(self) -> tuple[float | None, float | None]:
@@ -284,7 +284,9 @@ def _state(system: PinnedHalf, z: np.ndarray, travel: float, contact: LockContac
 
 
 def _margin(state: LockState, mu: float) -> float:
-    return abs(state.ratio) - mu
+    """How far the ratio the tip needs is outside the cone ``mu`` (≤ 0: held); a wall that would have to pull the
+    tip does not hold it (no tested point comes near: the normal force stays at 0.093 B/R² or more)."""
+    return abs(state.ratio) - mu if state.normal > 0.0 else math.inf
 
 
 def _closed(states: list[LockState], mu: float) -> bool:
@@ -295,6 +297,8 @@ def _closed(states: list[LockState], mu: float) -> bool:
 
 def _crossing(before: LockState, after: LockState, mu: float) -> float:
     a, b = _margin(before, mu), _margin(after, mu)
+    if math.isinf(a) or math.isinf(b):     # the wall lets go of the tip on one side: no ratio to interpolate
+        return float(after.travel if math.isinf(a) else before.travel)
     return float(before.travel + (after.travel - before.travel) * a / (a - b))
 
 
