@@ -23,8 +23,9 @@ at its own friction: at (0.35, 0.55), μ_e 0.4 the thin shell's own snap-in lodg
 the level rest at (0.3, 0.6) by ``TURNS`` (``Scenario.rest_turn``) and pulls it at ``TURN_PULLS``.  ``--lock`` pulls
 ``LOCK_CASES`` out at half the speed and compares each that jams with the lock of a tip left behind
 (``theory.quasistatic.lock``).  ``--creep`` pulls ``CREEP_CASES`` so, with the wall's pairs' friction reference as shipped
-and at 2 dt, and prints how fast the tip left behind creeps while the lock holds it by its tip, against MuJoCo's
-regularised friction's steady creep −R f / B (``engines.mujoco.contacts.friction_rows``).
+(2 dt while a tip is held, ``engines.mujoco.wall_hold``) and at t_f = 0.4 held or sliding (as before it, ``CREEPING``),
+and prints how fast the tip left behind creeps while the lock holds it by its tip, against MuJoCo's regularised
+friction's steady creep −R f / B (``engines.mujoco.contacts.friction_rows``).
 ``--wall-phase`` prints, instead, the pull while the tips slide up the wall (from 0.3 to 0.9 of the path's travel to
 the vertex) over the path's, at equal travel and at equal height of the middle, thin strip, with and without
 friction, and with the pins and the strip a fifth as thick.
@@ -166,6 +167,12 @@ def _locked(case: tuple, speed: float = 0.5) -> str:
     return _against_the_lock(result, psi, phi, mu_e)
 
 
+#: A pull "locked" where its smoothed peak lies inside the lock's window with one tip alone on the wall and reaches
+#: this fraction of the lock held where the run's tip is (the jams measured read 1.004-1.008 of it; a tip that crept
+#: over its corner first, at t_f 0.4, 0.6).
+LOCKED_WITHIN = 0.9
+
+
 def _against_the_lock(result, psi: float, phi: float, mu_e: float) -> str:
     """A slow pull-out's result against the lock: its smoothed peak over the lock's, with the tip at the corner and
     where the run's is held, and where it lets go."""
@@ -185,12 +192,16 @@ def _against_the_lock(result, psi: float, phi: float, mu_e: float) -> str:
     k = int(np.nanargmax(smooth))
     held = held_tip_angle(pulled, roles, k, opening)
     ended = "pulled out" if pulled.extracted else "jammed"
-    # locked: the pull peaks inside the lock's window with one tip alone on the wall, however the pull-out ended
+    # locked: the pull peaks inside the lock's window with one tip alone on the wall (and near the lock's force,
+    # below), however the pull-out ended
     if held is None or not lock.opens < pulled.travel[k] < (lock.closes or math.inf):
         return f"{head} {ended}, no lock: smoothed peak {smooth[k] / path.peak[0]:.3f} of the path's peak"
     cavity = Cavity.of(opening, 1.0)
     at_tip = follow_lock(opening, friction, path=path, held_angle=held)
     let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
+    if smooth[k] < LOCKED_WITHIN * at_tip.peak[0]:    # held by its tip for a while, and over its corner before the lock
+        return (f"{head} {ended}, no lock: held by its tip up to {let_go:.3f} R, its pull peaking at "
+                f"{smooth[k] / at_tip.peak[0]:.3f} of the lock held there ({smooth[k] / path.peak[0]:.3f} of the path's peak)")
     return (f"{head} locked ({ended}): smoothed peak {smooth[k]:.4f} at {pulled.travel[k]:.3f} R, "
             f"{smooth[k] / lock.peak[0]:.3f} of the lock's; its tip held {held - cavity.corner_angle:+.4f} rad from the "
             f"corner, and the lock held there {smooth[k] / at_tip.peak[0]:.3f}; let go at {let_go:.3f} R (the window "
@@ -209,13 +220,15 @@ def locked(jobs: int, speed: float = 0.5) -> None:
             print(line, flush=True)
 
 
-#: The tip left behind held (0.25, 0.6) and crept back over its corner (0.3, 0.55) at half the speed.
-CREEP_CASES = (((0.25, 0.6), None), ((0.25, 0.6), "2dt"), ((0.3, 0.55), None), ((0.3, 0.55), "2dt"))
+#: The tip left behind held (0.25, 0.6) and crept back over its corner (0.3, 0.55) at half the speed at t_f = 0.4.
+CREEP_CASES = (((0.25, 0.6), "shipped"), ((0.25, 0.6), "creeping"), ((0.3, 0.55), "shipped"), ((0.3, 0.55), "creeping"))
+#: The wall's friction reference as it was before ``wall_hold``: t_f = 0.4 whether a tip is held or slides.
+CREEPING = dataclasses.replace(Numerics(), held_friction_steps=None)
 
 
 def _crept(case: tuple) -> str:
-    """One slow pull of CREEP_CASES: the held tip's creep (``contacts.WallFrictionProbe``), with the wall's pairs'
-    friction time constant as shipped (None) or, from the pull's start, at 2 dt."""
+    """One slow pull of CREEP_CASES: the held tip's creep (``contacts.WallFrictionProbe``), with the wall's friction
+    reference as shipped or ``CREEPING``."""
     import numpy as np
 
     from mjsnap.engines.mujoco.contacts import WallFrictionProbe
@@ -224,26 +237,21 @@ def _crept(case: tuple) -> str:
     from mjsnap.theory.quasistatic.lock import follow_lock
 
     (psi, phi), reference = case
-    params = params_at(psi, phi, 0.4, None, THIN, level=True)
+    params = params_at(psi, phi, 0.4, None, THIN, CREEPING if reference == "creeping" else Numerics(), level=True)
     params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed))
     probe = WallFrictionProbe(ModelLayout.of(params))
-
-    def on_pull(model, data, travel):
-        if reference and not probe.samples:     # from the pull's start: the push and the rest are as shipped
-            model.pair_solreffriction[probe.pairs(model), 0] = 2.0 * params.numerics.timestep
-        probe(model, data, travel)
-
-    result = analyse(params, simulate(params, on_pull=on_pull))
+    result = analyse(params, simulate(params, on_pull=probe))
     friction = Friction(0.2, 0.4, None)
     lock = follow_lock(params.opening, friction, path=follow_extraction(params.opening, friction))
     along_from = min((s.travel for s in lock.states if s.contact.value != "tip"), default=lock.states[-1].travel)
-    travel, _, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
-    head = f"  ({psi:g}, {phi:g}), wall reference {'2 dt from the pull' if reference else 'shipped'}:"
-    if len(travel) < 10:
+    travel, ratio, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
+    inside = (ratio > 0.1) & (ratio < 0.32)      # held, with a friction force to creep under (tests/test_turned_rest)
+    head = f"  ({psi:g}, {phi:g}), wall reference {'held at 2 dt (shipped)' if reference == 'shipped' else 't_f 0.4'}:"
+    if inside.sum() < 10:
         return f"{head} the tip left behind was not held on the wall past the window's opening"
-    return (f"{head} held by its tip over {travel[0]:.3f}-{travel[-1]:.3f} R ({len(travel)} samples): creep "
-            f"{np.median(np.abs(velocity)) / params.loading.speed:.2e} of the pull's speed (median), against -R f / B "
-            f"within {np.median(np.abs(velocity / creep - 1.0)):.3f} (median)\n  "
+    return (f"{head} held by its tip over {travel[0]:.3f}-{travel[-1]:.3f} R ({inside.sum()} samples inside the cone): "
+            f"creep {np.median(np.abs(velocity[inside])) / params.loading.speed:.2e} of the pull's speed (median), "
+            f"against -R f / B within {np.median(np.abs(velocity[inside] / creep[inside] - 1.0)):.3f} (median)\n  "
             f"{_against_the_lock(result, psi, phi, 0.4)}")
 
 

@@ -128,7 +128,9 @@ class RunParams:
                             DisplacementRamp(**loading), corners["radius"], record.get("setup", "hole"),
                             corners.get("offset", 0.0), corners.get("cavity_radius"), record.get("until", "eps_max"),
                             record.get("rest_turn", 0.0), record.get("level_rest", True)),
-                   # a record from before the corner link was shortened had equal links, and one from before the
-                   # strip's damping every hinge at the joints' damping
-                   Numerics(**{"corner_link_ratio": 1.0, "bending_damping": None, **record["numerics"]}),
+                   # a record from before the corner link was shortened had equal links, one from before the
+                   # strip's damping every hinge at the joints' damping, and one from before the wall's hold the
+                   # wall's slow friction reference throughout
+                   Numerics(**{"corner_link_ratio": 1.0, "bending_damping": None, "held_friction_steps": None,
+                               **record["numerics"]}),
                    record.get("engine", "mujoco"))

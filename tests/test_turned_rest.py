@@ -57,6 +57,37 @@ def test_the_levelling_turn_brings_the_tips_to_one_height():
         assert turned[-1][0] > turned[0][0]   # the right tip stays on the right
 
 
+@pytest.mark.parametrize("phi", [0.6, 0.85])
+def test_the_turn_of_the_rest_is_a_rigid_turn_about_the_cavitys_centre(phi):
+    """``turn_rest`` moves every link on a circle about the cavity's centre and turns it by the angle (the closed form
+    of a rotation, to 1e-12 R).  The root link's slides run along its own axes, which its natural arc turns off the
+    world's by half a link's angle (0.036 rad at Φ̃ 0.6, N 48); written into them as world shifts, the turn moved the
+    shell by that angle times the shift: 1.2e-3 R into the wall for a levelling turn of 0.034 rad, which ended a
+    pull-out at its start (a contact deeper than half the strip's thickness)."""
+    import mujoco
+
+    from mjsnap.engines.mujoco.insertion import turn_rest
+    from mjsnap.engines.mujoco.loop import _Session
+    from mjsnap.scenario import HoleCavity
+
+    params = RunParams.of(Opening.from_over_pi(phi, 0.3), material=THIN, friction=Friction(0.2, 0.2, None),
+                          until="extract", cavity_radius=1.0).to_plate()
+    session = _Session(params, None, None, 0.1)
+    model, data = session.m.model, session.m.data
+    mujoco.mj_forward(model, data)
+    bodies = [b for side in session.m.chain for b in side]
+    before, heading = data.xpos[bodies, :2].copy(), np.arctan2(data.xmat[bodies, 3], data.xmat[bodies, 0])
+    (cx, cy), _ = next(o for o in params.scenario.obstacles if isinstance(o, HoleCavity)).circle(session.m.layout)
+    angle = -0.034
+    turn_rest(session, angle)
+    c, s = math.cos(angle), math.sin(angle)
+    expected = np.column_stack([cx + c * (before[:, 0] - cx) - s * (before[:, 1] - cy),
+                                cy + s * (before[:, 0] - cx) + c * (before[:, 1] - cy)])
+    assert np.max(np.abs(data.xpos[bodies, :2] - expected)) < 1e-12
+    turned = np.arctan2(data.xmat[bodies, 3], data.xmat[bodies, 0])
+    assert np.max(np.abs(np.angle(np.exp(1j * (turned - heading - angle))))) < 1e-12
+
+
 def test_the_snap_ins_turn_is_levelled_and_the_pull_out_then_converges():
     """(0.35, 0.55), μ_e 0.2, kinetic 1, thin: the snap-in leaves the rest turned by +0.020 R, and by −0.036 R at dt/2
     (measured); levelled, both pull within part 3's 5 % of the path and dt/2 moves the peak by ≤ 3 % (measured
@@ -137,12 +168,13 @@ def test_at_0_3_0_6_mu_e_0_4_a_level_rest_pulled_slowly_goes_asymmetric_at_the_p
 
 def _the_jam_follows_the_locks_theory(result, path) -> None:
     """The jam against ``theory.quasistatic.lock`` (the held half pinned at the hook, its tip held on the wall, its
-    end along the wall where the tip alone would cross it).  Measured: the run's smoothed peak 1.0895 at 0.750 R
-    against the lock's 1.0917 at 0.752 (the tip held at the corner, where the path's tips were at its snap): 0.998.
-    The run's tip is held 0.0073 rad below the corner (knocked down by the other half's snap, it slid back up to
-    there); with the tip held there the lock's pull is the run's smoothed one to +0.27 … +0.64 % over 0.55–1.15 R of
-    travel.  The lock's window closes at 1.383 R (the tip slips down the wall); the run's pull falls below a quarter
-    of the lock's peak at 1.396 R, the slip's own time later.  The shell then hangs free through the mouth."""
+    end along the wall where the tip alone would cross it).  Measured: the run's smoothed peak 1.0841 at 0.742 R
+    against the lock's 1.0917 at 0.752 (the tip held at the corner, where the path's tips were at its snap): 0.993.
+    The run's tip is held 0.0130 rad below the corner (knocked down by the other half's snap); with the tip held there
+    the lock peaks at 1.004 of the run's and its pull is the run's smoothed one to within 1 % over 0.55–1.15 R of
+    travel.  The lock's window closes at 1.382 R (the tip slips down the wall); the run's pull falls below a quarter
+    of the lock's peak at 1.400 R, the slip's own time later.  The shell then hangs free through the mouth.  (Before
+    the wall's hold and the rigid turn: 0.998, 0.0073 rad, +0.27 … +0.64 %, 1.396 R.)"""
     from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle, pull_out_end
     from mjsnap.theory.quasistatic import follow_lock
     from mjsnap.theory.quasistatic.extraction_system import Cavity
@@ -161,58 +193,50 @@ def _the_jam_follows_the_locks_theory(result, path) -> None:
     assert np.all(np.abs(along - 1.0) < 0.01)
     let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
     assert lock.closes < let_go < lock.closes + 0.03
-    # past the let-go the shell swings free and hangs through the mouth, touching nothing from 1.732 R (measured) to
-    # the hook's limit: not lifted out, but not held either
+    # past the let-go the shell swings free and hangs through the mouth, touching nothing from about 1.7 R to the
+    # hook's limit: not lifted out, but not held either
     record = result.to_dict()["insertion"]["extraction"]
     assert not record["extracted"] and lock.closes < record["free_since"] < 2.0
     assert pull_out_end(record).startswith("free of the hole")
 
 
-def test_with_kinetic_0_8_the_tip_left_behind_slides_over_its_corner_before_it_can_stop():
-    """(0.3, 0.6), μ_e 0.4, kinetic 0.8, half the speed: the snap goes asymmetric too, one tip on the wall and the
-    other's edge on its corner (measured from 0.238 R), but the tip left behind is sliding up the wall (0.0018 rad in
-    0.075 R), and a sliding tip stops only where the ratio it needs is within the kinetic cone, 0.32: from 0.551 R in
-    the lock's theory (``LockPath.stops``), where the static window opens at 0.303.  It goes over its corner at
-    0.340 R, inside the static window and before it could stop, and the shell comes out: no lock."""
+def test_with_kinetic_0_8_a_slow_pull_out_of_the_level_rest_follows_the_path():
+    """(0.3, 0.6), μ_e 0.4, kinetic 0.8, half the speed, the point's own snap-in levelled: the pull comes out along the
+    symmetric path (measured 1.005 of it; one record with a tip alone on the wall and the other's edge on its
+    corner).  Before the rest's turn was rigid (``turn_rest``) the levelling turn of this rest (tilted −0.066 R, a
+    turn of 0.037 rad) moved the shell 1.3e-3 R into the wall, and the pull went asymmetric at the snap (1.17 of the
+    path): the tip left behind slid up the wall and over its corner at 0.340 R, inside the static window but before a
+    sliding tip can stop, which the lock's theory puts at 0.551 R (``LockPath.stops``; the static window opens at
+    0.303), and the shell came out.  The theory's part is checked here too."""
     from mjsnap.theory.quasistatic import follow_lock
 
     friction = Friction(0.2, 0.4, 0.8)
     base = RunParams.of(OPENING, material=THIN, friction=friction, until="extract", cavity_radius=1.0).to_plate()
     result = run(base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed)))
     lock = follow_lock(OPENING, friction, path=follow_extraction(OPENING, friction))
-    assert lock.opens < lock.stops
+    assert lock.opens + 0.2 < lock.stops
     pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
-    force = pulled.normal_force
-    column = {name: force[:, roles.index(name)] > 0.0 for name in roles}
+    column = {name: pulled.normal_force[:, roles.index(name)] > 0.0 for name in roles}
     left_behind = (column["wall-right"] & column["edge-left"] & ~column["wall-left"] & ~column["edge-right"]) | \
                   (column["wall-left"] & column["edge-right"] & ~column["wall-right"] & ~column["edge-left"])
-    assert left_behind.sum() > 20
-    over = pulled.travel[np.flatnonzero(left_behind)[-1]]
-    assert lock.snap_travel < lock.opens < over < lock.stops
-    assert pulled.extracted
+    assert left_behind.sum() < 5
+    assert pulled.extracted and abs(over_path(*_records(result)) - 1.0) < PEAK
 
 
-def _slow_pull(opening: Opening, wall_timeconst: float | None = None):
+def _slow_pull(opening: Opening, numerics: Numerics = Numerics()):
     """Pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed, with the wall's friction
-    rows probed (``contacts.WallFrictionProbe``); ``wall_timeconst``: the wall's pairs' friction time constant from
-    the pull's start (an experiment, not a shipped setting).  The params, the result (as ``pipeline.run`` makes it)
-    and the probe."""
+    rows probed (``contacts.WallFrictionProbe``).  The params, the result (as ``pipeline.run`` makes it) and the
+    probe."""
     from mjsnap.engines.mujoco.contacts import WallFrictionProbe
     from mjsnap.engines.mujoco.layout import ModelLayout
     from mjsnap.engines.mujoco.loop import simulate
     from mjsnap.pipeline import analyse
 
     base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
-                        cavity_radius=1.0).to_plate()
+                        cavity_radius=1.0, numerics=numerics).to_plate()
     slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
     probe = WallFrictionProbe(ModelLayout.of(slow))
-
-    def on_pull(model, data, travel):
-        if wall_timeconst is not None and not probe.samples:
-            model.pair_solreffriction[probe.pairs(model), 0] = wall_timeconst
-        probe(model, data, travel)
-
-    return slow, analyse(slow, simulate(slow, on_pull=on_pull)), probe
+    return slow, analyse(slow, simulate(slow, on_pull=probe)), probe
 
 
 def _against_the_lock_held_where_the_run_holds(result, opening: Opening):
@@ -232,15 +256,22 @@ def _against_the_lock_held_where_the_run_holds(result, opening: Opening):
     return smooth, k, lock, let_go
 
 
+#: The wall's friction reference as it was before ``engines.mujoco.wall_hold``: t_f = 0.4 held or sliding.
+CREEPING = dataclasses.replace(Numerics(), held_friction_steps=None)
+
+
 def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
-    """A second point: (0.25, 0.6), pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed.
-    The lock's window opens at the path's snap (0.381 R), and the run jams, one tip held 0.020 rad below its corner
-    (measured); the lock with its tip held there peaks at 1.2479 against the run's smoothed 1.2547 (1.005), follows it
-    to within 1 % over 0.6–1.25 R (measured +0.2 … +0.9 %), and its window closes at 1.401 R where the run lets go at
-    1.424 (benchmarks/extraction.py --lock has five more points: where the window opens 0.05–0.46 R past the snap,
-    these runs pull out).  While the tip itself is held it creeps, as MuJoCo's regularised friction lets it (below)."""
+    """A second point: (0.25, 0.6), pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed,
+    with the wall's friction reference at t_f = 0.4 whether a tip is held or slides (``CREEPING``, as before
+    ``wall_hold``).  The lock's window opens at the path's snap (0.381 R), and the run jams, one tip held 0.016 rad
+    below its corner (measured); the lock with its tip held there peaks at 1.2545 against the run's smoothed 1.2608
+    (1.005), follows it to within 1 % over 0.6–1.25 R, and its window closes at 1.401 R where the run lets go at
+    1.424 (benchmarks/extraction.py --lock has five more points: where the window opens
+    0.05–0.46 R past the snap, these runs pull out).  While the tip itself is held it creeps, as MuJoCo's regularised
+    friction lets it (below); as shipped it creeps a hundredth as fast, and jams alike (benchmarks/extraction.py
+    --creep: 1.005 of the lock held there)."""
     opening = Opening.from_over_pi(0.6, 0.25)
-    slow, result, probe = _slow_pull(opening)
+    slow, result, probe = _slow_pull(opening, CREEPING)
     pulled = result.insertion.extraction
     assert not pulled.extracted
     smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
@@ -249,40 +280,47 @@ def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     window = (pulled.travel > 0.6) & (pulled.travel < 1.25)
     assert np.all(np.abs(smooth[window] / np.interp(pulled.travel[window], lock.travel, lock.pull) - 1.0) < 0.01)
     assert lock.closes < let_go < lock.closes + 0.03
-    _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, slow.loading.speed)
+    _, _, velocity, _ = _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock)
+    assert np.median(np.abs(velocity)) > 0.01 * slow.loading.speed      # a creep that moves the tip, not noise
 
 
-def test_without_the_creep_0_3_0_55_locks_as_the_theory_says():
-    """(0.3, 0.55), pulled as above, never locked although the lock's window opens at the path's snap: the snap knocks
-    the tip left behind only 0.012 rad below its corner, and it creeps back over it by 0.49 R (benchmarks/README).
-    With the wall's pairs' friction time constant at 2 dt from the pull's start the creep is a hundredth (measured
-    6.4e-4 of the pull's speed against 4.7e-2), and the pull locks as the theory says: its smoothed peak is 1.005 of
-    the lock held where its tip is (measured; −0.019 rad from the corner), and it lets go 0.005 R past the window's
-    close (then the shell comes out).  So where the run pulls out here, MuJoCo's regularised friction, not the
-    shell, let it go."""
-    opening = Opening.from_over_pi(0.55, 0.3)
-    slow, result, probe = _slow_pull(opening, wall_timeconst=2.0 * Numerics().timestep)
+def test_held_fast_the_slow_pull_at_0_25_0_6_jams_as_the_lock_says_and_its_tip_barely_creeps():
+    """The pull above as shipped: the wall's pairs hold a tip with a friction time constant of 2 dt
+    (``engines.mujoco.wall_hold``).  It jams as the lock says (measured: its smoothed peak 1.0054 of the lock held
+    where its tip is, −0.041 rad from the corner; let go at 1.422 R, the window closing at 1.397), and the held tip
+    creeps at −R f / B still, now at a hundredth of the speed it did (measured 4.5e-4 of the pull's against 4.1e-2).
+    At (0.3, 0.55), where the snap knocks the tip left behind only 0.013 rad below its corner, the half-speed pull
+    came out at t_f 0.4 (the tip crept back over its corner by 0.52 R) and locks as shipped (1.005 of the lock held
+    there), but the outcome is marginal there: with a tip counted held below 0.95 of its cone instead of 0.9 it slid
+    over its corner during the snap and the shell came out (benchmarks/extraction.py --creep; README)."""
+    opening = Opening.from_over_pi(0.6, 0.25)
+    slow, result, probe = _slow_pull(opening)
+    assert not result.insertion.extraction.extracted
     smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
     assert lock.opens < result.insertion.extraction.travel[k] < lock.closes
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
     assert lock.closes < let_go < lock.closes + 0.03
-    _, _, velocity, _ = probe.held_alone(lock.opens + 0.02, lock.closes - 0.02).T
+    _, _, velocity, _ = _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock)
     assert np.median(np.abs(velocity)) < 1e-3 * slow.loading.speed
 
 
-def _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock, speed: float) -> None:
-    """Why the tip left behind creeps up the wall although its friction ratio is well inside the cone: MuJoCo's
+def _the_held_tip_creeps_as_the_regularised_friction_says(probe, lock) -> np.ndarray:
+    """Why a tip left behind creeps up the wall although its friction ratio is well inside the cone: MuJoCo's
     regularised friction (``engines.mujoco.contacts.friction_rows``).  While the lock holds the tip itself on the
-    wall (its ``tip`` states past the window's opening, 0.40-0.64 R), the tip's single wall contact needs 0.17-0.25
-    of its normal force against μ_e 0.4, and moves at the rows' steady creep −R f / B (measured: the median sample
-    within 1.4 %, nine in ten within 4.2 %), 2.3-4.8 % of the pull's speed (median 4.1 %).  With the wall's pairs at
-    a friction time constant of 2 dt it creeps 100 times slower (benchmarks/extraction.py --creep)."""
-    along_from = min(s.travel for s in lock.states if s.contact.value != "tip")   # where its end comes along the wall
-    _, ratio, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
-    assert len(ratio) > 50
-    assert np.all(ratio < 0.8 * 0.4)                       # inside the cone: held by Coulomb's law
-    assert np.percentile(np.abs(velocity / creep - 1.0), 90) < 0.1
-    assert np.median(np.abs(velocity)) > 0.01 * speed      # a creep that moves the tip, not noise
+    wall (its ``tip`` states past the window's opening), the tip's single wall contact needs 0.17-0.25 of its normal
+    force against μ_e 0.4, and moves at the rows' steady creep −R f / B.  Measured at t_f = 0.4, (0.25, 0.6): the
+    median sample within 1.6 %, at 4.1 % of the pull's speed (median); held at 2 dt: within 0.8 %, at 4.5e-4 of it
+    (benchmarks/extraction.py --creep).  The columns (travel, ratio,
+    velocity, creep) of the samples inside the cone."""
+    along_from = min((s.travel for s in lock.states if s.contact.value != "tip"), default=lock.closes)
+    window = probe.held_alone(lock.opens + 0.02, along_from)
+    _, ratio, velocity, creep = window.T
+    # held by Coulomb's law, and with a friction force to creep under (the lock's ratio goes through 0 and on to
+    # the cone as the pull turns the chord across the wall's normal: (0.3, 0.55) holds its tip alone all along)
+    inside = (ratio > 0.25 * 0.4) & (ratio < 0.8 * 0.4)
+    assert inside.sum() > 50 and inside.mean() > 0.5
+    assert np.percentile(np.abs(velocity[inside] / creep[inside] - 1.0), 90) < 0.1
+    return window[inside].T
 
 
 def _the_lock_is_a_self_locking_wedge(result, path, snap: float) -> None:

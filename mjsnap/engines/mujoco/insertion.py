@@ -162,12 +162,16 @@ def turn_rest(session, angle: float) -> None:
     model, data = m.model, m.data
     cavity = next(o for o in session.params.scenario.obstacles if isinstance(o, HoleCavity))
     (cx, cy), _ = cavity.circle(m.layout)
-    x, y, rz = (int(model.jnt_qposadr[model.joint(name).id]) for name in ROOT_JOINTS)
+    joints = [model.joint(name).id for name in ROOT_JOINTS]
+    x, y, rz = (int(model.jnt_qposadr[j]) for j in joints)
     root = m.chain[1][0]
     px, py = (float(v) for v in data.xpos[root][:2])
     c, s = math.cos(angle), math.sin(angle)
-    data.qpos[x] += cx + c * (px - cx) - s * (py - cy) - px
-    data.qpos[y] += cy + s * (px - cx) + c * (py - cy) - py
+    shift = np.array([cx + c * (px - cx) - s * (py - cy) - px, cy + s * (px - cx) + c * (py - cy) - py])
+    # the slides run along the root link's own axes, which its natural arc turns off the world's (by half a link's
+    # angle): a world shift written straight into them moved the shell by that angle times the shift, into the wall
+    data.qpos[x] += float(data.xaxis[joints[0]][:2] @ shift)
+    data.qpos[y] += float(data.xaxis[joints[1]][:2] @ shift)
     data.qpos[rz] += angle
     data.qvel[:] = 0.0
     mujoco.mj_forward(model, data)

@@ -26,6 +26,7 @@ from .layout import ModelLayout
 from .messages import caught_warnings
 from .numerics import CONTROL_INTERVAL  # noqa: F401 - the default cadence, also read from here
 from .pins import PinOwners
+from .wall_hold import WallHold
 
 #: A contact slides when its tangential speed exceeds a fraction of the indenter speed, by contact kind.
 #: Each sits above MuJoCo's creep well inside the cone (measured with mu = 5: tips 3-4 % of the indenter
@@ -118,6 +119,7 @@ class _Model:
         self.start_y = float(self.data.mocap_pos[self.mocap][1])
         self.vertex_bodies = _ChainIndex(self.chain, float(self.layout.chords[-1]))
         self.pins = PinOwners.of(self.model, self.layout, self.index)
+        self.wall_hold = WallHold.of(self.index, params.numerics)
 
 
 def simulate(params: RunParams, *, progress: Callable[[float], None] | None = None,
@@ -180,7 +182,7 @@ class _Session:
         if reason is not None:
             return reason
         snapshot = self.snapshot = measure(m.model, data, m.index, speed)
-        self.follow_pins()
+        self.follow_contacts()
         if due:
             self.load_cell.expect(len(self.recorder), eps)
         self.recorder.set_force(self.load_cell.sample(eps, snapshot.indenter_force))
@@ -193,17 +195,20 @@ class _Session:
         if reason is not None:
             return reason
         self.snapshot = measure(self.m.model, self.m.data, self.m.index, speed)
-        self.follow_pins()
+        self.follow_contacts()
         self.switch_friction(eps, -math.inf)
         # the settling and the pull-out read the shape after later steps: it is this control step's
         self._vertices = _vertices(self.m.data, self.m.vertex_bodies)
         return None
 
-    def follow_pins(self) -> None:
-        """Each pin to the link it is over, its couple across the nearer joint (``pins``), from this control step's
-        contacts: the next step's collision meets the link, and its hinge forces match it."""
+    def follow_contacts(self) -> None:
+        """Each pin to the link it is over, its couple across the nearer joint (``pins``), and the wall's friction
+        reference by whether each tip is held (``wall_hold``), from this control step's contacts: the next step's
+        collision meets the link, and its hinge forces and the wall's reference match it."""
         if self.m.pins is not None:
             self.m.pins.follow(self.m.model, self.m.data, self.snapshot)
+        if self.m.wall_hold is not None:   # read with the coefficients the snapshot was taken under
+            self.m.wall_hold.follow(self.m.model, self.snapshot, self.mu_in_force)
 
     def use_friction(self, friction: Friction) -> None:
         """From the next control step on, every contact has ``friction``'s coefficients (the pull-out's,

@@ -59,6 +59,12 @@ class Numerics:
     1.9e-4 of the indenter speed, as before (1.8e-4), below a tenth of the corners' slip threshold (5
     iterations: 2.6e-4; 20: the same as 10).  benchmarks/contacts.py prints every figure.
 
+    ``held_friction_steps`` is the cavity wall's pairs' friction time constant, in time steps, while a tip is held
+    on the wall inside its cone (``wall_hold``; None: ``friction_timeconst`` always).  At t_f = 0.4 a held tip
+    crept back up the wall at −R f / B, 2–5 % of a pull's speed (the tips are the chain's lightest links), and let go
+    of locks a real tip keeps; at 2 steps it creeps at 4–6e-4 of it and a sliding tip keeps t_f (tests/
+    test_wall_hold.py, benchmarks/extraction.py --creep).
+
     ``facets`` is how many capsules make each link's collision surface (odd: the corner touches the middle
     one's middle).  They follow the natural arc between the link's vertices, rigidly: a chord alone has one
     normal, and a corner sliding along it sees that normal off the smooth shell's by up to half the link's arc,
@@ -108,6 +114,7 @@ class Numerics:
     record_spacing: float = 0.002
     contact_impedance: float = 0.9
     friction_timeconst: float = 0.4
+    held_friction_steps: float | None = 2.0
     impratio: float = 100.0
     noslip_iterations: int = 10
     facets: int = 3
@@ -144,6 +151,11 @@ class Numerics:
         if not (math.isfinite(self.friction_timeconst) and self.friction_timeconst >= 2.0 * self.timestep):
             raise InputError("friction_timeconst", self.friction_timeconst,
                              f"friction_timeconst >= 2 timestep = {2.0 * self.timestep:g} (MuJoCo clamps it there)")
+        held = self.held_friction_steps
+        if held is not None and not (isinstance(held, numbers.Real) and not isinstance(held, bool)
+                                     and math.isfinite(held) and held >= 2.0):
+            raise InputError("held_friction_steps", held, "held_friction_steps >= 2 (time steps; MuJoCo clamps a "
+                             "reference there), or None")
         if not (math.isfinite(self.impratio) and self.impratio >= 1.0):
             raise InputError("impratio", self.impratio, "impratio >= 1")
         if not (isinstance(self.facets, int) and 1 <= self.facets <= 15 and self.facets % 2 == 1):

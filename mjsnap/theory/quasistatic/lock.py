@@ -52,8 +52,9 @@ TRAVEL_STEP = 0.01
 NEWTON_MAX_ITERATIONS = 60
 #: A slow pull-out may lock where a sliding tip left behind can stop (``LockPath.stops``) within this much of the hook's
 #: travel (R) past the path's snap.  Observed, not derived (benchmarks/extraction.py --lock, at half and a quarter
-#: of the speed, README): slow pulls jammed where that was 0–0.051 R (six of nine runs), none where it was 0.17 R or
-#: more (seven runs, one with kinetic 0.8).  Whether a tip is left behind at all is the snap's dynamics.
+#: of the speed, README): slow pulls jammed where that was 0–0.051 R (eight of nine runs; six of nine before the
+#: wall held a held tip), none where it was 0.17 R or more (seven runs, one with kinetic 0.8).  Whether a tip is
+#: left behind at all is the snap's dynamics.
 MAY_LOCK_WITHIN = 0.1
 
 
