@@ -173,6 +173,17 @@ def _locked(case: tuple, speed: float = 0.5) -> str:
 LOCKED_WITHIN = 0.9
 
 
+@functools.lru_cache(maxsize=None)
+def _lock_at(psi: float, phi: float, mu_e: float):
+    """The symmetric pull-out path at a point (μ_i 0.2, kinetic 1) and its lock, with the tip at the corner: computed
+    once a point in each process, for the run's comparison and the creep's window."""
+    from mjsnap.theory.quasistatic.lock import follow_lock
+
+    opening, friction = Opening.from_over_pi(phi, psi), Friction(0.2, mu_e, None)
+    path = follow_extraction(opening, friction)
+    return path, follow_lock(opening, friction, path=path)
+
+
 def _against_the_lock(result, psi: float, phi: float, mu_e: float) -> str:
     """A slow pull-out's result against the lock: its smoothed peak over the lock's, with the tip at the corner and
     where the run's is held, and where it lets go."""
@@ -183,8 +194,7 @@ def _against_the_lock(result, psi: float, phi: float, mu_e: float) -> str:
     from mjsnap.theory.quasistatic.lock import follow_lock
 
     opening, friction = Opening.from_over_pi(phi, psi), Friction(0.2, mu_e, None)
-    path = follow_extraction(opening, friction)
-    lock = follow_lock(opening, friction, path=path)
+    path, lock = _lock_at(psi, phi, mu_e)
     pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
     head = (f"  ({psi:g}, {phi:g}) mu_e {mu_e:g}: snap {lock.snap_travel:.3f}, window {lock.opens:.3f}-{lock.closes:.3f} R "
             f"({lock.opens - lock.snap_travel:.3f} past the snap), lock's peak {lock.peak[0]:.4f};")
@@ -234,15 +244,13 @@ def _crept(case: tuple) -> str:
     from mjsnap.engines.mujoco.contacts import WallFrictionProbe
     from mjsnap.engines.mujoco.loop import simulate
     from mjsnap.pipeline import analyse
-    from mjsnap.theory.quasistatic.lock import follow_lock
 
     (psi, phi), reference = case
     params = params_at(psi, phi, 0.4, None, THIN, CREEPING if reference == "creeping" else Numerics(), level=True)
     params = params.with_changes(loading=dataclasses.replace(params.loading, speed=0.5 * params.loading.speed))
     probe = WallFrictionProbe(ModelLayout.of(params))
     result = analyse(params, simulate(params, on_pull=probe))
-    friction = Friction(0.2, 0.4, None)
-    lock = follow_lock(params.opening, friction, path=follow_extraction(params.opening, friction))
+    _, lock = _lock_at(psi, phi, 0.4)
     along_from = min((s.travel for s in lock.states if s.contact.value != "tip"), default=lock.states[-1].travel)
     travel, ratio, velocity, creep = probe.held_alone(lock.opens + 0.02, along_from).T
     inside = (ratio > 0.1) & (ratio < 0.32)      # held, with a friction force to creep under (tests/test_turned_rest)

@@ -12,17 +12,17 @@ import math
 
 import numpy as np
 import pytest
+from pullouts import THIN, against_the_lock_held_where_the_run_holds, slow_pull
 
 import mjsnap
 from mjsnap.engines.mujoco.insertion import levelling_turn
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import run
-from mjsnap.scenario import Friction, Material, Opening
+from mjsnap.scenario import Friction, Opening
 from mjsnap.theory.quasistatic import follow_extraction
 
 OPENING = Opening.from_over_pi(0.6, 0.3)
-THIN = Material(thickness=5e-5)
 #: Part 3's targets: the smoothed pull-out peak within 5 % of the filtered path's, moved by dt/2 no more than 3 %.
 PEAK, MOVED = 0.05, 0.03
 
@@ -223,39 +223,6 @@ def test_with_kinetic_0_8_a_slow_pull_out_of_the_level_rest_follows_the_path():
     assert pulled.extracted and abs(over_path(*_records(result)) - 1.0) < PEAK
 
 
-def _slow_pull(opening: Opening, numerics: Numerics = Numerics()):
-    """Pushed in at μ_e 0.2 (kinetic 1), levelled and pulled at μ_e 0.4 at half the speed, with the wall's friction
-    rows probed (``contacts.WallFrictionProbe``).  The params, the result (as ``pipeline.run`` makes it) and the
-    probe."""
-    from mjsnap.engines.mujoco.contacts import WallFrictionProbe
-    from mjsnap.engines.mujoco.layout import ModelLayout
-    from mjsnap.engines.mujoco.loop import simulate
-    from mjsnap.pipeline import analyse
-
-    base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
-                        cavity_radius=1.0, numerics=numerics).to_plate()
-    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
-    probe = WallFrictionProbe(ModelLayout.of(slow))
-    return slow, analyse(slow, simulate(slow, on_pull=probe)), probe
-
-
-def _against_the_lock_held_where_the_run_holds(result, opening: Opening):
-    """The run's smoothed pull, the record where it peaks, the lock with its tip held where the run's is there
-    (μ_e 0.4), and where the run lets go (its pull below a quarter of the lock's peak)."""
-    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
-    from mjsnap.theory.quasistatic import follow_lock
-
-    friction = Friction(0.2, 0.4, None)
-    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
-    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
-    k = int(np.nanargmax(smooth))
-    held = held_tip_angle(pulled, roles, k, opening)
-    assert held is not None
-    lock = follow_lock(opening, friction, path=follow_extraction(opening, friction), held_angle=held)
-    let_go = pulled.travel[k + int(np.argmax(pulled.force[k:] < 0.25 * lock.peak[0]))]
-    return smooth, k, lock, let_go
-
-
 #: The wall's friction reference as it was before ``engines.mujoco.wall_hold``: t_f = 0.4 held or sliding.
 CREEPING = dataclasses.replace(Numerics(), held_friction_steps=None)
 
@@ -271,10 +238,10 @@ def test_at_0_25_0_6_a_slow_pull_out_jams_as_the_lock_says():
     friction lets it (below); as shipped it creeps a hundredth as fast, and jams alike (benchmarks/extraction.py
     --creep: 1.005 of the lock held there)."""
     opening = Opening.from_over_pi(0.6, 0.25)
-    slow, result, probe = _slow_pull(opening, CREEPING)
+    slow, result, probe = slow_pull(opening, CREEPING)
     pulled = result.insertion.extraction
     assert not pulled.extracted
-    smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
+    smooth, k, lock, let_go = against_the_lock_held_where_the_run_holds(result, opening)
     assert lock.opens - lock.snap_travel < 0.01
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
     window = (pulled.travel > 0.6) & (pulled.travel < 1.25)
@@ -294,9 +261,9 @@ def test_held_fast_the_slow_pull_at_0_25_0_6_jams_as_the_lock_says_and_its_tip_b
     there), but the outcome is marginal there: with a tip counted held below 0.95 of its cone instead of 0.9 it slid
     over its corner during the snap and the shell came out (benchmarks/extraction.py --creep; README)."""
     opening = Opening.from_over_pi(0.6, 0.25)
-    slow, result, probe = _slow_pull(opening)
+    slow, result, probe = slow_pull(opening)
     assert not result.insertion.extraction.extracted
-    smooth, k, lock, let_go = _against_the_lock_held_where_the_run_holds(result, opening)
+    smooth, k, lock, let_go = against_the_lock_held_where_the_run_holds(result, opening)
     assert lock.opens < result.insertion.extraction.travel[k] < lock.closes
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)
     assert lock.closes < let_go < lock.closes + 0.03

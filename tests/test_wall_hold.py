@@ -7,38 +7,36 @@ import dataclasses
 
 import numpy as np
 import pytest
+from pullouts import THIN, against_the_lock_held_where_the_run_holds, slow_pull
 
 from mjsnap.engines.mujoco import wall_hold
+from mjsnap.engines.mujoco.contacts import friction_rows
 from mjsnap.engines.mujoco.layout import ModelLayout
 from mjsnap.engines.mujoco.loop import simulate
 from mjsnap.engines.mujoco.numerics import Numerics
 from mjsnap.params import RunParams
 from mjsnap.pipeline import analyse
-from mjsnap.scenario import Friction, Material, Opening, Rod
-from mjsnap.theory.quasistatic import follow_extraction, follow_lock
-
-THIN = Material(thickness=5e-5)
+from mjsnap.scenario import Friction, Opening, Rod
 
 
 class _ReferenceProbe:
-    """Per control step of the pull-out, each wall contact's friction ratio over μ and its pair's reference t_f."""
+    """Per control step of the pull-out, each of the tips' paired wall contacts' friction ratio |F_t|/F_n
+    (``contacts.friction_rows``) and its pair's reference t_f (the rest of the shell keeps automatic contacts)."""
 
     def __init__(self, params: RunParams) -> None:
         self.rods = [p.name for p in ModelLayout.of(params).primitives if isinstance(p, Rod)]
         self.samples: list[tuple[float, float, float]] = []
+        self._wall, self._pair_of = frozenset(), {}   # looked up in the first model it sees
 
     def __call__(self, model, data, travel: float) -> None:
-        wall = frozenset(model.geom(name).id for name in self.rods)
-        for c in data.contact[:data.ncon]:
-            if c.efc_address < 0 or not (c.geom1 in wall or c.geom2 in wall):
-                continue
-            pair = np.flatnonzero(((model.pair_geom1 == c.geom1) & (model.pair_geom2 == c.geom2))
-                                  | ((model.pair_geom1 == c.geom2) & (model.pair_geom2 == c.geom1)))
-            if len(pair) == 1:    # a tip's paired contact (the rest of the shell keeps automatic ones)
-                normal = data.efc_force[c.efc_address]
-                friction = np.linalg.norm(data.efc_force[c.efc_address + 1:c.efc_address + c.dim])
-                self.samples.append((travel, friction / normal if normal > 0 else 0.0,
-                                     float(model.pair_solreffriction[pair[0], 0])))
+        if not self._wall:
+            self._wall = frozenset(model.geom(name).id for name in self.rods)
+            self._pair_of = {(int(g1), int(g2)): k for k, (g1, g2) in enumerate(zip(model.pair_geom1, model.pair_geom2))}
+        for row in friction_rows(data, self._wall):
+            pair = self._pair_of.get(row.geoms, self._pair_of.get(row.geoms[::-1]))
+            if pair is not None:
+                ratio = np.linalg.norm(row.force) / row.normal_force if row.normal_force > 0 else 0.0
+                self.samples.append((travel, ratio, float(model.pair_solreffriction[pair, 0])))
 
 
 def _sliding_pull(numerics: Numerics = Numerics()):
@@ -75,19 +73,11 @@ def test_the_lock_it_keeps_is_the_theorys_whatever_the_threshold(fraction, monke
     the shipped 0.9): with a tip counted held below 0.8 or 0.95 of its cone the pull jams as the lock says, its
     smoothed peak within 1 % of the lock held where the run's tip is (measured 1.0054, 1.0054 and 1.0055 at 0.8, 0.9
     and 0.95; the tip held 0.032–0.043 rad below its corner)."""
-    from mjsnap.analysis.insertion import EXTRACTION_SMOOTHING, hann_smoothed, held_tip_angle
-
     monkeypatch.setattr(wall_hold, "HELD_CONE_FRACTION", fraction)
-    opening, friction = Opening.from_over_pi(0.6, 0.25), Friction(0.2, 0.4, None)
-    base = RunParams.of(opening, material=THIN, friction=Friction(0.2, 0.2, None, pull_mu_e=0.4), until="extract",
-                        cavity_radius=1.0).to_plate()
-    slow = base.with_changes(loading=dataclasses.replace(base.loading, speed=0.5 * base.loading.speed))
-    result = analyse(slow, simulate(slow))
-    pulled, roles = result.insertion.extraction, [role.name for role in result.curve.roles]
-    smooth = hann_smoothed(pulled.travel, pulled.force, EXTRACTION_SMOOTHING)
-    k = int(np.nanargmax(smooth))
-    held = held_tip_angle(pulled, roles, k, opening)
-    assert held is not None and not pulled.extracted
-    lock = follow_lock(opening, friction, path=follow_extraction(opening, friction), held_angle=held)
+    opening = Opening.from_over_pi(0.6, 0.25)
+    _, result, _ = slow_pull(opening)
+    smooth, k, lock, _ = against_the_lock_held_where_the_run_holds(result, opening)
+    pulled = result.insertion.extraction
+    assert not pulled.extracted
     assert lock.opens < pulled.travel[k] < lock.closes
     assert smooth[k] / lock.peak[0] == pytest.approx(1.0, abs=0.01)

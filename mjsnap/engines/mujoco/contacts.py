@@ -227,6 +227,7 @@ class FrictionRows(NamedTuple):
     force: np.ndarray            # the two friction rows' forces (B/R²)
     velocity: np.ndarray         # their velocities, J q̇ (R per time unit)
     steady_creep: np.ndarray     # −R f / B: the velocity at which a contact held inside its cone creeps
+    geoms: tuple[int, int]       # the contact's two geoms, as MuJoCo orders them
 
 
 def friction_rows(data: mujoco.MjData, geoms: frozenset[int]) -> list[FrictionRows]:
@@ -245,7 +246,7 @@ def friction_rows(data: mujoco.MjData, geoms: frozenset[int]) -> list[FrictionRo
         force = data.efc_force[friction].copy()
         creep = -data.efc_R[friction] * force / data.efc_KBIP[friction, 1]
         rows.append(FrictionRows(c.pos[:2].copy(), float(data.efc_force[c.efc_address]), force,
-                                 data.efc_vel[friction].copy(), creep))
+                                 data.efc_vel[friction].copy(), creep, (int(c.geom1), int(c.geom2))))
     return rows
 
 
@@ -262,11 +263,6 @@ class WallFrictionProbe:
         self._calls += 1
         if self._calls % self.every == 0:
             self.samples.append((travel, friction_rows(data, self._wall(model))))
-
-    def pairs(self, model: mujoco.MjModel) -> np.ndarray:
-        """The indices of the model's pairs that meet the wall (the tips', ``build._wall_pairs``)."""
-        wall = list(self._wall(model))
-        return np.flatnonzero(np.isin(model.pair_geom1, wall) | np.isin(model.pair_geom2, wall))
 
     def _wall(self, model: mujoco.MjModel) -> frozenset[int]:
         if self._geoms is None:
