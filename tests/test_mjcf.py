@@ -217,6 +217,8 @@ def test_stress_free_start_nothing_moves():
     (dict(noslip_iterations=2.5), "noslip_iterations"), (dict(facets=2), "facets"), (dict(facets=0), "facets"),
     (dict(timestep=0.01, friction_timeconst=0.004), "timestep"),     # the step is at fault, not the friction's
     (dict(corner_link_ratio=0.1), "corner_link_ratio"), (dict(corner_link_ratio=float("nan")), "corner_link_ratio"),
+    (dict(held_friction_steps=1.0), "held_friction_steps"), (dict(held_friction_steps=float("nan")), "held_friction_steps"),
+    (dict(held_friction_steps=True), "held_friction_steps"),
 ])
 def test_bad_numerics_name_the_parameter(kwargs, parameter):
     with pytest.raises(InputError, match=parameter):
